@@ -1,0 +1,11 @@
+# The fsi driver: wires the solvers together from the parameter file.
+add_library(fsi_app STATIC run_parameters.cc input_errors.cc history.cc progress.cc driver.cc)
+target_include_directories(fsi_app PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(fsi_app fsi_structure)
+deal_ii_setup_target(fsi_app)
+fsi_set_warnings(fsi_app)
+
+add_executable(fsi main.cc)
+target_link_libraries(fsi fsi_app)
+deal_ii_setup_target(fsi)
+fsi_set_warnings(fsi)

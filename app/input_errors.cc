@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file input_errors.cc
+ * @brief Entry-to-line map and formatting of ParameterHandler messages.
+ */
+#include "app/input_errors.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+namespace fsi::app
+{
+  std::string
+  one_line(const std::string &text)
+  {
+    std::string out;
+    bool        blank = false;
+    for (const char c : text)
+      {
+        if (std::isspace(static_cast<unsigned char>(c)))
+          blank = !out.empty();
+        else
+          {
+            if (blank)
+              out += ' ';
+            blank = false;
+            out += c;
+          }
+      }
+    return out;
+  }
+
+
+
+  void
+  EntryLocations::scan(const std::string &file)
+  {
+    file_name = file;
+    std::ifstream in(file);
+    if (!in)
+      return;
+    std::vector<std::string> path;
+    std::string              line;
+    int                      number = 0;
+    while (std::getline(in, line))
+      {
+        ++number;
+        const auto hash = line.find('#');
+        if (hash != std::string::npos)
+          line.resize(hash);
+        const std::string l = one_line(line);
+        if (l.rfind("subsection ", 0) == 0)
+          path.push_back(one_line(l.substr(11)));
+        else if (l == "end" && !path.empty())
+          path.pop_back();
+        else if (l.rfind("set ", 0) == 0)
+          {
+            const auto eq = l.find('=');
+            if (eq == std::string::npos)
+              continue;
+            std::string name = one_line(l.substr(4, eq - 4));
+            std::string full;
+            for (const auto &p : path)
+              full += p + "/";
+            lines[full + name] = number;
+          }
+      }
+  }
+
+
+
+  void
+  EntryLocations::set_override(const std::string &path, const std::string &text)
+  {
+    overrides[path] = text;
+  }
+
+
+
+  std::string
+  EntryLocations::where(const std::string &path) const
+  {
+    const auto o = overrides.find(path);
+    if (o != overrides.end())
+      return "--set '" + o->second + "': ";
+    const auto it = lines.find(path);
+    if (it != lines.end())
+      return file_name + ":" + std::to_string(it->second) + ": ";
+    return file_name + ": ";
+  }
+
+
+
+  std::string
+  format_parameter_handler_message(const std::string &text, const std::string &fallback_file)
+  {
+    const std::string flat = one_line(text);
+    static const std::regex pattern_error(
+      R"(Line <(\d+)> of file <([^>]*)>: The entry value (.*) for the entry named (.*) does not match the given pattern: (.*))");
+    static const std::regex located(R"(Line <(\d+)> of file <([^>]*)>?:? ?(.*))");
+    std::smatch m;
+    if (std::regex_search(flat, m, pattern_error))
+      return m[2].str() + ":" + m[1].str() + ": entry '" + m[4].str() + "': the value '" +
+             m[3].str() + "' does not match the allowed pattern " + m[5].str();
+    if (std::regex_search(flat, m, located))
+      return m[2].str() + ":" + m[1].str() + ": " + m[3].str();
+    return fallback_file + ": " + flat;
+  }
+} // namespace fsi::app

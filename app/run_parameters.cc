@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file run_parameters.cc
+ * @brief Declares and parses the top-level sections.
+ */
+#include "app/run_parameters.h"
+
+#include <deal.II/base/utilities.h>
+
+namespace fsi::app
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  void
+  RunParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Simulation");
+    prm.declare_entry("End time", "1", Patterns::Double(0.), "Simulated end time [s].");
+    prm.declare_entry("Time step", "1e-4", Patterns::Double(0.),
+                      "Time step [s] of structure-only runs (a fluid imposes its own).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory", "output", Patterns::Anything(),
+                      "Output directory (created if needed; relative to the working directory).");
+    prm.declare_entry("Field output interval", "0.01", Patterns::Double(0.),
+                      "Simulated time between VTU field files [s]; 0 = every step.");
+    prm.declare_entry("History interval", "0", Patterns::Double(0.),
+                      "Simulated time between rows of history.csv / history.h5 [s]; 0 = every "
+                      "step.");
+    prm.declare_entry("Write fields", "true", Patterns::Bool(), "Write the VTU/PVD series.");
+    prm.declare_entry("Progress interval", "2", Patterns::Double(0.),
+                      "Wall time between progress lines on stderr [s]; 0 = none.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Structure");
+    structure::Parameters::declare_parameters(prm);
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  RunParameters::parse_parameters(ParameterHandler &prm, const std::string &input_dir)
+  {
+    prm.enter_subsection("Simulation");
+    simulation.end_time  = prm.get_double("End time");
+    simulation.time_step = prm.get_double("Time step");
+    prm.leave_subsection();
+    if (!(simulation.end_time > 0.))
+      throw EntryError("Simulation/End time", "must be positive");
+    if (!(simulation.time_step > 0.))
+      throw EntryError("Simulation/Time step", "must be positive");
+
+    prm.enter_subsection("Output");
+    output.directory         = prm.get("Directory");
+    output.field_interval    = prm.get_double("Field output interval");
+    output.history_interval  = prm.get_double("History interval");
+    output.write_fields      = prm.get_bool("Write fields");
+    output.progress_interval = prm.get_double("Progress interval");
+    prm.leave_subsection();
+    if (output.directory.empty())
+      throw EntryError("Output/Directory", "must not be empty");
+
+    prm.enter_subsection("Structure");
+    try
+      {
+        structure.parse_parameters(prm, input_dir);
+      }
+    catch (const structure::InputError &e)
+      {
+        prm.leave_subsection();
+        throw EntryError("Structure/" + e.entry, e.what());
+      }
+    prm.leave_subsection();
+  }
+} // namespace fsi::app

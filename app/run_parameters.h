@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file run_parameters.h
+ * @brief Every top-level section of a case file: Simulation, Output, Structure.
+ */
+#pragma once
+
+#include "structure/parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace fsi::app
+{
+  /** "Simulation": the time span and, for structure-only runs, the step. */
+  struct SimulationParameters
+  {
+    double end_time;    ///< [s]
+    double time_step;   ///< [s], used when no fluid imposes its step
+  };
+
+  /** "Output". */
+  struct OutputParameters
+  {
+    std::string directory;
+    double      field_interval;     ///< [s] between VTU files; 0: every step
+    double      history_interval;   ///< [s] between history rows; 0: every step
+    bool        write_fields;
+    double      progress_interval;  ///< [s] of wall time between progress lines
+  };
+
+  struct RunParameters
+  {
+    SimulationParameters        simulation;
+    OutputParameters            output;
+    structure::Parameters       structure;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    /** Throws structure::InputError (entry relative to "Structure") or std::invalid_argument. */
+    void parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+  };
+
+  /** An input error on a top-level entry: full path and message. */
+  class EntryError : public std::runtime_error
+  {
+  public:
+    EntryError(const std::string &path, const std::string &message)
+      : std::runtime_error(message)
+      , path(path)
+    {}
+    std::string path;
+  };
+} // namespace fsi::app

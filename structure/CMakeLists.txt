@@ -1,0 +1,12 @@
+# fsi_structure: the deal.II plane-strain solid. Knows faces and forces, never particles.
+add_library(fsi_structure
+  parameters.cc
+  material.cc
+  material_fit.cc
+  solid_setup.cc
+  solid_assembly.cc
+  solid_solve.cc
+  solid_output.cc)
+target_include_directories(fsi_structure PUBLIC ${CMAKE_SOURCE_DIR})
+deal_ii_setup_target(fsi_structure)
+fsi_set_warnings(fsi_structure)

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file parameters.h
+ * @brief Parameters of the finite-element structure solver, prm section "Structure".
+ *
+ * One struct per concern, each declared relative to the current subsection
+ * (house style C5). Cross-checks that ParameterHandler patterns cannot express
+ * throw structure::InputError naming the entry relative to "Structure".
+ */
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fsi::structure
+{
+  /**
+   * An input error found after the ParameterHandler accepted the file: names
+   * the entry path relative to the "Structure" section ("Material/Poisson's
+   * ratio") so that the driver can report the file line where it was set.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    InputError(const std::string &entry, const std::string &message)
+      : std::runtime_error(message)
+      , entry(entry)
+    {}
+
+    /** Entry path relative to the "Structure" section, "/"-separated. */
+    std::string entry;
+  };
+
+
+
+  /** Geometry and mesh, prm path "Structure/Mesh". */
+  struct MeshParameters
+  {
+    enum class Type
+    {
+      rectangle,
+      quadrilateral,
+      gmsh
+    };
+
+    Type                       type;
+    double                     length;         ///< [m] along the local x axis (rectangle)
+    double                     thickness;      ///< [m] along the local y axis (rectangle)
+    unsigned int               n_along;        ///< cells along the length
+    unsigned int               n_across;       ///< cells across the thickness
+    dealii::Point<2>           origin;         ///< [m] corner (0,0) of the rectangle
+    double                     rotation_deg;   ///< [degree] counter-clockwise about the origin
+    std::vector<dealii::Point<2>> corners;     ///< quadrilateral: 4 corners, counter-clockwise
+    std::string                file;           ///< gmsh .msh file (path relative to the prm file)
+    std::vector<std::pair<std::string, unsigned int>> boundary_names; ///< gmsh: name -> physical id
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+  };
+
+
+
+  /** Constitutive law, prm path "Structure/Material". */
+  struct MaterialParameters
+  {
+    enum class Model
+    {
+      linear_elastic,
+      st_venant_kirchhoff,
+      neo_hookean,
+      mooney_rivlin
+    };
+    enum class ConstantsFrom
+    {
+      young_modulus,
+      coefficients,
+      curve
+    };
+
+    Model         model;
+    double        density;          ///< [kg/m^3]
+    double        young_modulus;    ///< [Pa]
+    double        poisson_ratio;    ///< [-], < 0.5; for rubbers sets the bulk modulus
+    ConstantsFrom constants_from;   ///< rubbers: how C10, C01 are obtained
+    double        c10;              ///< [Pa] Mooney-Rivlin / neo-Hookean coefficient
+    double        c01;              ///< [Pa] Mooney-Rivlin coefficient (0 for neo-Hookean)
+    std::string   curve_file;       ///< CSV: stretch, nominal stress [Pa] (uniaxial)
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+
+    /** Small-strain shear modulus [Pa] of the law as parsed (after a curve fit). */
+    double shear_modulus() const;
+    /** Bulk modulus [Pa] from the shear modulus and Poisson's ratio. */
+    double bulk_modulus() const;
+    bool   is_rubber() const
+    {
+      return model == Model::neo_hookean || model == Model::mooney_rivlin;
+    }
+  };
+
+
+
+  /**
+   * Time integration, prm path "Structure/Time integration". All schemes are
+   * written in the generalized-alpha form of doc/theory/time_integration.md:
+   * M a_{n+1-alpha_m} + f_int,(n+1-alpha_f) = f_ext,(n+1-alpha_f).
+   */
+  struct TimeIntegrationParameters
+  {
+    enum class Scheme
+    {
+      newmark,
+      hht,
+      generalized_alpha
+    };
+
+    Scheme scheme;
+    double alpha_s;        ///< Newmark/HHT dissipation in [-0.3, 0] (paper, section 2.3)
+    double rho_infinity;   ///< generalized-alpha spectral radius at infinity in [0, 1]
+    bool   quasi_static;   ///< drop inertia: solve f_int(u) = f_ext(t) at each step
+
+    // Derived in parse_parameters() (or set_coefficients()).
+    double alpha_m, alpha_f, beta, gamma;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+    /** Computes alpha_m, alpha_f, beta, gamma from scheme, alpha_s, rho_infinity. */
+    void compute_coefficients();
+  };
+
+
+
+  /** Newton-Raphson, prm path "Structure/Nonlinear solver". */
+  struct NonlinearSolverParameters
+  {
+    unsigned int max_iterations;
+    double       relative_tolerance;   ///< on the residual norm, relative to the step's first
+    double       absolute_tolerance;   ///< [N/m] on the residual norm
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+
+
+  /** Boundary conditions and loads, prm path "Structure/Boundary conditions". */
+  struct BoundaryParameters
+  {
+    std::vector<std::string> clamped;                ///< boundary names with u = 0
+    std::vector<std::string> imposed_velocity_parts; ///< boundary names with v = V(x, y, t)
+    std::string              imposed_velocity;       ///< "Vx; Vy" functions of x, y, t [m/s]
+    std::vector<std::string> traction_parts;         ///< boundary names with a dead traction
+    std::string              traction;               ///< "tx; ty" functions of x, y, t [Pa]
+    std::vector<std::string> pressure_parts;         ///< boundary names with a dead pressure
+    std::string              pressure;               ///< p(x, y, t) [Pa], along -n of the reference face
+    dealii::Tensor<1, 2>     gravity;                ///< [m/s^2]
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+
+
+  /** A named point whose displacement is recorded in the history. */
+  struct MonitorPoint
+  {
+    std::string      name;
+    dealii::Point<2> position;   ///< [m] in the reference configuration
+  };
+
+
+
+  /** All of "Structure". */
+  struct Parameters
+  {
+    unsigned int              fe_degree;
+    std::string               initial_velocity;   ///< "vx; vy" functions of x, y [m/s]
+    MeshParameters            mesh;
+    MaterialParameters        material;
+    TimeIntegrationParameters time_integration;
+    NonlinearSolverParameters nonlinear_solver;
+    BoundaryParameters        boundary;
+    std::vector<MonitorPoint> monitor_points;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    /**
+     * Reads every subsection; @p input_dir resolves relative file names.
+     * Throws InputError for inconsistent input.
+     */
+    void parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+  };
+
+
+
+  /** Splits "a, b ,c" at @p sep and trims blanks; empty items are dropped. */
+  std::vector<std::string>
+  split_list(const std::string &s, const char sep = ',');
+} // namespace fsi::structure

@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solid.h
+ * @brief The plane-strain finite-element solid: its narrow public interface.
+ *
+ * The solid knows faces and forces only (house style C2): the coupling reads
+ * interface_faces() and hands back end-point forces with set_interface_loads().
+ * One class split by concern over solid_setup.cc, solid_assembly.cc,
+ * solid_solve.cc and solid_output.cc.
+ */
+#pragma once
+
+#include "structure/material.h"
+#include "structure/parameters.h"
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fsi::structure
+{
+  using dealii::Point;
+  using Vec = dealii::Tensor<1, 2>;
+
+  /** Thrown when Newton-Raphson does not converge; the state is the last converged one. */
+  class NewtonFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+
+
+  /** One straight face of a boundary part, in the current configuration. */
+  struct InterfaceFace
+  {
+    std::array<Point<2>, 2> x;   ///< end points [m], ordered so that the body is on the left
+    std::array<Vec, 2>      v;   ///< end-point velocities [m/s]
+    Vec                     normal;   ///< outward unit normal of the straight face
+    double                  length;   ///< [m]
+  };
+
+
+
+  /** Energies of the solid, cumulative works since t = 0 [J per unit depth]. */
+  struct SolidEnergies
+  {
+    double kinetic    = 0.;   ///< 1/2 v^T M v
+    double elastic    = 0.;   ///< integral of W over the body
+    double w_ext      = 0.;   ///< work of gravity, tractions, pressures and interface loads
+    double w_imposed  = 0.;   ///< work of the reactions on imposed-motion dofs (E_outside)
+    double total() const { return kinetic + elastic; }
+    /** Numerical dissipation: what the works put in minus what the solid holds. */
+    double dissipated(const double total_at_start) const
+    {
+      return w_ext + w_imposed - (total() - total_at_start);
+    }
+  };
+
+
+
+  /** Counters of the last step, for log.txt. */
+  struct StepStatistics
+  {
+    unsigned int newton_iterations = 0;
+    double       residual          = 0.;   ///< final residual norm [N/m]
+    bool         refactorized      = false;
+  };
+
+
+
+  class Solid
+  {
+  public:
+    /** Builds the mesh and checks the boundary names; throws InputError. */
+    Solid(const Parameters &parameters, std::ostream &log);
+    ~Solid();
+
+    /** DoFs, matrices, initial velocity and acceleration at t = @p t0. */
+    void setup(const double t0 = 0.);
+
+    /**
+     * Advances from the current time by @p dt (which may change from step to
+     * step). Throws NewtonFailure, leaving the state at the start of the step.
+     */
+    void advance(const double dt);
+
+    double time() const { return current_time; }
+    unsigned int n_dofs() const;
+    unsigned int n_cells() const;
+
+    const dealii::Vector<double> &displacement() const { return u; }
+    const dealii::Vector<double> &velocity() const { return v; }
+    const dealii::Vector<double> &acceleration() const { return a; }
+
+    const SolidEnergies &energies() const { return energy; }
+    double initial_total_energy() const { return energy_at_start; }
+    const StepStatistics &last_step() const { return stats; }
+
+    /** Largest von Mises stress over all quadrature points [Pa]. */
+    double compute_von_mises_max() const;
+
+    /** Displacement at each monitor point (name, u). */
+    std::vector<std::pair<std::string, Vec>> compute_monitor_displacements() const;
+
+    /** Names of the boundary parts (all that the mesh defines). */
+    std::vector<std::string> boundary_names() const;
+
+    /** Faces of boundary part @p name, current geometry; same order on every call. */
+    std::vector<InterfaceFace> interface_faces(const std::string &name) const;
+
+    /**
+     * Loads on the faces of part @p name, as equivalent end-point forces
+     * (f_begin, f_end) per face [N per unit depth] of a linear traction; a
+     * uniform face force F is {F/2, F/2}. Held constant over the next steps
+     * (CPS, paper section 2.3) until set again. They are assembled into
+     * consistent nodal forces: sum f_nodes = sum of face forces, and
+     * f_nodes . v = sum over faces of f_begin . v_begin + f_end . v_end for any
+     * velocity linear on each face.
+     */
+    void set_interface_loads(const std::string &name,
+                             const std::vector<std::array<Vec, 2>> &end_forces);
+
+    /** The nodal vector of all interface loads currently set. */
+    const dealii::Vector<double> &interface_nodal_forces() const { return f_interface; }
+
+    /** Writes solid_NNNNN.vtu into @p directory and appends to @p pvd_records. */
+    void write_output(const std::string &directory, const unsigned int index,
+                      std::vector<std::pair<double, std::string>> &pvd_records) const;
+
+    /**
+     * Internal force vector, optional tangent and strain energy at the
+     * displacement @p u_eval (all dofs, no constraints). Exposed for the
+     * finite-difference tangent test.
+     */
+    void compute_internal_force(const dealii::Vector<double> &u_eval,
+                                dealii::Vector<double> &f_int,
+                                dealii::SparseMatrix<double> *tangent,
+                                double *strain_energy) const;
+
+    const dealii::SparsityPattern &sparsity_pattern() const { return sparsity; }
+    const dealii::SparseMatrix<double> &mass_matrix() const { return mass; }
+
+  private:
+    struct FaceRef
+    {
+      unsigned int cell;   ///< active cell index
+      unsigned int face;   ///< face number in the cell
+    };
+
+    void make_mesh();
+    InterfaceFace make_interface_face(const unsigned int cell_index, const unsigned int face_no,
+                                      bool &swapped) const;
+    void check_boundary_names() const;
+    dealii::types::boundary_id boundary_id(const std::string &name) const;
+    void setup_constraints();
+    void assemble_mass();
+    void assemble_dead_loads(const double t, dealii::Vector<double> &f) const;
+    void external_force(const double t, dealii::Vector<double> &f) const;
+    void imposed_velocity(const double t, std::vector<double> &values) const;
+    void factorize(const dealii::SparseMatrix<double> &matrix);
+    void apply_dirichlet_to_matrix(dealii::SparseMatrix<double> &m) const;
+    void solve_initial_acceleration();
+    void advance_dynamic(const double dt);
+    void advance_quasi_static(const double dt);
+    void finish_step(const double dt, const dealii::Vector<double> &u_old,
+                     const dealii::Vector<double> &f_ext_new);
+
+    const Parameters          prm;
+    std::ostream             &log;
+    std::unique_ptr<Material> material;
+
+    dealii::Triangulation<2>              triangulation;
+    std::map<std::string, dealii::types::boundary_id> names;
+    std::unique_ptr<dealii::FESystem<2>>  fe;
+    dealii::DoFHandler<2>                 dof_handler;
+    dealii::QGauss<2>                     quadrature;
+    dealii::QGauss<1>                     face_quadrature;
+    std::vector<Point<2>>                 support_points;
+    std::vector<unsigned int>             component_of;   ///< vector component of each dof
+
+    dealii::SparsityPattern      sparsity;
+    dealii::SparseMatrix<double> mass;
+    dealii::SparseMatrix<double> stiffness;   ///< linear law: K; else the last tangent
+    dealii::SparseMatrix<double> system;      ///< effective matrix with Dirichlet rows
+    dealii::SparseDirectUMFPACK  solver;
+    double                       factorized_dt = -1.;   ///< dt of the factorized effective matrix
+    bool                         linear_stiffness_ready = false;
+
+    std::vector<unsigned int> constrained;          ///< Dirichlet dofs
+    std::vector<bool>         is_constrained;
+    std::vector<unsigned int> imposed;              ///< subset with an imposed velocity
+    std::unique_ptr<dealii::FunctionParser<2>> imposed_velocity_function;
+    std::unique_ptr<dealii::FunctionParser<2>> traction_function;
+    std::unique_ptr<dealii::FunctionParser<2>> pressure_function;
+
+    std::map<std::string, std::vector<FaceRef>> faces_of;   ///< boundary name -> faces
+
+    struct MonitorEvaluation
+    {
+      std::string                                   name;
+      std::vector<std::pair<unsigned int, double>>  ux, uy;   ///< (dof, weight)
+    };
+    std::vector<MonitorEvaluation> monitors;
+
+    // State at the current time.
+    double                 current_time = 0.;
+    dealii::Vector<double> u, v, a;
+    dealii::Vector<double> f_int;        ///< internal force at u
+    dealii::Vector<double> f_ext;        ///< external force at the current time (incl. interface)
+    dealii::Vector<double> reaction;     ///< M a + f_int - f_ext on constrained dofs, 0 elsewhere
+    dealii::Vector<double> f_interface;  ///< interface loads (held over the step)
+    std::map<std::string, dealii::Vector<double>> interface_loads_of;   ///< per part
+    dealii::Vector<double> f_dead_unit;  ///< gravity part of the dead loads (time independent)
+    SolidEnergies          energy;
+    double                 energy_at_start = 0.;
+    StepStatistics         stats;
+  };
+} // namespace fsi::structure

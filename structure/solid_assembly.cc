@@ -1,0 +1,417 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solid_assembly.cc
+ * @brief Solid: internal force and tangent (with the condensed three-field
+ *        form for nearly incompressible laws), external and interface loads.
+ */
+#include "structure/solid.h"
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <cmath>
+
+namespace fsi::structure
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /**
+     * Local polynomial space P_{k-1} of the element-wise pressure and
+     * dilatation (doc/theory/solid.md, section 3): monomials in the
+     * reference coordinates of the cell.
+     */
+    unsigned int
+    n_local_modes(const unsigned int degree)
+    {
+      return degree == 1 ? 1 : (degree * (degree + 1)) / 2;   // dim P_{k-1} in 2D
+    }
+
+
+
+    void
+    local_modes(const unsigned int degree, const Point<2> &xi, std::vector<double> &N)
+    {
+      const unsigned int order = degree - 1;
+      N.clear();
+      for (unsigned int total = 0; total <= order; ++total)
+        for (unsigned int i = 0; i <= total; ++i)
+          N.push_back(std::pow(xi[0] - 0.5, total - i) * std::pow(xi[1] - 0.5, i));
+    }
+  } // namespace
+
+
+
+  void
+  Solid::compute_internal_force(const Vector<double> &u_eval, Vector<double> &f_out,
+                                SparseMatrix<double> *tangent, double *strain_energy) const
+  {
+    const bool  mixed = material->is_mixed();
+    FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
+    const unsigned int dpc = fe->n_dofs_per_cell();
+    const unsigned int nq  = quadrature.size();
+    const unsigned int nl  = mixed ? n_local_modes(prm.fe_degree) : 0;
+
+    std::vector<types::global_dof_index> dofs(dpc);
+    std::vector<unsigned int>            comp(dpc);
+    for (unsigned int i = 0; i < dpc; ++i)
+      comp[i] = fe->system_to_component_index(i).first;
+
+    // Local modes at the quadrature points (same on every cell: reference coordinates).
+    std::vector<std::vector<double>> Nl(nq);
+    for (unsigned int q = 0; q < nq; ++q)
+      if (mixed)
+        local_modes(prm.fe_degree, quadrature.point(q), Nl[q]);
+
+    FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), Minv(nl, nl), Mloc(nl, nl), KJJ(nl, nl),
+      T1(dpc, nl), T2(dpc, nl);
+    Vector<double>       r(dpc), bJ(nl), bp(nl), cJ(nl), cp(nl);
+    std::vector<Tensor2> F(nq);
+    std::vector<Tensor<1, 2>> grad(dpc);
+    MaterialResponse     resp;
+    std::vector<double>  Jq(nq), JxW(nq), Jt(nq), pt(nq), d2U(nq);
+
+    f_out.reinit(dof_handler.n_dofs());
+    if (tangent)
+      *tangent = 0.;
+    double energy_sum = 0.;
+    const bool need_tangent = tangent != nullptr;
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        for (unsigned int q = 0; q < nq; ++q)
+          {
+            F[q] = unit_symmetric_tensor<2>();
+            for (unsigned int i = 0; i < dpc; ++i)
+              {
+                const Tensor<1, 2> &g = fe_values.shape_grad(i, q);
+                for (unsigned int d = 0; d < 2; ++d)
+                  F[q][comp[i]][d] += u_eval(dofs[i]) * g[d];
+              }
+            Jq[q]  = determinant(F[q]);
+            JxW[q] = fe_values.JxW(q);
+            AssertThrow(Jq[q] > 0.,
+                        ExcMessage("inverted element (J = " + Utilities::to_string(Jq[q]) +
+                                   ") in cell " + std::to_string(cell->active_cell_index())));
+          }
+
+        // Three-field form: project J and U'(J~) onto P_{k-1}; doc/theory/solid.md eqs. (10)-(12).
+        if (mixed)
+          {
+            Mloc = 0.;
+            bJ   = 0.;
+            for (unsigned int q = 0; q < nq; ++q)
+              for (unsigned int a_ = 0; a_ < nl; ++a_)
+                {
+                  bJ(a_) += Jq[q] * Nl[q][a_] * JxW[q];
+                  for (unsigned int b = 0; b < nl; ++b)
+                    Mloc(a_, b) += Nl[q][a_] * Nl[q][b] * JxW[q];
+                }
+            Minv.invert(Mloc);
+            Minv.vmult(cJ, bJ);
+            bp = 0.;
+            for (unsigned int q = 0; q < nq; ++q)
+              {
+                Jt[q] = 0.;
+                for (unsigned int a_ = 0; a_ < nl; ++a_)
+                  Jt[q] += cJ(a_) * Nl[q][a_];
+                AssertThrow(Jt[q] > 0., ExcMessage("non-positive element dilatation"));
+                double U, dU;
+                material->volumetric(Jt[q], U, dU, d2U[q]);
+                energy_sum += U * JxW[q];
+                for (unsigned int a_ = 0; a_ < nl; ++a_)
+                  bp(a_) += dU * Nl[q][a_] * JxW[q];
+              }
+            Minv.vmult(cp, bp);
+            for (unsigned int q = 0; q < nq; ++q)
+              {
+                pt[q] = 0.;
+                for (unsigned int a_ = 0; a_ < nl; ++a_)
+                  pt[q] += cp(a_) * Nl[q][a_];
+              }
+          }
+
+        r = 0.;
+        if (need_tangent)
+          {
+            K   = 0.;
+            Kup = 0.;
+            KJJ = 0.;
+          }
+        for (unsigned int q = 0; q < nq; ++q)
+          {
+            material->evaluate(F[q], resp, need_tangent);
+            energy_sum += resp.energy * JxW[q];
+            Tensor2 P = resp.P;
+            Tensor2 G;
+            if (mixed)
+              {
+                G = transpose(invert(F[q]));
+                P += pt[q] * Jq[q] * G;
+                if (need_tangent)
+                  // d(J G)_ij/dF_kl = J (G_kl G_ij - G_il G_kj)
+                  for (unsigned int i = 0; i < 2; ++i)
+                    for (unsigned int j = 0; j < 2; ++j)
+                      for (unsigned int k = 0; k < 2; ++k)
+                        for (unsigned int l = 0; l < 2; ++l)
+                          resp.A[i][j][k][l] +=
+                            pt[q] * Jq[q] * (G[k][l] * G[i][j] - G[i][l] * G[k][j]);
+              }
+            for (unsigned int i = 0; i < dpc; ++i)
+              grad[i] = fe_values.shape_grad(i, q);
+            for (unsigned int i = 0; i < dpc; ++i)
+              {
+                const unsigned int ci = comp[i];
+                r(i) += (P[ci][0] * grad[i][0] + P[ci][1] * grad[i][1]) * JxW[q];
+                if (!need_tangent)
+                  continue;
+                // w[k][l] = sum_J dN_i/dX_J A_{ci J k l}
+                double w[2][2];
+                for (unsigned int k = 0; k < 2; ++k)
+                  for (unsigned int l = 0; l < 2; ++l)
+                    w[k][l] = (grad[i][0] * resp.A[ci][0][k][l] + grad[i][1] * resp.A[ci][1][k][l]) *
+                              JxW[q];
+                for (unsigned int j = 0; j < dpc; ++j)
+                  K(i, j) += w[comp[j]][0] * grad[j][0] + w[comp[j]][1] * grad[j][1];
+                if (mixed)
+                  {
+                    const double JG_grad = Jq[q] * (G[ci][0] * grad[i][0] + G[ci][1] * grad[i][1]);
+                    for (unsigned int a_ = 0; a_ < nl; ++a_)
+                      Kup(i, a_) += JG_grad * Nl[q][a_] * JxW[q];
+                  }
+              }
+            if (need_tangent && mixed)
+              for (unsigned int a_ = 0; a_ < nl; ++a_)
+                for (unsigned int b = 0; b < nl; ++b)
+                  KJJ(a_, b) += d2U[q] * Nl[q][a_] * Nl[q][b] * JxW[q];
+          }
+
+        if (need_tangent && mixed)
+          {
+            // Static condensation: K += Kup M^-1 KJJ M^-1 Kup^T (doc/theory/solid.md eq. (13)).
+            FullMatrix<double> MKM(nl, nl), tmp(nl, nl);
+            Minv.mmult(tmp, KJJ);
+            tmp.mmult(MKM, Minv);
+            Kup.mmult(T1, MKM);
+            T1.mTmult(K, Kup, /*adding=*/true);
+          }
+
+        for (unsigned int i = 0; i < dpc; ++i)
+          {
+            f_out(dofs[i]) += r(i);
+            if (need_tangent)
+              for (unsigned int j = 0; j < dpc; ++j)
+                tangent->add(dofs[i], dofs[j], K(i, j));
+          }
+      }
+    if (strain_energy)
+      *strain_energy = energy_sum;
+  }
+
+
+
+  void
+  Solid::assemble_dead_loads(const double t, Vector<double> &f) const
+  {
+    // Gravity (time independent) plus tractions and pressures at time t, on the reference faces.
+    f = f_dead_unit;
+    const auto &b = prm.boundary;
+    if (b.traction_parts.empty() && b.pressure_parts.empty())
+      return;
+    FEFaceValues<2> fv(*fe, face_quadrature,
+                       update_values | update_quadrature_points | update_normal_vectors |
+                         update_JxW_values);
+    const unsigned int dpc = fe->n_dofs_per_cell();
+    std::vector<types::global_dof_index> dofs(dpc);
+    traction_function->set_time(t);
+    pressure_function->set_time(t);
+    const auto add_part = [&](const std::string &name, const bool is_pressure) {
+      for (const auto &fr : faces_of.at(name))
+        {
+          const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
+                                                                 &dof_handler);
+          fv.reinit(cell, fr.face);
+          cell->get_dof_indices(dofs);
+          for (const unsigned int q : fv.quadrature_point_indices())
+            {
+              Tensor<1, 2> tr;
+              if (is_pressure)
+                tr = -pressure_function->value(fv.quadrature_point(q)) * fv.normal_vector(q);
+              else
+                for (unsigned int d = 0; d < 2; ++d)
+                  tr[d] = traction_function->value(fv.quadrature_point(q), d);
+              for (unsigned int i = 0; i < dpc; ++i)
+                {
+                  const unsigned int c = fe->system_to_component_index(i).first;
+                  f(dofs[i]) += tr[c] * fv.shape_value(i, q) * fv.JxW(q);
+                }
+            }
+        }
+    };
+    for (const auto &name : b.traction_parts)
+      add_part(name, false);
+    for (const auto &name : b.pressure_parts)
+      add_part(name, true);
+  }
+
+
+
+  void
+  Solid::external_force(const double t, Vector<double> &f) const
+  {
+    assemble_dead_loads(t, f);
+    f += f_interface;
+  }
+
+
+
+  InterfaceFace
+  Solid::make_interface_face(const unsigned int cell_index, const unsigned int face_no,
+                             bool &swapped) const
+  {
+    const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, cell_index,
+                                                           &dof_handler);
+    const auto    face = cell->face(face_no);
+    InterfaceFace f;
+    Point<2>      centre;
+    for (const unsigned int vtx : cell->vertex_indices())
+      {
+        Point<2> p = cell->vertex(vtx);
+        for (unsigned int d = 0; d < 2; ++d)
+          p[d] += u(cell->vertex_dof_index(vtx, d));
+        centre += p / 4.;
+      }
+    for (unsigned int e = 0; e < 2; ++e)
+      {
+        f.x[e] = face->vertex(e);
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            f.x[e][d] += u(face->vertex_dof_index(e, d));
+            f.v[e][d] = v(face->vertex_dof_index(e, d));
+          }
+      }
+    const Tensor<1, 2> t = f.x[1] - f.x[0];
+    f.length             = t.norm();
+    f.normal             = Tensor<1, 2>({t[1] / f.length, -t[0] / f.length});
+    // Order the end points so that the body lies on the left of x0 -> x1.
+    swapped = (0.5 * (f.x[0] + f.x[1]) - centre) * f.normal < 0.;
+    if (swapped)
+      {
+        std::swap(f.x[0], f.x[1]);
+        std::swap(f.v[0], f.v[1]);
+        f.normal = -f.normal;
+      }
+    return f;
+  }
+
+
+
+  std::vector<InterfaceFace>
+  Solid::interface_faces(const std::string &name) const
+  {
+    const auto it = faces_of.find(name);
+    AssertThrow(it != faces_of.end(), ExcMessage("unknown boundary name '" + name + "'"));
+    std::vector<InterfaceFace> out;
+    out.reserve(it->second.size());
+    bool swapped;
+    for (const auto &fr : it->second)
+      out.push_back(make_interface_face(fr.cell, fr.face, swapped));
+    return out;
+  }
+
+
+
+  void
+  Solid::set_interface_loads(const std::string &name,
+                             const std::vector<std::array<Vec, 2>> &end_forces)
+  {
+    const auto it = faces_of.find(name);
+    AssertThrow(it != faces_of.end(), ExcMessage("unknown boundary name '" + name + "'"));
+    AssertThrow(end_forces.size() == it->second.size(),
+                ExcMessage("set_interface_loads: " + std::to_string(end_forces.size()) +
+                           " face loads for " + std::to_string(it->second.size()) + " faces"));
+    const unsigned int dpc = fe->n_dofs_per_cell();
+    std::vector<types::global_dof_index> dofs(dpc);
+    FEFaceValues<2> fv(*fe, face_quadrature,
+                       update_values | update_quadrature_points | update_JxW_values);
+
+    // Replace this part's previous loads; other parts keep theirs.
+    auto &stored = interface_loads_of[name];
+    if (stored.size() == dof_handler.n_dofs())
+      f_interface -= stored;
+    stored.reinit(dof_handler.n_dofs());
+
+    for (unsigned int k = 0; k < it->second.size(); ++k)
+      {
+        const auto &fr = it->second[k];
+        bool        swapped;
+        make_interface_face(fr.cell, fr.face, swapped);
+        const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
+                                                               &dof_handler);
+        const auto face = cell->face(fr.face);
+        fv.reinit(cell, fr.face);
+        cell->get_dof_indices(dofs);
+        // End forces at the face's vertex 0 and 1, and the linear traction
+        // (per reference length) whose consistent end forces they are:
+        // t0 = (4 F0 - 2 F1)/L, t1 = (4 F1 - 2 F0)/L (doc/theory/solid.md eq. (15)).
+        const Vec         &F0 = end_forces[k][swapped ? 1 : 0];
+        const Vec         &F1 = end_forces[k][swapped ? 0 : 1];
+        const Point<2>     X0 = face->vertex(0), X1 = face->vertex(1);
+        const Tensor<1, 2> e  = X1 - X0;
+        const double       L0 = e.norm();
+        const Vec          t0 = (4. * F0 - 2. * F1) / L0, t1 = (4. * F1 - 2. * F0) / L0;
+        for (const unsigned int q : fv.quadrature_point_indices())
+          {
+            const double s  = ((fv.quadrature_point(q) - X0) * e) / (L0 * L0);
+            const Vec    tr = (1. - s) * t0 + s * t1;
+            for (unsigned int i = 0; i < dpc; ++i)
+              {
+                const unsigned int c = fe->system_to_component_index(i).first;
+                stored(dofs[i]) += tr[c] * fv.shape_value(i, q) * fv.JxW(q);
+              }
+          }
+      }
+    f_interface += stored;
+  }
+
+
+
+  double
+  Solid::compute_von_mises_max() const
+  {
+    FEValues<2> fe_values(*fe, quadrature, update_gradients);
+    const unsigned int dpc = fe->n_dofs_per_cell();
+    std::vector<types::global_dof_index> dofs(dpc);
+    MaterialResponse resp;
+    double           vm_max = 0.;
+    const bool       mixed  = material->is_mixed();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        for (const unsigned int q : fe_values.quadrature_point_indices())
+          {
+            Tensor2 F = unit_symmetric_tensor<2>();
+            for (unsigned int i = 0; i < dpc; ++i)
+              {
+                const unsigned int c = fe->system_to_component_index(i).first;
+                F[c] += u(dofs[i]) * fe_values.shape_grad(i, q);
+              }
+            material->evaluate(F, resp, false);
+            if (mixed)
+              {
+                // pointwise pressure U'(J) for the stress measure
+                double U, dU, d2U;
+                material->volumetric(determinant(F), U, dU, d2U);
+                resp.P += dU * determinant(F) * transpose(invert(F));
+                resp.P33 += dU * determinant(F);
+              }
+            vm_max = std::max(vm_max, von_mises(F, resp.P, resp.P33, material->is_linear()));
+          }
+      }
+    return vm_max;
+  }
+} // namespace fsi::structure

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solid_output.cc
+ * @brief Solid: VTU output and monitor points.
+ */
+#include "structure/solid.h"
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace fsi::structure
+{
+  using namespace dealii;
+
+  std::vector<std::pair<std::string, Vec>>
+  Solid::compute_monitor_displacements() const
+  {
+    std::vector<std::pair<std::string, Vec>> out;
+    for (const auto &m : monitors)
+      {
+        Vec d;
+        for (const auto &[i, w] : m.ux)
+          d[0] += w * u[i];
+        for (const auto &[i, w] : m.uy)
+          d[1] += w * u[i];
+        out.emplace_back(m.name, d);
+      }
+    return out;
+  }
+
+
+
+  void
+  Solid::write_output(const std::string &directory, const unsigned int index,
+                      std::vector<std::pair<double, std::string>> &pvd_records) const
+  {
+    // Cell fields: von Mises stress and pressure (-tr sigma / 3, 3D plane strain),
+    // averaged over the quadrature points of each cell.
+    Vector<double> vm(triangulation.n_active_cells()), pressure(triangulation.n_active_cells());
+    FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
+    const unsigned int dpc = fe->n_dofs_per_cell();
+    std::vector<types::global_dof_index> dofs(dpc);
+    MaterialResponse resp;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        double vol = 0., vm_sum = 0., p_sum = 0.;
+        for (const unsigned int q : fe_values.quadrature_point_indices())
+          {
+            Tensor2 F = unit_symmetric_tensor<2>();
+            for (unsigned int i = 0; i < dpc; ++i)
+              F[fe->system_to_component_index(i).first] += u(dofs[i]) * fe_values.shape_grad(i, q);
+            material->evaluate(F, resp, false);
+            if (material->is_mixed())
+              {
+                double U, dU, d2U;
+                const double J = determinant(F);
+                material->volumetric(J, U, dU, d2U);
+                resp.P += dU * J * transpose(invert(F));
+                resp.P33 += dU * J;
+              }
+            const bool small = material->is_linear();
+            const double J   = small ? 1. : determinant(F);
+            const Tensor2 s  = small ? resp.P : (1. / J) * resp.P * transpose(F);
+            const double w   = fe_values.JxW(q);
+            vm_sum += von_mises(F, resp.P, resp.P33, small) * w;
+            p_sum += -(s[0][0] + s[1][1] + resp.P33 / J) / 3. * w;
+            vol += w;
+          }
+        vm[cell->active_cell_index()]       = vm_sum / vol;
+        pressure[cell->active_cell_index()] = p_sum / vol;
+      }
+
+    DataOut<2> data_out;
+    data_out.attach_dof_handler(dof_handler);
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vec(
+      2, DataComponentInterpretation::component_is_part_of_vector);
+    data_out.add_data_vector(u, std::vector<std::string>(2, "displacement"),
+                             DataOut<2>::type_dof_data, vec);
+    data_out.add_data_vector(v, std::vector<std::string>(2, "velocity"),
+                             DataOut<2>::type_dof_data, vec);
+    data_out.add_data_vector(vm, "von_mises", DataOut<2>::type_cell_data);
+    data_out.add_data_vector(pressure, "pressure", DataOut<2>::type_cell_data);
+    data_out.build_patches(prm.fe_degree);
+
+    DataOutBase::VtkFlags flags;
+    flags.time = current_time;
+    data_out.set_flags(flags);
+
+    char name[64];
+    std::snprintf(name, sizeof(name), "solid_%05u.vtu", index);
+    std::ofstream out(directory + "/" + name);
+    AssertThrow(out, ExcMessage("cannot write '" + directory + "/" + name + "'"));
+    data_out.write_vtu(out);
+    pvd_records.emplace_back(current_time, name);
+    std::ofstream pvd(directory + "/solid.pvd");
+    DataOutBase::write_pvd_record(pvd, pvd_records);
+  }
+} // namespace fsi::structure

@@ -1,0 +1,404 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solid_setup.cc
+ * @brief Solid: mesh, boundary names, DoFs, mass matrix, constraints, initial state.
+ */
+#include "structure/solid.h"
+
+#include "structure/material_fit.h"
+
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+namespace fsi::structure
+{
+  using namespace dealii;
+
+  Solid::Solid(const Parameters &parameters, std::ostream &log)
+    : prm(parameters)
+    , log(log)
+    , material(create_material(parameters.material))
+    , quadrature(parameters.fe_degree + 1)
+    , face_quadrature(parameters.fe_degree + 1)
+  {
+    make_mesh();
+    check_boundary_names();
+  }
+
+
+
+  Solid::~Solid()
+  {
+    dof_handler.clear();
+  }
+
+
+
+  void
+  Solid::make_mesh()
+  {
+    const auto &m = prm.mesh;
+    switch (m.type)
+      {
+        case MeshParameters::Type::rectangle:
+        case MeshParameters::Type::quadrilateral:
+          {
+            const bool rect = m.type == MeshParameters::Type::rectangle;
+            GridGenerator::subdivided_hyper_rectangle(triangulation, {m.n_along, m.n_across},
+                                                      Point<2>(0., 0.),
+                                                      rect ? Point<2>(m.length, m.thickness) :
+                                                             Point<2>(1., 1.),
+                                                      /*colorize=*/true);
+            if (rect)
+              {
+                GridTools::rotate(m.rotation_deg * numbers::PI / 180., triangulation);
+                GridTools::shift(Tensor<1, 2>(m.origin), triangulation);
+              }
+            else
+              {
+                const auto c = m.corners;
+                GridTools::transform(
+                  [c](const Point<2> &p) {
+                    const double s = p[0], t = p[1];
+                    return Point<2>((1 - s) * (1 - t) * c[0] + s * (1 - t) * c[1] + s * t * c[2] +
+                                    (1 - s) * t * c[3]);
+                  },
+                  triangulation);
+              }
+            names = {{"left", 0}, {"right", 1}, {"bottom", 2}, {"top", 3}};
+            break;
+          }
+        case MeshParameters::Type::gmsh:
+          {
+            GridIn<2> grid_in;
+            grid_in.attach_triangulation(triangulation);
+            std::ifstream in(m.file);
+            try
+              {
+                grid_in.read_msh(in);
+              }
+            catch (const ExceptionBase &e)
+              {
+                throw InputError("Mesh/File", "cannot read '" + m.file + "' as a gmsh mesh");
+              }
+            for (const auto &[name, id] : m.boundary_names)
+              names[name] = static_cast<types::boundary_id>(id);
+            break;
+          }
+      }
+  }
+
+
+
+  void
+  Solid::check_boundary_names() const
+  {
+    std::set<types::boundary_id> present;
+    for (const auto &face : triangulation.active_face_iterators())
+      if (face->at_boundary())
+        present.insert(face->boundary_id());
+
+    std::string known;
+    for (const auto &[name, id] : names)
+      known += (known.empty() ? "" : ", ") + name;
+
+    const auto check = [&](const std::vector<std::string> &list, const std::string &entry) {
+      for (const auto &name : list)
+        {
+          const auto it = names.find(name);
+          if (it == names.end())
+            throw InputError(entry, "unknown boundary name '" + name + "'; the mesh has: " +
+                                      (known.empty() ? std::string("none") : known));
+          if (present.count(it->second) == 0)
+            throw InputError(entry, "boundary '" + name + "' has no face in the mesh");
+        }
+    };
+    const auto &b = prm.boundary;
+    check(b.clamped, "Boundary conditions/Clamped");
+    check(b.imposed_velocity_parts, "Boundary conditions/Imposed velocity boundaries");
+    check(b.traction_parts, "Boundary conditions/Traction boundaries");
+    check(b.pressure_parts, "Boundary conditions/Pressure boundaries");
+
+    // Monitor points must lie in the body.
+    for (const auto &mp : prm.monitor_points)
+      {
+        bool inside = false;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (cell->point_inside(mp.position))
+            {
+              inside = true;
+              break;
+            }
+        if (!inside)
+          throw InputError("Monitor points/Points",
+                           "point '" + mp.name + "' at (" + Utilities::to_string(mp.position[0]) +
+                             ", " + Utilities::to_string(mp.position[1]) +
+                             ") is outside the mesh");
+      }
+  }
+
+
+
+  types::boundary_id
+  Solid::boundary_id(const std::string &name) const
+  {
+    const auto it = names.find(name);
+    AssertThrow(it != names.end(), ExcMessage("unknown boundary name '" + name + "'"));
+    return it->second;
+  }
+
+
+
+  std::vector<std::string>
+  Solid::boundary_names() const
+  {
+    std::vector<std::string> out;
+    for (const auto &[name, id] : names)
+      out.push_back(name);
+    return out;
+  }
+
+
+
+  unsigned int
+  Solid::n_dofs() const
+  {
+    return dof_handler.n_dofs();
+  }
+
+
+
+  unsigned int
+  Solid::n_cells() const
+  {
+    return triangulation.n_active_cells();
+  }
+
+
+
+  void
+  Solid::setup(const double t0)
+  {
+    fe = std::make_unique<FESystem<2>>(FE_Q<2>(prm.fe_degree), 2);
+    dof_handler.reinit(triangulation);
+    dof_handler.distribute_dofs(*fe);
+    DoFRenumbering::Cuthill_McKee(dof_handler);
+
+    support_points.resize(dof_handler.n_dofs());
+    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
+
+    component_of.assign(dof_handler.n_dofs(), 0);
+    {
+      std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
+            component_of[dofs[i]] = fe->system_to_component_index(i).first;
+        }
+    }
+
+    DynamicSparsityPattern dsp(dof_handler.n_dofs());
+    DoFTools::make_sparsity_pattern(dof_handler, dsp);
+    sparsity.copy_from(dsp);
+    mass.reinit(sparsity);
+    stiffness.reinit(sparsity);
+    system.reinit(sparsity);
+
+    const unsigned int n = dof_handler.n_dofs();
+    for (auto *vec : {&u, &v, &a, &f_int, &f_ext, &reaction, &f_interface, &f_dead_unit})
+      vec->reinit(n);
+
+    const auto &mp = prm.material;
+    log << "Structure: " << triangulation.n_active_cells() << " cells, " << n
+        << " dofs, FE_Q(" << prm.fe_degree << ")^2, law '"
+        << (mp.model == MaterialParameters::Model::linear_elastic      ? "linear elastic" :
+            mp.model == MaterialParameters::Model::st_venant_kirchhoff ? "St Venant-Kirchhoff" :
+            mp.model == MaterialParameters::Model::neo_hookean         ? "neo-Hookean" :
+                                                                         "Mooney-Rivlin")
+        << "'\n";
+    if (mp.is_rubber())
+      {
+        log << "  C10 = " << mp.c10 << " Pa, C01 = " << mp.c01
+            << " Pa, mu = " << mp.shear_modulus() << " Pa, kappa = " << mp.bulk_modulus()
+            << " Pa\n";
+        if (mp.constants_from == MaterialParameters::ConstantsFrom::curve)
+          {
+            const auto fit = fit_uniaxial_curve(read_uniaxial_curve(mp.curve_file),
+                                                mp.model == MaterialParameters::Model::mooney_rivlin);
+            log << "  fitted to '" << mp.curve_file << "': rms error " << fit.rms_error
+                << " Pa (" << 100. * fit.relative_error << " % of the largest stress)\n";
+          }
+      }
+
+    setup_constraints();
+    assemble_mass();
+
+    // Faces of every named boundary part, in a fixed order.
+    faces_of.clear();
+    for (const auto &[name, id] : names)
+      {
+        auto &list = faces_of[name];
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+              list.push_back({cell->active_cell_index(), f});
+      }
+
+    // Monitor points: shape-function weights at the reference point, computed once.
+    monitors.clear();
+    for (const auto &mpnt : prm.monitor_points)
+      {
+        const auto found = GridTools::find_active_cell_around_point(MappingQ1<2>(), dof_handler,
+                                                                    mpnt.position);
+        const auto &cell = found.first;
+        const auto &ref  = found.second;
+        std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+        cell->get_dof_indices(dofs);
+        MonitorEvaluation me;
+        me.name = mpnt.name;
+        for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
+          {
+            const unsigned int c = fe->system_to_component_index(i).first;
+            const double       w = fe->shape_value_component(i, ref, c);
+            (c == 0 ? me.ux : me.uy).emplace_back(dofs[i], w);
+          }
+        monitors.push_back(me);
+      }
+
+    // Initial state: u = 0, v from the prm, imposed velocities at t0.
+    current_time = t0;
+    {
+      FunctionParser<2> v0(2);
+      v0.initialize("x,y", prm.initial_velocity, {});
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
+            v[dofs[i]] = v0.value(support_points[dofs[i]], fe->system_to_component_index(i).first);
+        }
+    }
+    std::vector<double> vd;
+    imposed_velocity(t0, vd);
+    for (const unsigned int i : constrained)
+      v[i] = 0.;
+    for (unsigned int k = 0; k < imposed.size(); ++k)
+      v[imposed[k]] = vd[k];
+
+    compute_internal_force(u, f_int, nullptr, &energy.elastic);
+    external_force(t0, f_ext);
+    if (prm.time_integration.quasi_static)
+      a = 0.;
+    else
+      solve_initial_acceleration();
+    Vector<double> Mv(n);
+    mass.vmult(Mv, v);
+    energy.kinetic  = 0.5 * (v * Mv);
+    energy_at_start = energy.total();
+    energy.w_ext = energy.w_imposed = 0.;
+  }
+
+
+
+  void
+  Solid::setup_constraints()
+  {
+    const unsigned int n = dof_handler.n_dofs();
+    is_constrained.assign(n, false);
+    std::vector<bool> is_imposed(n, false);
+    const auto mark = [&](const std::vector<std::string> &parts, std::vector<bool> &mask) {
+      if (parts.empty())
+        return;
+      std::set<types::boundary_id> ids;
+      for (const auto &name : parts)
+        ids.insert(boundary_id(name));
+      const IndexSet dofs = DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), ids);
+      for (const auto i : dofs)
+        mask[i] = true;
+    };
+    mark(prm.boundary.clamped, is_constrained);
+    mark(prm.boundary.imposed_velocity_parts, is_imposed);
+    constrained.clear();
+    imposed.clear();
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        if (is_imposed[i] && !is_constrained[i])
+          imposed.push_back(i);
+        if (is_imposed[i])
+          is_constrained[i] = true;
+        if (is_constrained[i])
+          constrained.push_back(i);
+      }
+
+    imposed_velocity_function = std::make_unique<FunctionParser<2>>(2);
+    imposed_velocity_function->initialize("x,y,t", prm.boundary.imposed_velocity, {}, true);
+    traction_function = std::make_unique<FunctionParser<2>>(2);
+    traction_function->initialize("x,y,t", prm.boundary.traction, {}, true);
+    pressure_function = std::make_unique<FunctionParser<2>>(1);
+    pressure_function->initialize("x,y,t", prm.boundary.pressure, {}, true);
+  }
+
+
+
+  void
+  Solid::imposed_velocity(const double t, std::vector<double> &values) const
+  {
+    values.resize(imposed.size());
+    imposed_velocity_function->set_time(t);
+    for (unsigned int k = 0; k < imposed.size(); ++k)
+      {
+        const unsigned int i = imposed[k];
+        values[k] = imposed_velocity_function->value(support_points[i], component_of[i]);
+      }
+  }
+
+
+
+  void
+  Solid::assemble_mass()
+  {
+    FEValues<2> fe_values(*fe, quadrature, update_values | update_JxW_values);
+    const unsigned int dpc = fe->n_dofs_per_cell();
+    FullMatrix<double> cell_mass(dpc, dpc);
+    Vector<double>     cell_gravity(dpc);
+    std::vector<types::global_dof_index> dofs(dpc);
+    const double rho = prm.material.density;
+    mass = 0.;
+    f_dead_unit = 0.;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell_mass    = 0.;
+        cell_gravity = 0.;
+        for (const unsigned int q : fe_values.quadrature_point_indices())
+          for (unsigned int i = 0; i < dpc; ++i)
+            {
+              const unsigned int ci = fe->system_to_component_index(i).first;
+              const double       Ni = fe_values.shape_value(i, q) * fe_values.JxW(q);
+              cell_gravity(i) += rho * prm.boundary.gravity[ci] * Ni;
+              for (unsigned int j = 0; j < dpc; ++j)
+                if (fe->system_to_component_index(j).first == ci)
+                  cell_mass(i, j) += rho * Ni * fe_values.shape_value(j, q);
+            }
+        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dpc; ++i)
+          {
+            f_dead_unit(dofs[i]) += cell_gravity(i);
+            for (unsigned int j = 0; j < dpc; ++j)
+              mass.add(dofs[i], dofs[j], cell_mass(i, j));
+          }
+      }
+  }
+} // namespace fsi::structure

@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solid_solve.cc
+ * @brief Solid: Newmark / HHT / generalized-alpha steps with Newton-Raphson,
+ *        quasi-static load steps, and the energy ledger.
+ *
+ * All dynamic schemes are one residual (doc/theory/time_integration.md eq. (1)):
+ *   r(u) = (1-am) M a(u) + am M a_n + (1-af) f_int(u) + af f_int,n
+ *          - (1-af) f_ext,n+1 - af f_ext,n
+ * with the Newmark relations a(u), v(u) of eq. (2). The linear law converges
+ * in one Newton iteration with an effective matrix factorized once per dt.
+ */
+#include "structure/solid.h"
+
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace fsi::structure
+{
+  using namespace dealii;
+
+  void
+  Solid::apply_dirichlet_to_matrix(SparseMatrix<double> &m) const
+  {
+    // Homogeneous Dirichlet on the Newton increment: zero the rows and columns
+    // of constrained dofs, keep a unit-scaled diagonal. Symmetry is preserved.
+    double diag = 0.;
+    for (unsigned int i = 0; i < m.m(); ++i)
+      diag = std::max(diag, std::abs(m.diag_element(i)));
+    for (unsigned int i = 0; i < m.m(); ++i)
+      for (auto e = m.begin(i); e != m.end(i); ++e)
+        if (is_constrained[i] || is_constrained[e->column()])
+          e->value() = (e->column() == i) ? diag : 0.;
+  }
+
+
+
+  void
+  Solid::factorize(const SparseMatrix<double> &matrix)
+  {
+    solver.initialize(matrix);
+  }
+
+
+
+  void
+  Solid::solve_initial_acceleration()
+  {
+    // M a0 = f_ext(t0) - f_int(u0), with a0 on imposed dofs from dV/dt (finite difference).
+    const unsigned int n = dof_handler.n_dofs();
+    Vector<double>     rhs(f_ext);
+    rhs -= f_int;
+    std::vector<double> v0, v1;
+    const double        h = 1e-7;
+    imposed_velocity(current_time, v0);
+    imposed_velocity(current_time + h, v1);
+    Vector<double> a_d(n);
+    for (unsigned int k = 0; k < imposed.size(); ++k)
+      a_d[imposed[k]] = (v1[k] - v0[k]) / h;
+    Vector<double> Mad(n);
+    mass.vmult(Mad, a_d);
+    rhs -= Mad;
+    for (const unsigned int i : constrained)
+      rhs[i] = 0.;
+    system.copy_from(mass);
+    apply_dirichlet_to_matrix(system);
+    factorize(system);
+    a = rhs;
+    solver.solve(a);
+    a += a_d;
+    factorized_dt = -1.;   // the factorization now holds M, not an effective matrix
+    // reaction at t0
+    Vector<double> Ma(n);
+    mass.vmult(Ma, a);
+    reaction = 0.;
+    for (const unsigned int i : constrained)
+      reaction[i] = Ma[i] + f_int[i] - f_ext[i];
+  }
+
+
+
+  void
+  Solid::advance(const double dt)
+  {
+    AssertThrow(dt > 0., ExcMessage("time step must be positive"));
+    if (prm.time_integration.quasi_static)
+      advance_quasi_static(dt);
+    else
+      advance_dynamic(dt);
+  }
+
+
+
+  void
+  Solid::advance_dynamic(const double dt)
+  {
+    const auto        &ti = prm.time_integration;
+    const double       am = ti.alpha_m, af = ti.alpha_f, beta = ti.beta, gamma = ti.gamma;
+    const unsigned int n  = dof_handler.n_dofs();
+    const double       t1 = current_time + dt;
+    const bool         linear = material->is_linear();
+
+    // Known parts at t^n.
+    Vector<double> u_old(u), v_old(v), a_old(a), f_int_old(f_int), f_ext_old(f_ext);
+    Vector<double> f_ext_new(n);
+    external_force(t1, f_ext_new);
+
+    // a(u) = (u - u_hat)/(beta dt^2), u_hat = u_n + dt v_n + dt^2 (1/2 - beta) a_n
+    Vector<double> u_hat(u_old);
+    u_hat.add(dt, v_old, dt * dt * (0.5 - beta), a_old);
+    const double c_a = 1. / (beta * dt * dt);
+
+    // Predictor: constant acceleration; imposed dofs get the acceleration that
+    // makes the Newmark velocity equal V(t^{n+1}).
+    std::vector<double> vd;
+    imposed_velocity(t1, vd);
+    Vector<double> a_pred(a_old);
+    for (const unsigned int i : constrained)
+      a_pred[i] = -(v_old[i] + dt * (1. - gamma) * a_old[i]) / (gamma * dt);   // V = 0
+    for (unsigned int k = 0; k < imposed.size(); ++k)
+      {
+        const unsigned int i = imposed[k];
+        a_pred[i] = (vd[k] - v_old[i] - dt * (1. - gamma) * a_old[i]) / (gamma * dt);
+      }
+    u = u_hat;
+    u.add(beta * dt * dt, a_pred);
+
+    // Constant part of the residual.
+    Vector<double> r_const(n), Ma_old(n), tmp(n);
+    mass.vmult(Ma_old, a_old);
+    r_const.add(am, Ma_old, af, f_int_old);
+    r_const.add(-(1. - af), f_ext_new, -af, f_ext_old);
+
+    const double c_tangent = (1. - am) * c_a;
+    if (linear && factorized_dt != dt)
+      {
+        // K is constant: assemble it once, and the effective matrix once per dt.
+        if (!linear_stiffness_ready)
+          {
+            compute_internal_force(u_old, tmp, &stiffness, nullptr);
+            linear_stiffness_ready = true;
+          }
+        system.copy_from(mass);
+        system *= c_tangent;
+        system.add(1. - af, stiffness);
+        apply_dirichlet_to_matrix(system);
+        factorize(system);
+        factorized_dt = dt;
+        stats.refactorized = true;
+      }
+    else
+      stats.refactorized = false;
+
+    Vector<double> residual(n), du(n), acc(n), Macc(n);
+    double         r0 = 0., rnorm = 0.;
+    unsigned int   it = 0;
+    double         strain_energy = 0.;
+    for (;; ++it)
+      {
+        // residual at the current iterate
+        acc = u;
+        acc -= u_hat;
+        acc *= c_a;
+        mass.vmult(Macc, acc);
+        if (linear)
+          stiffness.vmult(f_int, u);
+        else
+          compute_internal_force(u, f_int, &stiffness, &strain_energy);
+        residual = r_const;
+        residual.add(1. - am, Macc, 1. - af, f_int);
+        for (const unsigned int i : constrained)
+          residual[i] = 0.;
+        rnorm = residual.l2_norm();
+        if (it == 0)
+          r0 = rnorm;
+        const bool converged =
+          (linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
+          rnorm <= prm.nonlinear_solver.relative_tolerance * r0;
+        if (converged)
+          break;
+        if (it >= prm.nonlinear_solver.max_iterations)
+          {
+            std::ostringstream msg;
+            msg << "Newton-Raphson did not converge in " << it << " iterations in the step to t = "
+                << t1 << " s (dt = " << dt << " s): residual " << rnorm << " N/m, first "
+                << r0 << " N/m, tolerances "
+                << prm.nonlinear_solver.relative_tolerance << " (relative) and "
+                << prm.nonlinear_solver.absolute_tolerance << " N/m (absolute)";
+            u = u_old;
+            v = v_old;
+            a = a_old;
+            f_int = f_int_old;
+            throw NewtonFailure(msg.str());
+          }
+        if (!linear)
+          {
+            system.copy_from(mass);
+            system *= c_tangent;
+            system.add(1. - af, stiffness);
+            apply_dirichlet_to_matrix(system);
+            factorize(system);
+            factorized_dt = -1.;
+          }
+        du = residual;
+        du *= -1.;
+        solver.solve(du);
+        for (const unsigned int i : constrained)
+          du[i] = 0.;
+        u += du;
+      }
+    stats.newton_iterations = it;
+    stats.residual          = rnorm;
+
+    // Newmark updates, eq. (2).
+    a = acc;
+    v = v_old;
+    v.add(dt * (1. - gamma), a_old, dt * gamma, a);
+    if (linear)
+      strain_energy = 0.5 * (u * f_int);
+    energy.elastic = strain_energy;
+    current_time   = t1;
+    finish_step(dt, u_old, f_ext_new);
+  }
+
+
+
+  void
+  Solid::advance_quasi_static(const double dt)
+  {
+    const unsigned int n  = dof_handler.n_dofs();
+    const double       t1 = current_time + dt;
+    const bool         linear = material->is_linear();
+    Vector<double>     u_old(u), f_ext_new(n);
+    external_force(t1, f_ext_new);
+
+    // Imposed dofs move by the integral of V (trapezoidal rule).
+    std::vector<double> vd0, vd1;
+    imposed_velocity(current_time, vd0);
+    imposed_velocity(t1, vd1);
+    for (unsigned int k = 0; k < imposed.size(); ++k)
+      u[imposed[k]] += 0.5 * dt * (vd0[k] + vd1[k]);
+
+    Vector<double> residual(n), du(n);
+    double         r0 = 0., rnorm = 0., strain_energy = 0.;
+    unsigned int   it = 0;
+    for (;; ++it)
+      {
+        compute_internal_force(u, f_int, &stiffness, &strain_energy);
+        residual = f_int;
+        residual -= f_ext_new;
+        for (const unsigned int i : constrained)
+          residual[i] = 0.;
+        rnorm = residual.l2_norm();
+        if (it == 0)
+          r0 = std::max(rnorm, f_ext_new.l2_norm());
+        if ((linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
+            rnorm <= prm.nonlinear_solver.relative_tolerance * r0)
+          break;
+        if (it >= prm.nonlinear_solver.max_iterations)
+          {
+            std::ostringstream msg;
+            msg << "Newton-Raphson did not converge in " << it
+                << " iterations in the quasi-static step to t = " << t1 << " s: residual "
+                << rnorm << " N/m (reference " << r0 << " N/m)";
+            u = u_old;
+            throw NewtonFailure(msg.str());
+          }
+        system.copy_from(stiffness);
+        apply_dirichlet_to_matrix(system);
+        factorize(system);
+        factorized_dt = -1.;
+        du = residual;
+        du *= -1.;
+        solver.solve(du);
+        for (const unsigned int i : constrained)
+          du[i] = 0.;
+        u += du;
+      }
+    stats.newton_iterations = it;
+    stats.residual          = rnorm;
+    v                       = 0.;
+    a                       = 0.;
+    energy.elastic          = strain_energy;
+    current_time            = t1;
+    finish_step(dt, u_old, f_ext_new);
+  }
+
+
+
+  void
+  Solid::finish_step(const double dt, const Vector<double> &u_old, const Vector<double> &f_ext_new)
+  {
+    (void)dt;
+    const unsigned int n = dof_handler.n_dofs();
+    Vector<double>     du(u);
+    du -= u_old;
+
+    // Reactions at t^{n+1} on constrained dofs: M a + f_int - f_ext.
+    Vector<double> Ma(n), reaction_new(n);
+    mass.vmult(Ma, a);
+    for (const unsigned int i : constrained)
+      reaction_new[i] = Ma[i] + f_int[i] - f_ext_new[i];
+
+    // Works with the trapezoidal average of the forces each equation used:
+    // exact energy identity of average-acceleration Newmark
+    // (doc/theory/time_integration.md eq. (8)).
+    Vector<double> f_avg(f_ext);
+    f_avg += f_ext_new;
+    energy.w_ext += 0.5 * (du * f_avg);
+    double w_imp = 0.;
+    for (const unsigned int i : constrained)
+      w_imp += du[i] * (reaction[i] + reaction_new[i]);
+    energy.w_imposed += 0.5 * w_imp;
+
+    reaction = reaction_new;
+    f_ext    = f_ext_new;
+    Vector<double> Mv(n);
+    mass.vmult(Mv, v);
+    energy.kinetic = 0.5 * (v * Mv);
+  }
+} // namespace fsi::structure

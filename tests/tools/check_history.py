@@ -1,0 +1,160 @@
+#!/usr/bin/python3
+"""Checks on a run's history.csv for the validation tests.
+
+Each subcommand prints what it measured and the threshold, and exits 1 when the
+check fails (2 on a usage or file error). Uses Debian's /usr/bin/python3 with numpy.
+"""
+import argparse
+import math
+import sys
+
+import numpy as np
+
+
+def read_history(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def timoshenko_cantilever_frequencies(E, nu, rho, L, e, kappa, n_modes=1, n_el=800):
+    """Natural frequencies [Hz] of a clamped-free plane-strain Timoshenko beam (unit depth).
+
+    Plane strain: bending modulus E/(1 - nu^2), shear modulus E/(2 (1 + nu)).
+    Linear elements with one-point shear integration, converged with n_el."""
+    Ep = E / (1.0 - nu * nu)
+    G = E / (2.0 * (1.0 + nu))
+    A, I = e, e ** 3 / 12.0
+    h = L / n_el
+    n = 2 * (n_el + 1)
+    K = np.zeros((n, n))
+    M = np.zeros((n, n))
+    kb = Ep * I / h * np.array([[0, 0, 0, 0], [0, 1, 0, -1], [0, 0, 0, 0], [0, -1, 0, 1]], float)
+    Bs = np.array([-1.0 / h, -0.5, 1.0 / h, -0.5])
+    ks = kappa * G * A * h * np.outer(Bs, Bs)
+    mw = rho * A * h / 6.0 * np.array([[2, 1], [1, 2]], float)
+    mt = rho * I * h / 6.0 * np.array([[2, 1], [1, 2]], float)
+    for k in range(n_el):
+        d = [2 * k, 2 * k + 1, 2 * k + 2, 2 * k + 3]
+        K[np.ix_(d, d)] += kb + ks
+        M[np.ix_([d[0], d[2]], [d[0], d[2]])] += mw
+        M[np.ix_([d[1], d[3]], [d[1], d[3]])] += mt
+    free = np.arange(2, n)  # clamp w and theta at x = 0
+    K, M = K[np.ix_(free, free)], M[np.ix_(free, free)]
+    Lc = np.linalg.cholesky(M)
+    Li = np.linalg.inv(Lc)
+    lam = np.linalg.eigvalsh(Li @ K @ Li.T)
+    return np.sqrt(lam[:n_modes]) / (2.0 * math.pi)
+
+
+def zero_crossing_frequency(t, y):
+    y = y - np.mean(y)
+    s = np.sign(y)
+    idx = np.where(s[:-1] * s[1:] < 0)[0]
+    if len(idx) < 3:
+        raise SystemExit("fewer than three zero crossings: cannot measure a period")
+    tc = t[idx] - y[idx] * (t[idx + 1] - t[idx]) / (y[idx + 1] - y[idx])
+    half = np.diff(tc)
+    return 1.0 / (2.0 * np.mean(half)), len(tc)
+
+
+def cmd_frequency(a):
+    h = read_history(a.history)
+    f_fe, n = zero_crossing_frequency(h["time"], h[a.column])
+    f_ref = timoshenko_cantilever_frequencies(a.E, a.nu, a.rho, a.L, a.e, a.kappa)[0]
+    err = abs(f_fe - f_ref) / f_ref
+    print(f"first frequency: FE {f_fe:.4f} Hz ({n} zero crossings of {a.column}), "
+          f"plane-strain Timoshenko {f_ref:.4f} Hz (kappa = {a.kappa}), "
+          f"relative difference {100 * err:.3f} % (allowed {100 * a.rtol:.3f} %)")
+    return err <= a.rtol
+
+
+def cmd_constant(a):
+    h = read_history(a.history)
+    total = sum(h[c] for c in a.columns.split("+"))
+    ref = abs(total[0]) if total[0] != 0 else np.max(np.abs(total))
+    drift = np.max(np.abs(total - total[0])) / ref
+    print(f"{a.columns}: initial {total[0]:.12e}, largest relative change {drift:.3e} "
+          f"(allowed {a.rtol:.1e})")
+    return drift <= a.rtol
+
+
+def cmd_bound(a):
+    h = read_history(a.history)
+    col = h[a.column]
+    mask = h["time"] >= a.after
+    value = {"max": np.max(col[mask]), "min": np.min(col[mask]), "last": col[mask][-1],
+             "maxabs": np.max(np.abs(col[mask]))}[a.stat]
+    ok = (a.below is None or value <= a.below) and (a.above is None or value >= a.above)
+    print(f"{a.stat}({a.column}) for t >= {a.after}: {value:.10e}; "
+          f"required: {'<= ' + repr(a.below) if a.below is not None else ''} "
+          f"{'>= ' + repr(a.above) if a.above is not None else ''} -> {'ok' if ok else 'FAILED'}")
+    return ok
+
+
+def cmd_ratio(a):
+    """max |num| / max |den| over the run."""
+    h = read_history(a.history)
+    num = np.max(np.abs(h[a.numerator]))
+    den = np.max(np.abs(h[a.denominator]))
+    r = num / den
+    print(f"max|{a.numerator}| / max|{a.denominator}| = {num:.6e} / {den:.6e} = {r:.3e} "
+          f"(allowed {a.below:.1e})")
+    return r <= a.below
+
+
+def cmd_value(a):
+    """Compares the last (or interpolated) value of a column with an expected one."""
+    h = read_history(a.history)
+    v = h[a.column][-1] if a.at is None else np.interp(a.at, h["time"], h[a.column])
+    err = abs(v - a.expected) / abs(a.expected)
+    print(f"{a.column} = {v:.10e}, expected {a.expected:.10e}: relative difference "
+          f"{100 * err:.4f} % (allowed {100 * a.rtol:.4f} %)")
+    return err <= a.rtol
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    f = sub.add_parser("frequency")
+    f.add_argument("history")
+    f.add_argument("--column", required=True)
+    for k in ("E", "nu", "rho", "L", "e", "rtol"):
+        f.add_argument("--" + k, type=float, required=True)
+    f.add_argument("--kappa", type=float, default=5.0 / 6.0)
+    c = sub.add_parser("constant")
+    c.add_argument("history")
+    c.add_argument("--columns", required=True, help="'A+B': sum of columns")
+    c.add_argument("--rtol", type=float, required=True)
+    b = sub.add_parser("bound")
+    b.add_argument("history")
+    b.add_argument("--column", required=True)
+    b.add_argument("--stat", choices=["max", "min", "last", "maxabs"], default="maxabs")
+    b.add_argument("--after", type=float, default=-1e300)
+    b.add_argument("--below", type=float)
+    b.add_argument("--above", type=float)
+    r = sub.add_parser("ratio")
+    r.add_argument("history")
+    r.add_argument("--numerator", required=True)
+    r.add_argument("--denominator", required=True)
+    r.add_argument("--below", type=float, required=True)
+    v = sub.add_parser("value")
+    v.add_argument("history")
+    v.add_argument("--column", required=True)
+    v.add_argument("--expected", type=float, required=True)
+    v.add_argument("--rtol", type=float, required=True)
+    v.add_argument("--at", type=float)
+    a = p.parse_args()
+    try:
+        ok = {"frequency": cmd_frequency, "constant": cmd_constant, "bound": cmd_bound,
+              "ratio": cmd_ratio, "value": cmd_value}[a.cmd](a)
+    except (OSError, KeyError, ValueError) as e:
+        print(f"check_history: error: {e}", file=sys.stderr)
+        sys.exit(2)
+    print("PASSED" if ok else "FAILED")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
