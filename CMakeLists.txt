@@ -9,6 +9,7 @@ endif()
 project(fsi LANGUAGES CXX)
 
 option(FSI_FLUID_ONLY "Build only the deal.II-free SPH library, its tests and benchmarks" OFF)
+option(FSI_WITH_FLUID "Build the SPH fluid module" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,7 +25,7 @@ include(cmake/fsi_warnings.cmake)
 
 enable_testing()
 
-if(EXISTS ${CMAKE_SOURCE_DIR}/fluid/CMakeLists.txt)
+if(FSI_WITH_FLUID AND EXISTS ${CMAKE_SOURCE_DIR}/fluid/CMakeLists.txt)
   add_subdirectory(fluid)
 endif()
 

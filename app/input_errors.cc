@@ -100,7 +100,18 @@ namespace fsi::app
     static const std::regex pattern_error(
       R"(Line <(\d+)> of file <([^>]*)>: The entry value (.*) for the entry named (.*) does not match the given pattern: (.*))");
     static const std::regex located(R"(Line <(\d+)> of file <([^>]*)>?:? ?(.*))");
+    static const std::regex no_subsection(
+      R"(Line <(\d+)> of file <(.+?): There is no such subsection to be entered: (.*))");
     std::smatch m;
+    if (std::regex_search(flat, m, no_subsection))
+      {
+        std::string path = m[3].str();
+        for (char &c : path)
+          if (c == '.')
+            c = '/';
+        return m[2].str() + ":" + m[1].str() + ": there is no subsection '" + path +
+               "' (see fsi --print-parameters for the declared sections)";
+      }
     if (std::regex_search(flat, m, pattern_error))
       return m[2].str() + ":" + m[1].str() + ": entry '" + m[4].str() + "': the value '" +
              m[3].str() + "' does not match the allowed pattern " + m[5].str();

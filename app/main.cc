@@ -161,7 +161,13 @@ namespace
     fs::path parent = p.parent_path();
     while (!parent.empty() && !fs::exists(parent, ec))
       parent = parent.parent_path();
-    if (parent.empty() || !fs::is_directory(parent, ec) || access(parent.c_str(), W_OK | X_OK) != 0)
+    // Permission bits say little for root: probe with a directory that is removed at once.
+    const fs::path probe = parent / (".fsi_probe_" + std::to_string(getpid()));
+    const bool     ok    = !parent.empty() && fs::is_directory(parent, ec) &&
+                    fs::create_directory(probe, ec) && !ec;
+    if (ok)
+      fs::remove(probe, ec);
+    if (!ok)
       throw app::InputError(where.where("Output/Directory") + "Output/Directory: cannot create '" +
                             dir + "' ('" + parent.string() + "' is not a writable directory)");
   }

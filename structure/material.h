@@ -63,7 +63,7 @@ namespace fsi::structure
 
     /** Volumetric energy U(J) and its first two derivatives (mixed laws only). */
     virtual void
-    volumetric(const double J, double &U, double &dU, double &d2U) const
+    volumetric(const double /*J*/, double &U, double &dU, double &d2U) const
     {
       U = dU = d2U = 0.;
     }

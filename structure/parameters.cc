@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace fsi::structure
@@ -50,6 +51,34 @@ namespace fsi::structure
 
 
 
+    /**
+     * True if @p expr ("f1; f2; ..." with @p n components) parses and
+     * evaluates. muparser's own report on std::cerr is silenced: the caller
+     * reports one line.
+     */
+    bool
+    expression_parses(const std::string &expr, const unsigned int n, const std::string &vars)
+    {
+      std::ostringstream sink;
+      auto *const        old = std::cerr.rdbuf(sink.rdbuf());
+      bool               ok  = true;
+      try
+        {
+          dealii::FunctionParser<2> f(n);
+          f.initialize(vars, expr, {}, vars.find('t') != std::string::npos);
+          for (unsigned int c = 0; c < n; ++c)
+            f.value(dealii::Point<2>(0.1, 0.1), c);
+        }
+      catch (...)
+        {
+          ok = false;
+        }
+      std::cerr.rdbuf(old);
+      return ok;
+    }
+
+
+
     /** Checks that a "f1; f2" vector function of (x, y[, t]) parses. */
     void
     check_vector_function(const std::string &expr, const std::string &vars, const std::string &entry)
@@ -58,17 +87,9 @@ namespace fsi::structure
       if (parts.size() != 2)
         throw InputError(entry,
                          "expected two ';'-separated component expressions, got '" + expr + "'");
-      try
-        {
-          dealii::FunctionParser<2> f(2);
-          f.initialize(vars, expr, {}, vars.find('t') != std::string::npos);
-          f.value(dealii::Point<2>(), 0);
-        }
-      catch (...)
-        {
-          throw InputError(entry, "cannot parse the expression '" + expr +
-                                    "' (variables: " + vars + ")");
-        }
+      if (!expression_parses(expr, 2, vars))
+        throw InputError(entry, "cannot parse the expression '" + expr + "' (variables: " + vars +
+                                  ")");
     }
   } // namespace
 
@@ -465,17 +486,9 @@ namespace fsi::structure
 
     check_vector_function(imposed_velocity, "x,y,t", "Boundary conditions/Imposed velocity");
     check_vector_function(traction, "x,y,t", "Boundary conditions/Traction");
-    try
-      {
-        dealii::FunctionParser<2> f(1);
-        f.initialize("x,y,t", pressure, {}, true);
-        f.value(dealii::Point<2>());
-      }
-    catch (...)
-      {
-        throw InputError("Boundary conditions/Pressure",
-                         "cannot parse the expression '" + pressure + "' (variables: x,y,t)");
-      }
+    if (!expression_parses(pressure, 1, "x,y,t"))
+      throw InputError("Boundary conditions/Pressure",
+                       "cannot parse the expression '" + pressure + "' (variables: x,y,t)");
   }
 
 

@@ -1,7 +1,7 @@
 # Test suite. Labels: unit, validation, long (not in CI), input_error, prm, lint.
 include(GoogleTest)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/fluid/CMakeLists.txt)
+if(TARGET fsi_fluid AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/fluid/CMakeLists.txt)
   add_subdirectory(unit/fluid)
 endif()
 

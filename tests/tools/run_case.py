@@ -1,0 +1,50 @@
+#!/usr/bin/python3
+"""Runs one fsi case in a fresh output folder, then the listed history checks.
+
+    run_case.py --fsi BIN --prm CASE.prm --out DIR [--set "A/B=v"]... \
+                [--check "SUBCOMMAND ARGS..."]...
+
+Each --check is a check_history.py command line without the history file,
+which is DIR/history.csv. Exit 0 only if the run and every check pass.
+"""
+import argparse
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--fsi", required=True)
+    p.add_argument("--prm", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--set", action="append", default=[])
+    p.add_argument("--check", action="append", default=[])
+    a = p.parse_args()
+
+    shutil.rmtree(a.out, ignore_errors=True)
+    cmd = [a.fsi, a.prm, "--output", a.out, "--set", "Output/Progress interval=10"]
+    for s in a.set:
+        cmd += ["--set", s]
+    print("run:", " ".join(shlex.quote(c) for c in cmd), flush=True)
+    r = subprocess.run(cmd)
+    if r.returncode != 0:
+        print(f"fsi exited with status {r.returncode}")
+        sys.exit(1)
+    history = os.path.join(a.out, "history.csv")
+    ok = True
+    for c in a.check:
+        args = shlex.split(c)
+        cmd = ["/usr/bin/python3", os.path.join(HERE, "check_history.py"), args[0], history] + args[1:]
+        print("check:", " ".join(shlex.quote(x) for x in cmd[2:]), flush=True)
+        ok = subprocess.run(cmd).returncode == 0 and ok
+    print("all checks passed" if ok else "a check FAILED")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()

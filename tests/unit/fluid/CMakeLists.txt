@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# Unit tests of the SPH fluid: one executable that links only fsi_fluid and
+# GoogleTest (which also proves that the module stands on its own).
+add_executable(test_fluid
+  test_cell_list.cc
+  test_determinism.cc
+  test_energy.cc
+  test_equation_of_state.cc
+  test_hydrostatic.cc
+  test_kernel.cc
+  test_panel_boundary.cc
+  test_parameters.cc
+  test_riemann.cc)
+target_link_libraries(test_fluid PRIVATE fsi_fluid GTest::gtest_main)
+target_compile_options(test_fluid PRIVATE $<$<CONFIG:Release>:-O3>)
+fsi_set_warnings(test_fluid)
+gtest_discover_tests(test_fluid
+  TEST_PREFIX "unit.fluid."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS "unit;fluid" ENVIRONMENT OMP_NUM_THREADS=2)

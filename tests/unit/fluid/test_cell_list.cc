@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Cell list and neighbour list against brute force, with mixed radii.
+#include "fluid/cell_list.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace fsi::sph;
+
+namespace
+{
+  struct RandomCloud
+  {
+    std::vector<Vec2> x;
+    std::vector<Real> R;
+  };
+
+  RandomCloud
+  make_cloud(const std::size_t n, const unsigned seed)
+  {
+    std::mt19937                         gen(seed);
+    std::uniform_real_distribution<Real> u(0., 1.);
+    RandomCloud                          c;
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        c.x.emplace_back(u(gen), 0.5 * u(gen));
+        // Three resolutions, factor 2 apart, as with resolution zones.
+        const int level = static_cast<int>(3. * u(gen));
+        c.R.push_back(0.01 * (1 << level));
+      }
+    return c;
+  }
+} // namespace
+
+TEST(CellList, FindsTheSameNeighborsAsBruteForceWithMixedRadii)
+{
+  const RandomCloud c = make_cloud(3000, 1234);
+  const Real        Rmax = *std::max_element(c.R.begin(), c.R.end());
+  CellList          cells;
+  cells.build(c.x, c.x.size(), Rmax);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    {
+      std::vector<ParticleIndex> found, brute;
+      cells.find_neighbors(c.x, c.R, static_cast<ParticleIndex>(i), found);
+      for (std::size_t j = 0; j < c.x.size(); ++j)
+        {
+          const Real Rij = 0.5 * (c.R[i] + c.R[j]);
+          if (j != i && norm_square(c.x[i] - c.x[j]) < Rij * Rij)
+            brute.push_back(static_cast<ParticleIndex>(j));
+        }
+      std::sort(found.begin(), found.end());
+      ASSERT_EQ(found, brute) << "particle " << i;
+      total += found.size();
+    }
+  EXPECT_GT(total, 10000u); // the cloud is dense enough to test something
+}
+
+TEST(NeighborList, MatchesCellListAndIsSymmetric)
+{
+  const RandomCloud c = make_cloud(2000, 99);
+  CellList          cells;
+  cells.build(c.x, c.x.size(), 0.04);
+  NeighborList list;
+  list.build(cells, c.x, c.R, c.x.size());
+  std::size_t total = 0;
+  std::vector<std::vector<ParticleIndex>> nb(c.x.size());
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    {
+      nb[i].assign(list.begin(i), list.end(i));
+      std::vector<ParticleIndex> ref;
+      cells.find_neighbors(c.x, c.R, static_cast<ParticleIndex>(i), ref);
+      ASSERT_EQ(nb[i], ref);
+      total += nb[i].size();
+    }
+  EXPECT_EQ(list.n_pairs(), total);
+  // R_ij = R_ji: j sees i whenever i sees j.
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (const ParticleIndex j : nb[i])
+      EXPECT_NE(std::find(nb[j].begin(), nb[j].end(), i), nb[j].end());
+}
+
+TEST(CellList, RejectsAHugeBoundingBox)
+{
+  std::vector<Vec2> x = {{0., 0.}, {1e6, 1e6}};
+  CellList          cells;
+  EXPECT_THROW(cells.build(x, 2, 0.01, 1000000), std::runtime_error);
+}

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Diagnostics and particle data are bit-identical for 1 and 2 threads.
+#include "fluid/solver.h"
+
+#include "cases.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+using namespace fsi::sph;
+
+namespace
+{
+  struct RunRecord
+  {
+    std::vector<Diagnostics> history;
+    std::vector<Vec2>        x;
+    std::vector<Real>        p;
+    std::vector<PanelLoad>   loads;
+  };
+
+  RunRecord
+  run(const std::string &scheme, const int threads)
+  {
+    omp_set_num_threads(threads);
+    Parameters p       = test::dam_break(scheme);
+    p.reorder_interval = 7;
+    Solver s(p);
+    s.initialize();
+    RunRecord r;
+    for (int k = 0; k < 60; ++k)
+      {
+        s.step(s.stable_time_step());
+        r.history.push_back(s.diagnostics());
+      }
+    r.x.assign(s.particles().position.begin(), s.particles().position.end());
+    r.p.assign(s.particles().pressure.begin(), s.particles().pressure.end());
+    r.loads = s.panel_loads(0);
+    return r;
+  }
+} // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalResults)
+{
+  const int saved = omp_get_max_threads();
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      const RunRecord a = run(scheme, 1);
+      const RunRecord b = run(scheme, 2);
+      ASSERT_EQ(a.history.size(), b.history.size());
+      for (std::size_t k = 0; k < a.history.size(); ++k)
+        {
+          const Diagnostics &da = a.history[k], &db = b.history[k];
+          EXPECT_EQ(da.E_P, db.E_P) << scheme << " step " << k;
+          EXPECT_EQ(da.E_K, db.E_K) << scheme << " step " << k;
+          EXPECT_EQ(da.E_C, db.E_C) << scheme << " step " << k;
+          EXPECT_EQ(da.E_V, db.E_V) << scheme << " step " << k;
+          EXPECT_EQ(da.E_body_fluid, db.E_body_fluid) << scheme << " step " << k;
+          EXPECT_EQ(da.closure, db.closure) << scheme << " step " << k;
+          EXPECT_EQ(da.E_K_state, db.E_K_state) << scheme << " step " << k;
+          EXPECT_EQ(da.momentum, db.momentum) << scheme << " step " << k;
+          EXPECT_EQ(da.v_max, db.v_max) << scheme << " step " << k;
+          EXPECT_EQ(da.front_x, db.front_x) << scheme << " step " << k;
+          EXPECT_EQ(da.n_ghosts, db.n_ghosts) << scheme << " step " << k;
+          EXPECT_EQ(da.n_pair_interactions, db.n_pair_interactions);
+        }
+      EXPECT_EQ(a.x, b.x) << scheme;
+      EXPECT_EQ(a.p, b.p) << scheme;
+      ASSERT_EQ(a.loads.size(), b.loads.size());
+      for (std::size_t k = 0; k < a.loads.size(); ++k)
+        {
+          EXPECT_EQ(a.loads[k].force, b.loads[k].force);
+          EXPECT_EQ(a.loads[k].power, b.loads[k].power);
+          EXPECT_EQ(a.loads[k].averaged_pressure, b.loads[k].averaged_pressure);
+        }
+      // The run moved: the comparison is not between two states at rest.
+      EXPECT_GT(a.history.back().v_max, 0.1);
+    }
+  omp_set_num_threads(saved);
+}

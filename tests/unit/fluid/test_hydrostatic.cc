@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// A water column at rest in a rigid tank stays at rest with p = rho g h.
+#include "fluid/solver.h"
+
+#include "cases.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fsi::sph;
+
+namespace
+{
+  void
+  check_column_at_rest(const std::string &scheme, const std::string &reconstruction)
+  {
+    // Coarse Table-2 column: dx = 5 mm (20 x 28 particles), R = 4 dx.
+    Parameters p     = test::hydrostatic_column(scheme, 0.005);
+    p.reconstruction = reconstruction;
+    Solver s(p);
+    s.initialize();
+    const Real H = 0.14, g = 9.81, t_end = 0.5;
+    const Real p_exact = 1000. * g * (H - 0.02);
+    Real       v_max_late = 0.;
+    while (s.time() < t_end - 1e-12)
+      {
+        s.step(std::min(s.stable_time_step(), t_end - s.time()));
+        if (s.time() > 0.25)
+          v_max_late = std::max(v_max_late, s.diagnostics().v_max);
+      }
+    const Real p_probe = s.probe_values().at(0).second;
+    const Diagnostics d = s.diagnostics();
+    std::printf("[ %s/%s ] probe p = %.3f Pa (exact %.3f, error %.3f %%), v_max(t>0.25) = %.3e m/s, "
+                "closure = %.3e J/m, E_V = %.3e J/m\n",
+                scheme.c_str(), reconstruction.c_str(), p_probe, p_exact,
+                100. * (p_probe - p_exact) / p_exact, v_max_late, d.closure, d.E_V);
+    // 2 %: the coarse column (dx = H/28) settles by a fraction of a particle
+    // near the free surface; the 1 % is for dx = 2.5 mm.
+    EXPECT_NEAR(p_probe, p_exact, 0.02 * p_exact);
+    // At rest: 2 % of sqrt(g H) after the initial settling.
+    EXPECT_LT(v_max_late, 0.02 * std::sqrt(g * H));
+    EXPECT_EQ(d.n_particles, 20u * 28u);
+  }
+} // namespace
+
+TEST(HydrostaticColumn, StaysAtRestWithHydrostaticPressureDeltaSph)
+{
+  check_column_at_rest("delta-SPH", "MUSCL");
+}
+
+TEST(HydrostaticColumn, StaysAtRestWithHydrostaticPressureRiemannMuscl)
+{
+  check_column_at_rest("Riemann", "MUSCL");
+}

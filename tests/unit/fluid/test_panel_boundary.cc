@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Ghost particles: mirror geometry at corners and joints, ghost velocity and
+// pressure (eqs. 16-17), eq. (1) averaging and the wall crossing check.
+#include "fluid/errors.h"
+#include "fluid/panel_boundary.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fsi::sph;
+
+namespace
+{
+  struct OneParticle
+  {
+    std::vector<Vec2> x, v;
+    std::vector<Real> rho, p, omega, R;
+
+    OneParticle(const Vec2 &pos, const Vec2 &vel, const Real radius)
+      : x{pos}
+      , v{vel}
+      , rho{1000.}
+      , p{500.}
+      , omega{1e-4}
+      , R{radius}
+    {}
+  };
+
+  GhostSet
+  ghosts_of(const PanelBoundary &pb, const OneParticle &q, const Vec2 &g = Vec2(0., -9.81),
+            std::vector<Real> *psum = nullptr, std::vector<std::uint32_t> *pcount = nullptr)
+  {
+    std::vector<PanelGeometry> geo;
+    pb.geometry_at(0., geo);
+    PanelBoundary::GhostOptions opt;
+    opt.gravity      = g;
+    opt.cutoff_extra = q.R[0];
+    GhostSet gs;
+    pb.build_ghosts(geo, q.x, q.v, q.rho, q.p, q.omega, q.R, 1, opt, gs, psum, pcount);
+    return gs;
+  }
+
+  PanelBoundary
+  corner_walls()
+  {
+    // Left wall downwards, then the bottom to the right: fluid in x, y > 0.
+    PanelBoundary pb;
+    pb.add_group({{{0., 1.}, {0., 0.}, {}, {}}, {{0., 0.}, {1., 0.}, {}, {}}});
+    return pb;
+  }
+} // namespace
+
+TEST(PanelBoundary, MirrorsAcrossBothWallsAndTheCornerNearACorner)
+{
+  const PanelBoundary pb = corner_walls();
+  const OneParticle   q({0.1, 0.2}, {0.3, -0.4}, 0.5);
+  const GhostSet      gs = ghosts_of(pb, q);
+  ASSERT_EQ(gs.size(), 3u);
+  // Across the left wall, across the bottom, across both (the corner).
+  const Vec2 expected[3] = {{-0.1, 0.2}, {0.1, -0.2}, {-0.1, -0.2}};
+  for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(gs.position[k].x, expected[k].x, 1e-15);
+      EXPECT_NEAR(gs.position[k].y, expected[k].y, 1e-15);
+    }
+  // eq. (17) at a fixed wall: the normal velocity is reversed.
+  EXPECT_NEAR(gs.velocity[0].x, -0.3, 1e-15);
+  EXPECT_NEAR(gs.velocity[0].y, -0.4, 1e-15);
+  EXPECT_NEAR(gs.velocity[1].x, 0.3, 1e-15);
+  EXPECT_NEAR(gs.velocity[1].y, 0.4, 1e-15);
+  EXPECT_NEAR(gs.velocity[2].x, -0.3, 1e-15);
+  EXPECT_NEAR(gs.velocity[2].y, 0.4, 1e-15);
+  // eq. (16): P_G = P_i - rho_i (g.n) [(x_i - x_G).n]; zero across the
+  // vertical wall, rho g 2d across the bottom and the corner.
+  EXPECT_NEAR(gs.pressure[0], 500., 1e-12);
+  EXPECT_NEAR(gs.pressure[1], 500. + 1000. * 9.81 * 0.4, 1e-9);
+  EXPECT_NEAR(gs.pressure[2], 500. + 1000. * 9.81 * 0.4, 1e-9);
+  EXPECT_EQ(gs.panel_b[0], -1);
+  EXPECT_EQ(gs.panel_b[2], 1);
+}
+
+TEST(PanelBoundary, OneGhostAwayFromTheCornerAndNoneOutOfReach)
+{
+  const PanelBoundary pb = corner_walls();
+  EXPECT_EQ(ghosts_of(pb, OneParticle({0.8, 0.1}, {}, 0.3)).size(), 1u);
+  // Ghosts only for d < (R_i + cutoff_extra)/2 = 0.1 here: none at d = 0.15.
+  EXPECT_EQ(ghosts_of(pb, OneParticle({0.8, 0.15}, {}, 0.1)).size(), 0u);
+  // On the dry side: no ghost.
+  EXPECT_EQ(ghosts_of(pb, OneParticle({0.8, -0.05}, {}, 0.3)).size(), 0u);
+}
+
+TEST(PanelBoundary, OneGhostAtAJointOfCollinearOrNearlyCollinearPanels)
+{
+  PanelBoundary flat;
+  flat.add_group({{{0., 0.}, {0.5, 0.}, {}, {}}, {{0.5, 0.}, {1., 0.}, {}, {}}});
+  // Exactly above the joint: the first panel's end point is excluded.
+  EXPECT_EQ(ghosts_of(flat, OneParticle({0.5, 0.1}, {}, 0.3)).size(), 1u);
+  // A concave 10 degree kink: the particle projects onto both panels, but
+  // only the closer panel mirrors it.
+  PanelBoundary kink;
+  const Real    a = 10. * M_PI / 180.;
+  kink.add_group({{{0., 0.}, {0.5, 0.}, {}, {}},
+                  {{0.5, 0.}, {0.5 + 0.5 * std::cos(a), 0.5 * std::sin(a)}, {}, {}}});
+  const GhostSet gs = ghosts_of(kink, OneParticle({0.49, 0.1}, {}, 0.3));
+  ASSERT_EQ(gs.size(), 1u);
+  EXPECT_EQ(gs.panel_a[0], 0); // d_0 = 0.1 < d_1 = 0.1 cos a + 0.01 sin a = 0.1002
+}
+
+TEST(PanelBoundary, GhostVelocityIsMirroredAboutTheWallVelocity)
+{
+  // A vertical piston at x = 0 moving with +1 m/s (fluid at x > 0), eq. (17):
+  // v_G.n = 2 V.n - v.n, tangential part kept.
+  PanelBoundary pb;
+  pb.add_group({{{0., 1.}, {0., 0.}, {1., 0.}, {1., 0.}}});
+  const GhostSet gs = ghosts_of(pb, OneParticle({0.05, 0.5}, {0.25, 0.7}, 0.3));
+  ASSERT_EQ(gs.size(), 1u);
+  EXPECT_NEAR(gs.velocity[0].x, 2. * 1. - 0.25, 1e-15);
+  EXPECT_NEAR(gs.velocity[0].y, 0.7, 1e-15);
+  EXPECT_NEAR(gs.wall_a[0].x, 2., 1e-15);
+}
+
+TEST(PanelBoundary, AveragesPressureOverParticlesWithinRadiusOnWetSide)
+{
+  const PanelBoundary       pb = corner_walls();
+  std::vector<Real>          psum;
+  std::vector<std::uint32_t> pcount;
+  ghosts_of(pb, OneParticle({0.8, 0.1}, {}, 0.3), Vec2(), &psum, &pcount);
+  ASSERT_EQ(psum.size(), 2u);
+  EXPECT_EQ(pcount[0], 0u); // 0.8 from the left wall > R
+  EXPECT_EQ(pcount[1], 1u);
+  EXPECT_EQ(psum[1], 500.);
+}
+
+TEST(PanelBoundary, DetectsAParticleCrossingAPanel)
+{
+  const PanelBoundary        pb = corner_walls();
+  std::vector<PanelGeometry> geo;
+  pb.geometry_at(0., geo);
+  const std::vector<Vec2>          before = {{0.5, 0.01}}, after = {{0.5, -0.01}};
+  const std::vector<std::uint32_t> id     = {17};
+  try
+    {
+      pb.check_crossing(geo, geo, before, after, id, 1, 0.25);
+      FAIL() << "no error for a crossing particle";
+    }
+  catch (const RuntimeError &e)
+    {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("particle 17"), std::string::npos) << m;
+      EXPECT_NE(m.find("t = 0.25"), std::string::npos) << m;
+      EXPECT_NE(m.find("x = 0.5"), std::string::npos) << m;
+    }
+  // Moving parallel to the wall or beyond its end is no crossing.
+  const std::vector<Vec2> beyond_before = {{1.5, 0.01}}, beyond_after = {{1.5, -0.01}};
+  EXPECT_NO_THROW(pb.check_crossing(geo, geo, beyond_before, beyond_after, id, 1, 0.));
+}
+
+TEST(PanelBoundary, RejectsAZeroLengthPanel)
+{
+  PanelBoundary pb;
+  EXPECT_THROW(pb.add_group({{{0., 0.}, {0., 0.}, {}, {}}}), InputError);
+}

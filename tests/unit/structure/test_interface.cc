@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file test_interface.cc
+ * @brief The coupling interface of the solid: faces of a boundary part and
+ *        consistent nodal forces from face loads.
+ */
+#include "structure/solid.h"
+#include "test_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+using namespace fsi::structure;
+using fsi::structure::testing::make_parameters;
+
+namespace
+{
+  // A rotated Q2 plate (79 x 5 mm, the Antoci gate) with a linear initial velocity field.
+  const char *plate = R"(
+set Finite element degree = 2
+set Initial velocity = 0.3 + 2*x - 1.5*y; -0.7 + 0.5*x + 3*y
+subsection Mesh
+  set Length = 0.079
+  set Thickness = 0.005
+  set Subdivisions along length = 8
+  set Subdivisions across thickness = 2
+  set Origin = 0.1, 0.2
+  set Rotation angle = -90
+end
+subsection Material
+  set Model = linear elastic
+  set Density = 1100
+  set Young's modulus = 12e6
+  set Poisson's ratio = 0.4
+end
+)";
+} // namespace
+
+
+
+TEST(SolidInterface, FacesOfAPartHaveOutwardNormalsAndTheirLengths)
+{
+  std::ostringstream log;
+  Solid              solid(make_parameters(plate), log);
+  solid.setup();
+  // After the -90 degree (clockwise) rotation the plate hangs down from its
+  // origin and its 'bottom' side (local y = 0, normal -y) faces -x.
+  const auto faces = solid.interface_faces("bottom");
+  ASSERT_EQ(faces.size(), 8u);
+  double total = 0.;
+  for (const auto &f : faces)
+    {
+      EXPECT_NEAR(f.normal[0], -1., 1e-12);
+      EXPECT_NEAR(f.normal[1], 0., 1e-12);
+      EXPECT_NEAR(f.length, 0.079 / 8, 1e-15);
+      EXPECT_NEAR((f.x[1] - f.x[0]).norm(), f.length, 1e-15);
+      // body on the left of x0 -> x1: normal = (t_y, -t_x)/|t|
+      const auto t = (f.x[1] - f.x[0]) / f.length;
+      EXPECT_NEAR(f.normal[0], t[1], 1e-14);
+      EXPECT_NEAR(f.normal[1], -t[0], 1e-14);
+      // end-point velocities are the nodal values of the linear field
+      for (unsigned int e = 0; e < 2; ++e)
+        {
+          const auto &x = f.x[e];
+          EXPECT_NEAR(f.v[e][0], 0.3 + 2 * x[0] - 1.5 * x[1], 1e-12);
+          EXPECT_NEAR(f.v[e][1], -0.7 + 0.5 * x[0] + 3 * x[1], 1e-12);
+        }
+      total += f.length;
+    }
+  EXPECT_NEAR(total, 0.079, 1e-14);
+}
+
+
+
+TEST(SolidInterface, NodalForcesConserveForceAndPower)
+{
+  std::ostringstream log;
+  Solid              solid(make_parameters(plate), log);
+  solid.setup();
+  std::mt19937                           gen(42);
+  std::uniform_real_distribution<double> d(-1., 1.);
+  for (const std::string part : {"bottom", "right", "top"})
+    {
+      const auto faces = solid.interface_faces(part);
+      std::vector<std::array<Vec, 2>> loads(faces.size());
+      double power_face = 0., scale = 0.;
+      for (unsigned int k = 0; k < faces.size(); ++k)
+        {
+          for (auto &F : loads[k])
+            F = Vec({d(gen), d(gen)});
+          for (unsigned int e = 0; e < 2; ++e)
+            {
+              power_face += loads[k][e] * faces[k].v[e];
+              scale += loads[k][e].norm() * faces[k].v[e].norm();
+            }
+        }
+      solid.set_interface_loads(part, loads);
+      // f . v with v the nodal values of the face-wise linear velocity field
+      const double power_nodes = solid.interface_nodal_forces() * solid.velocity();
+      EXPECT_NEAR(power_nodes, power_face, 1e-13 * scale) << part;
+      // remove this part's loads again for the next part
+      for (auto &l : loads)
+        l = {{Vec(), Vec()}};
+      solid.set_interface_loads(part, loads);
+      EXPECT_LT(solid.interface_nodal_forces().linfty_norm(), 1e-16) << part;
+    }
+}
+
+
+
+TEST(SolidInterface, NodalForcesSumToTheFaceForces)
+{
+  // Constant unit velocities in x, then in y: f . v is the sum of the x
+  // (resp. y) nodal forces, which must equal the sum of the face forces.
+  for (const unsigned int c : {0u, 1u})
+    {
+      std::string text = plate;
+      const auto  pos  = text.find("set Initial velocity");
+      text.replace(pos, text.find('\n', pos) - pos,
+                   c == 0 ? "set Initial velocity = 1; 0" : "set Initial velocity = 0; 1");
+      std::ostringstream log;
+      Solid              solid(make_parameters(text), log);
+      solid.setup();
+      std::mt19937                           gen(7);
+      std::uniform_real_distribution<double> d(-5., 5.);
+      const auto                             faces = solid.interface_faces("right");
+      std::vector<std::array<Vec, 2>>        loads(faces.size());
+      double                                 sum_face = 0., scale = 0.;
+      for (auto &l : loads)
+        for (auto &F : l)
+          {
+            F = Vec({d(gen), d(gen)});
+            sum_face += F[c];
+            scale += std::abs(F[c]);
+          }
+      solid.set_interface_loads("right", loads);
+      const double sum_nodes = solid.interface_nodal_forces() * solid.velocity();
+      EXPECT_NEAR(sum_nodes, sum_face, 1e-14 * scale) << "component " << c;
+    }
+}
