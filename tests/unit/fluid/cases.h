@@ -29,20 +29,28 @@ namespace fsi::sph::test
 
   /**
    * The n^2 = 2 dam break: a column L wide and 2L high against the left wall
-   * of a tank 4L long (Koshizuka & Oka, Martin & Moyce), coarse.
+   * of a tank 4L long (Koshizuka & Oka, Martin & Moyce), coarse
+   * (L / dx = @p n_across). With @p wet_bed_layers > 0 the floor right of the
+   * column carries a water layer of that many particle rows.
    */
   inline Parameters
-  dam_break(const std::string &scheme, const Real L = 0.146, const int n_across = 15)
+  dam_break(const std::string &scheme,
+            const Real         L              = 0.146,
+            const int          n_across       = 15,
+            const int          wet_bed_layers = 0)
   {
     Parameters p;
     p.scheme              = scheme;
     p.reference_density   = 1000.;
-    p.speed_of_sound      = 20.; // about 10 sqrt(2 g L)
+    p.speed_of_sound      = 40.; // 10 U_max with U_max = 2 sqrt(2 g L)
     p.gravity             = {0., -9.81};
     p.particle_spacing    = L / n_across;
     p.kernel_radius_ratio = 4.;
     p.walls               = {open_tank(4. * L, 3. * L)};
     p.fluid_blocks        = {{{{0., 0.}, {L, 2. * L}}, {0., 0.}}};
+    if (wet_bed_layers > 0)
+      p.fluid_blocks.push_back(
+        {{{L, 0.}, {4. * L, wet_bed_layers * p.particle_spacing}}, {0., 0.}});
     return p;
   }
 

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# fsi_fluid: the SPH fluid library (C++17 + OpenMP; no FE library inside).
+add_library(fsi_fluid STATIC
+  cell_list.cc
+  energy_ledger.cc
+  kernel_wendland_c2.cc
+  panel_boundary.cc
+  parameters.cc
+  particle_generator.cc
+  particle_set.cc
+  solver.cc
+  solver_sweeps.cc)
+target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fsi_fluid PUBLIC OpenMP::OpenMP_CXX)
+target_compile_features(fsi_fluid PUBLIC cxx_std_17)
+target_compile_options(fsi_fluid PRIVATE $<$<CONFIG:Release>:-O3>)
+fsi_set_warnings(fsi_fluid)

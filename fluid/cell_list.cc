@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file cell_list.cc
+ * @brief CellList (counting sort by cell) and NeighborList.
+ */
+#include "fluid/cell_list.h"
+
+#include "fluid/errors.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+namespace fsi::sph
+{
+  void
+  CellList::build(const std::vector<Vec2> &points,
+                  const std::size_t        n,
+                  const Real               cell_size,
+                  const std::size_t        max_cells)
+  {
+    SPH_ASSERT(cell_size > 0., "cell size must be positive");
+    size = cell_size;
+    Vec2 lo{std::numeric_limits<Real>::max(), std::numeric_limits<Real>::max()};
+    Vec2 hi{-lo.x, -lo.y};
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        lo.x = std::min(lo.x, points[k].x);
+        lo.y = std::min(lo.y, points[k].y);
+        hi.x = std::max(hi.x, points[k].x);
+        hi.y = std::max(hi.y, points[k].y);
+      }
+    if (n == 0)
+      lo = hi = Vec2();
+    origin = lo - Vec2(0.5 * size, 0.5 * size);
+    n_x    = static_cast<int>((hi.x - origin.x) / size) + 2;
+    n_y    = static_cast<int>((hi.y - origin.y) / size) + 2;
+    const std::size_t n_cells = static_cast<std::size_t>(n_x) * n_y;
+    if (max_cells > 0 && n_cells > max_cells)
+      {
+        std::ostringstream s;
+        s << "the particles span [" << lo.x << ", " << hi.x << "] x [" << lo.y
+          << ", " << hi.y << "] m, which needs " << n_cells
+          << " cells; a particle has probably left the domain (add walls "
+             "around the fluid or reduce the time step)";
+        throw RuntimeError(s.str());
+      }
+
+    // Stable counting sort by row-major cell index.
+    cell_start.assign(n_cells + 1, 0);
+    std::vector<std::uint32_t> key(n);
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        key[k] = static_cast<std::uint32_t>(cell_index(points[k]));
+        ++cell_start[key[k] + 1];
+      }
+    for (std::size_t c = 0; c < n_cells; ++c)
+      cell_start[c + 1] += cell_start[c];
+    sorted.resize(n);
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      sorted[fill[key[k]]++] = static_cast<ParticleIndex>(k);
+  }
+
+
+
+  void
+  CellList::cell_coordinates(const Vec2 &x, int &cx, int &cy) const
+  {
+    cx = std::clamp(static_cast<int>((x.x - origin.x) / size), 0, n_x - 1);
+    cy = std::clamp(static_cast<int>((x.y - origin.y) / size), 0, n_y - 1);
+  }
+
+
+
+  std::size_t
+  CellList::cell_index(const Vec2 &x) const
+  {
+    int cx, cy;
+    cell_coordinates(x, cx, cy);
+    return static_cast<std::size_t>(cy) * n_x + cx;
+  }
+
+
+
+  void
+  CellList::find_neighbors(const std::vector<Vec2>    &points,
+                           const std::vector<Real>    &radii,
+                           const ParticleIndex         i,
+                           std::vector<ParticleIndex> &out) const
+  {
+    const Vec2 xi = points[i];
+    const Real Ri = radii[i];
+    int        cx, cy;
+    cell_coordinates(xi, cx, cy);
+    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, n_y - 1); ++jy)
+      {
+        // The three cells of a row are contiguous in the sorted array.
+        const std::size_t row = static_cast<std::size_t>(jy) * n_x;
+        const std::size_t c0  = row + std::max(cx - 1, 0);
+        const std::size_t c1  = row + std::min(cx + 1, n_x - 1);
+        for (std::uint32_t k = cell_start[c0]; k < cell_start[c1 + 1]; ++k)
+          {
+            const ParticleIndex j = sorted[k];
+            if (j == i)
+              continue;
+            const Real Rij = 0.5 * (Ri + radii[j]);
+            if (norm_square(xi - points[j]) < Rij * Rij)
+              out.push_back(j);
+          }
+      }
+  }
+
+
+
+  void
+  NeighborList::build(const CellList          &cells,
+                      const std::vector<Vec2> &points,
+                      const std::vector<Real> &radii,
+                      const std::size_t        n_targets)
+  {
+    const std::size_t n_blocks =
+      (n_targets + particle_block_size - 1) / particle_block_size;
+    blocks.resize(n_blocks);
+    first.resize(n_targets);
+    last.resize(n_targets);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      {
+        auto &list = blocks[b];
+        list.clear();
+        const std::size_t i_end = std::min(n_targets, (b + 1) * particle_block_size);
+        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
+          {
+            first[i] = static_cast<std::uint32_t>(list.size());
+            cells.find_neighbors(points, radii, static_cast<ParticleIndex>(i), list);
+            last[i] = static_cast<std::uint32_t>(list.size());
+          }
+      }
+  }
+
+
+
+  std::size_t
+  NeighborList::n_pairs() const
+  {
+    std::size_t n = 0;
+    for (const auto &b : blocks)
+      n += b.size();
+    return n;
+  }
+} // namespace fsi::sph

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file cell_list.h
+ * @brief Uniform cell list for the neighbour search with mixed radii, and
+ * the blocked neighbour list built from it.
+ */
+#ifndef FSI_FLUID_CELL_LIST_H
+#define FSI_FLUID_CELL_LIST_H
+
+#include "fluid/types.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace fsi::sph
+{
+  /** Fixed number of particles per block: the unit of OpenMP work and of
+   * every ordered reduction (sums are formed per block, then added in block
+   * order, so that results do not depend on the number of threads). */
+  constexpr std::size_t particle_block_size = 256;
+
+  /**
+   * A uniform grid of square cells over the bounding box of a point set, with
+   * the points counting-sorted by cell (stable, so the order is
+   * deterministic). With a cell size of at least max_i R_i, every pair with
+   * r_ij < R_ij = (R_i + R_j)/2 lies in the same or in adjacent cells.
+   */
+  class CellList
+  {
+  public:
+    /**
+     * Sort the points [0, n) of @p points into cells of size @p cell_size.
+     * Throws RuntimeError if the bounding box would need more than
+     * @p max_cells cells (a particle far away from the others).
+     */
+    void
+    build(const std::vector<Vec2> &points,
+          std::size_t              n,
+          Real                     cell_size,
+          std::size_t              max_cells = 0);
+
+    /** Cell coordinates of a point, clamped to the grid. */
+    void
+    cell_coordinates(const Vec2 &x, int &cx, int &cy) const;
+
+    /** Row-major cell index of a point. */
+    std::size_t
+    cell_index(const Vec2 &x) const;
+
+    /**
+     * All indices j != i among the sorted points with
+     * |x_i - x_j| < (R_i + R_j)/2, in cell order. @p radii has one entry per
+     * point. Appends to @p out.
+     */
+    void
+    find_neighbors(const std::vector<Vec2> &points,
+                   const std::vector<Real> &radii,
+                   ParticleIndex            i,
+                   std::vector<ParticleIndex> &out) const;
+
+    int                        n_x = 0;      ///< cells in x
+    int                        n_y = 0;      ///< cells in y
+    Real                       size = 0.;    ///< cell size [m]
+    Vec2                       origin;       ///< lower corner of cell (0, 0)
+    std::vector<std::uint32_t> cell_start;   ///< n_x n_y + 1 offsets into sorted
+    std::vector<ParticleIndex> sorted;       ///< point indices sorted by cell
+  };
+
+
+
+  /**
+   * Neighbour lists of the target points [0, n_targets) (the fluid
+   * particles) among all points of a stage (fluid and ghost particles),
+   * stored per block of particle_block_size targets. Built in parallel; the
+   * lists are identical for any number of threads.
+   */
+  class NeighborList
+  {
+  public:
+    /** Build from a cell list over @p points with radii @p radii. */
+    void
+    build(const CellList          &cells,
+          const std::vector<Vec2> &points,
+          const std::vector<Real> &radii,
+          std::size_t              n_targets);
+
+    /** First neighbour of target i. */
+    const ParticleIndex *
+    begin(const std::size_t i) const
+    {
+      return blocks[i / particle_block_size].data() + first[i];
+    }
+
+    /** One past the last neighbour of target i. */
+    const ParticleIndex *
+    end(const std::size_t i) const
+    {
+      return blocks[i / particle_block_size].data() + last[i];
+    }
+
+    /** Total number of ordered pairs (i, j) with r_ij < R_ij. */
+    std::size_t
+    n_pairs() const;
+
+  private:
+    std::vector<std::vector<ParticleIndex>> blocks;
+    std::vector<std::uint32_t>              first; ///< offset of i in its block
+    std::vector<std::uint32_t>              last;  ///< one past, in its block
+  };
+} // namespace fsi::sph
+
+#endif

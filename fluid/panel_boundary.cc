@@ -1,0 +1,355 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file panel_boundary.cc
+ * @brief Panel kinematics, ghost particles (eqs. 16-17) and the wall
+ * crossing check.
+ */
+#include "fluid/panel_boundary.h"
+
+#include "fluid/cell_list.h"
+#include "fluid/equation_of_state.h"
+#include "fluid/errors.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace fsi::sph
+{
+  void
+  GhostSet::clear()
+  {
+    position.clear();
+    velocity.clear();
+    pressure.clear();
+    density.clear();
+    volume.clear();
+    radius.clear();
+    mother.clear();
+    panel_a.clear();
+    panel_b.clear();
+    mirror.clear();
+    wall_a.clear();
+    wall_b.clear();
+  }
+
+
+
+  unsigned int
+  PanelBoundary::add_group(const std::vector<PanelKinematics> &panels)
+  {
+    if (panels.empty())
+      throw InputError("Panel group", "a panel group needs at least one panel.");
+    for (std::size_t k = 0; k < panels.size(); ++k)
+      if (!(norm(panels[k].x_end - panels[k].x_begin) > 0.))
+        throw InputError("Panel group",
+                         "panel " + std::to_string(k + 1)
+                           + " has zero length (its end points coincide).");
+    const auto group = static_cast<std::uint32_t>(group_begin.size());
+    group_begin.push_back(kinematics.size());
+    kinematics.insert(kinematics.end(), panels.begin(), panels.end());
+    panel_group.insert(panel_group.end(), panels.size(), group);
+    group_end.push_back(kinematics.size());
+    return group;
+  }
+
+
+
+  void
+  PanelBoundary::set_kinematics(const unsigned int                  group,
+                                const std::vector<PanelKinematics> &panels)
+  {
+    if (group >= n_groups())
+      throw RuntimeError("set_panel_kinematics: there is no panel group "
+                         + std::to_string(group));
+    if (panels.size() != n_panels(group))
+      throw RuntimeError("set_panel_kinematics: group " + std::to_string(group)
+                         + " has " + std::to_string(n_panels(group))
+                         + " panels, but " + std::to_string(panels.size())
+                         + " were given");
+    for (std::size_t k = 0; k < panels.size(); ++k)
+      {
+        if (!(norm(panels[k].x_end - panels[k].x_begin) > 0.))
+          throw RuntimeError("set_panel_kinematics: panel "
+                             + std::to_string(k) + " of group "
+                             + std::to_string(group) + " has zero length");
+        kinematics[group_begin[group] + k] = panels[k];
+      }
+  }
+
+
+
+  std::vector<PanelKinematics>
+  PanelBoundary::group_kinematics(const unsigned int group) const
+  {
+    return {kinematics.begin() + group_begin[group],
+            kinematics.begin() + group_end[group]};
+  }
+
+
+
+  void
+  PanelBoundary::advance(const Real dt)
+  {
+    for (auto &k : kinematics)
+      {
+        k.x_begin += dt * k.v_begin;
+        k.x_end += dt * k.v_end;
+      }
+  }
+
+
+
+  void
+  PanelBoundary::geometry_at(const Real tau, std::vector<PanelGeometry> &out) const
+  {
+    out.resize(kinematics.size());
+    for (std::size_t k = 0; k < kinematics.size(); ++k)
+      {
+        const auto &kin = kinematics[k];
+        auto       &g   = out[k];
+        g.a             = kin.x_begin + tau * kin.v_begin;
+        g.b             = kin.x_end + tau * kin.v_end;
+        g.va            = kin.v_begin;
+        g.vb            = kin.v_end;
+        g.length        = norm(g.b - g.a);
+        g.tangent       = (g.b - g.a) / g.length;
+        g.normal        = left_normal(g.tangent);
+        g.group         = panel_group[k];
+      }
+  }
+
+
+
+  namespace
+  {
+    /** A panel a particle is mirrored across. */
+    struct Candidate
+    {
+      std::int32_t panel;
+      Real         d;    ///< distance to the panel line [m]
+      Vec2         wall; ///< velocity of the wall at the projection [m/s]
+    };
+
+    constexpr Real cos_45  = 0.70710678118654752;
+    constexpr Real cos_120 = -0.5;
+
+    void
+    push_ghost(GhostSet &gs, const Vec2 &x, const Vec2 &v, const Real p,
+               const Real rho, const Real omega, const Real R,
+               const ParticleIndex mother, const std::int32_t pa,
+               const std::int32_t pb, const Mat2 &M, const Vec2 &wa,
+               const Vec2 &wb)
+    {
+      gs.position.push_back(x);
+      gs.velocity.push_back(v);
+      gs.pressure.push_back(p);
+      gs.density.push_back(rho);
+      gs.volume.push_back(omega);
+      gs.radius.push_back(R);
+      gs.mother.push_back(mother);
+      gs.panel_a.push_back(pa);
+      gs.panel_b.push_back(pb);
+      gs.mirror.push_back(M);
+      gs.wall_a.push_back(wa);
+      gs.wall_b.push_back(wb);
+    }
+
+    template <typename T>
+    void
+    append(std::vector<T> &to, const std::vector<T> &from)
+    {
+      to.insert(to.end(), from.begin(), from.end());
+    }
+  } // namespace
+
+
+
+  void
+  PanelBoundary::build_ghosts(const std::vector<PanelGeometry> &geometry,
+                              const std::vector<Vec2>          &x,
+                              const std::vector<Vec2>          &v,
+                              const std::vector<Real>          &rho,
+                              const std::vector<Real>          &p,
+                              const std::vector<Real>          &omega,
+                              const std::vector<Real>          &R,
+                              const std::size_t                 n,
+                              const GhostOptions               &options,
+                              GhostSet                         &ghosts,
+                              std::vector<Real>                *pressure_sum,
+                              std::vector<std::uint32_t>       *pressure_count) const
+  {
+    const TaitEquationOfState eos(options.rho0, options.c0);
+    const std::size_t         n_panels_total = geometry.size();
+    const std::size_t         n_blocks = (n + particle_block_size - 1) / particle_block_size;
+    std::vector<GhostSet>     block_ghosts(n_blocks);
+    const bool                average = (pressure_sum != nullptr);
+    std::vector<Real>         block_psum(average ? n_blocks * n_panels_total : 0, 0.);
+    std::vector<std::uint32_t> block_pcount(average ? n_blocks * n_panels_total : 0, 0);
+
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t blk = 0; blk < n_blocks; ++blk)
+      {
+        GhostSet              &gs = block_ghosts[blk];
+        std::vector<Candidate> cand;
+        const std::size_t      i_end = std::min(n, (blk + 1) * particle_block_size);
+        for (std::size_t i = blk * particle_block_size; i < i_end; ++i)
+          {
+            const Vec2 xi     = x[i];
+            const Real cutoff = 0.5 * (R[i] + options.cutoff_extra);
+            cand.clear();
+            for (std::size_t k = 0; k < n_panels_total; ++k)
+              {
+                const PanelGeometry &pg  = geometry[k];
+                const Vec2           rel = xi - pg.a;
+                const Real           d   = dot(rel, pg.normal);
+                if (d < 0. || d >= std::max(cutoff, R[i]))
+                  continue;
+                const Real s = dot(rel, pg.tangent);
+                if (s < 0. || s > pg.length)
+                  continue;
+                if (average && d < R[i]) // eq. (1): within R on the wet side
+                  {
+                    block_psum[blk * n_panels_total + k] += p[i];
+                    ++block_pcount[blk * n_panels_total + k];
+                  }
+                if (d >= cutoff || s >= pg.length)
+                  continue;
+                const Real f = s / pg.length;
+                cand.push_back({static_cast<std::int32_t>(k), d,
+                                (1. - f) * pg.va + f * pg.vb});
+              }
+            // Joints of a polyline: of two panels less than 45 degrees apart
+            // keep only the closer one (ties: the lower index).
+            for (std::size_t a = 0; a < cand.size(); ++a)
+              for (std::size_t b = a + 1; b < cand.size(); ++b)
+                if (cand[a].panel >= 0 && cand[b].panel >= 0
+                    && dot(geometry[cand[a].panel].normal,
+                           geometry[cand[b].panel].normal) > cos_45)
+                  {
+                    if (cand[b].d < cand[a].d)
+                      cand[a].panel = -1;
+                    else
+                      cand[b].panel = -1;
+                  }
+            cand.erase(std::remove_if(cand.begin(), cand.end(),
+                                      [](const Candidate &c) { return c.panel < 0; }),
+                       cand.end());
+
+            // Single mirror images, eqs. (16)-(17).
+            for (const Candidate &c : cand)
+              {
+                const Vec2 nrm = geometry[c.panel].normal;
+                const Vec2 xg  = xi - 2. * c.d * nrm;
+                const Mat2 M   = reflection(nrm);
+                const Vec2 wa  = 2. * dot(c.wall, nrm) * nrm;
+                const Vec2 vg  = M * v[i] + wa; // = v_i + 2 (V.n - v_i.n) n
+                const Real pg  = p[i] + rho[i] * dot(options.gravity, xg - xi);
+                push_ghost(gs, xg, vg, pg, eos.density(pg), omega[i], R[i],
+                           static_cast<ParticleIndex>(i), c.panel, -1, M, wa, Vec2());
+              }
+            // Corners: the double mirror image across two panels between 45
+            // and 120 degrees apart.
+            for (std::size_t a = 0; a < cand.size(); ++a)
+              for (std::size_t b = a + 1; b < cand.size(); ++b)
+                {
+                  const Vec2 na = geometry[cand[a].panel].normal;
+                  const Vec2 nb = geometry[cand[b].panel].normal;
+                  const Real c  = dot(na, nb);
+                  if (c <= cos_120 || c > cos_45)
+                    continue;
+                  const Vec2 x1 = xi - 2. * cand[a].d * na;
+                  const Real db = dot(x1 - geometry[cand[b].panel].a, nb);
+                  const Vec2 xg = x1 - 2. * db * nb;
+                  const Mat2 Ra = reflection(na), Rb = reflection(nb);
+                  const Vec2 wa = Rb * (2. * dot(cand[a].wall, na) * na);
+                  const Vec2 wb = 2. * dot(cand[b].wall, nb) * nb;
+                  const Vec2 vg = Rb * (Ra * v[i]) + wa + wb;
+                  const Real pg = p[i] + rho[i] * dot(options.gravity, xg - xi);
+                  push_ghost(gs, xg, vg, pg, eos.density(pg), omega[i], R[i],
+                             static_cast<ParticleIndex>(i), cand[a].panel,
+                             cand[b].panel, Rb * Ra, wa, wb);
+                }
+          }
+      }
+
+    // Concatenate in block order: the same ghosts for any number of threads.
+    ghosts.clear();
+    for (const GhostSet &gs : block_ghosts)
+      {
+        append(ghosts.position, gs.position);
+        append(ghosts.velocity, gs.velocity);
+        append(ghosts.pressure, gs.pressure);
+        append(ghosts.density, gs.density);
+        append(ghosts.volume, gs.volume);
+        append(ghosts.radius, gs.radius);
+        append(ghosts.mother, gs.mother);
+        append(ghosts.panel_a, gs.panel_a);
+        append(ghosts.panel_b, gs.panel_b);
+        append(ghosts.mirror, gs.mirror);
+        append(ghosts.wall_a, gs.wall_a);
+        append(ghosts.wall_b, gs.wall_b);
+      }
+    if (average)
+      {
+        pressure_sum->assign(n_panels_total, 0.);
+        pressure_count->assign(n_panels_total, 0);
+        for (std::size_t blk = 0; blk < n_blocks; ++blk)
+          for (std::size_t k = 0; k < n_panels_total; ++k)
+            {
+              (*pressure_sum)[k] += block_psum[blk * n_panels_total + k];
+              (*pressure_count)[k] += block_pcount[blk * n_panels_total + k];
+            }
+      }
+  }
+
+
+
+  void
+  PanelBoundary::check_crossing(const std::vector<PanelGeometry> &before,
+                                const std::vector<PanelGeometry> &after,
+                                const std::vector<Vec2>          &x_before,
+                                const std::vector<Vec2>          &x_after,
+                                const std::vector<std::uint32_t> &id,
+                                const std::size_t                 n,
+                                const Real                        time) const
+  {
+    // Smallest offending particle index: deterministic message.
+    std::size_t bad = n, bad_panel = 0;
+#pragma omp parallel for reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < after.size(); ++k)
+        {
+          const Real d0 = dot(x_before[i] - before[k].a, before[k].normal);
+          const Real d1 = dot(x_after[i] - after[k].a, after[k].normal);
+          if (!(d0 >= 0. && d1 < 0.))
+            continue;
+          // Where the path meets the panel line, in the panel's coordinate.
+          const Real w  = d0 / (d0 - d1);
+          const Vec2 xc = x_before[i] + w * (x_after[i] - x_before[i]);
+          const Vec2 a  = before[k].a + w * (after[k].a - before[k].a);
+          const Vec2 b  = before[k].b + w * (after[k].b - before[k].b);
+          const Real s  = dot(xc - a, b - a) / norm_square(b - a);
+          if (s >= 0. && s <= 1.)
+            bad = std::min(bad, i);
+        }
+    if (bad == n)
+      return;
+    for (std::size_t k = 0; k < after.size(); ++k)
+      {
+        const Real d0 = dot(x_before[bad] - before[k].a, before[k].normal);
+        const Real d1 = dot(x_after[bad] - after[k].a, after[k].normal);
+        if (d0 >= 0. && d1 < 0.)
+          {
+            bad_panel = k;
+            break;
+          }
+      }
+    std::ostringstream s;
+    s.precision(8);
+    s << "particle " << id[bad] << " crossed panel " << bad_panel << " (group "
+      << after[bad_panel].group << ") at t = " << time << " s (x = "
+      << x_after[bad].x << ", y = " << x_after[bad].y
+      << "); reduce the time step or refine the particles near that wall";
+    throw RuntimeError(s.str());
+  }
+} // namespace fsi::sph

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file panel_boundary.h
+ * @brief Wall panels (rigid polylines and moving panel groups) and the
+ * free-slip ghost particles mirrored across them, paper eqs. (16)-(17).
+ */
+#ifndef FSI_FLUID_PANEL_BOUNDARY_H
+#define FSI_FLUID_PANEL_BOUNDARY_H
+
+#include "fluid/types.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace fsi::sph
+{
+  /** One straight boundary segment. The fluid is on the left of the
+   * direction from x_begin to x_end. Lengths in m, velocities in m/s. */
+  struct PanelKinematics
+  {
+    Vec2 x_begin; ///< first end point [m]
+    Vec2 x_end;   ///< second end point [m]
+    Vec2 v_begin; ///< velocity of the first end point [m/s]
+    Vec2 v_end;   ///< velocity of the second end point [m/s]
+  };
+
+  /** A panel at one instant, with derived geometry. */
+  struct PanelGeometry
+  {
+    Vec2          a, b;      ///< end points [m]
+    Vec2          va, vb;    ///< end-point velocities [m/s]
+    Vec2          tangent;   ///< unit vector from a to b
+    Vec2          normal;    ///< unit normal into the fluid (left of tangent)
+    Real          length;    ///< |b - a| [m]
+    std::uint32_t group;     ///< panel group
+  };
+
+  /**
+   * Ghost particles of one Runge-Kutta stage, structure of arrays. Ghost g
+   * is the mirror image of fluid particle mother[g] across panel panel_a[g]
+   * or, at a corner, across panel_a[g] and then panel_b[g].
+   */
+  struct GhostSet
+  {
+    std::vector<Vec2>          position;  ///< x_G [m]
+    std::vector<Vec2>          velocity;  ///< v_G, eq. (17) [m/s]
+    std::vector<Real>          pressure;  ///< P_G, eq. (16) [Pa]
+    std::vector<Real>          density;   ///< EOS inverse of P_G [kg/m^3]
+    std::vector<Real>          volume;    ///< omega of the mother [m^2]
+    std::vector<Real>          radius;    ///< R of the mother [m]
+    std::vector<ParticleIndex> mother;    ///< the mirrored fluid particle
+    std::vector<std::int32_t>  panel_a;   ///< first mirror panel
+    std::vector<std::int32_t>  panel_b;   ///< second mirror panel or -1
+    std::vector<Mat2>          mirror;    ///< M with x_G - c = M (x_i - c)
+    std::vector<Vec2>          wall_a;    ///< wall part of v_G due to panel a
+    std::vector<Vec2>          wall_b;    ///< wall part of v_G due to panel b
+
+    /** Number of ghosts. */
+    std::size_t
+    size() const
+    {
+      return position.size();
+    }
+
+    /** Remove all ghosts. */
+    void
+    clear();
+  };
+
+  /**
+   * All wall panels: panel groups whose end points move with the velocity
+   * given at the start of a step (the rigid walls of the parameter file are
+   * groups with zero velocity). Builds the ghost particles of free-slip
+   * walls and checks that no particle crosses a wall.
+   */
+  class PanelBoundary
+  {
+  public:
+    /** Add a group of panels; returns its id (0, 1, ...). Throws InputError
+     * (entry "Panel group") for a panel of zero length. */
+    unsigned int
+    add_group(const std::vector<PanelKinematics> &panels);
+
+    /** Replace positions and velocities of a group's panels (same count). */
+    void
+    set_kinematics(unsigned int group, const std::vector<PanelKinematics> &panels);
+
+    /** Move every panel with its velocity over @p dt. */
+    void
+    advance(Real dt);
+
+    /** Number of groups. */
+    unsigned int
+    n_groups() const
+    {
+      return static_cast<unsigned int>(group_begin.size());
+    }
+
+    /** Number of panels of all groups. */
+    std::size_t
+    n_panels() const
+    {
+      return kinematics.size();
+    }
+
+    /** Global index of the first panel of a group. */
+    std::size_t
+    first_panel(unsigned int group) const
+    {
+      return group_begin[group];
+    }
+
+    /** Number of panels of a group. */
+    std::size_t
+    n_panels(unsigned int group) const
+    {
+      return group_end[group] - group_begin[group];
+    }
+
+    /** The current kinematics of a group. */
+    std::vector<PanelKinematics>
+    group_kinematics(unsigned int group) const;
+
+    /** Geometry of every panel at time offset @p tau after the current
+     * positions (x + tau v). */
+    void
+    geometry_at(Real tau, std::vector<PanelGeometry> &out) const;
+
+    /** Parameters of the ghost construction. */
+    struct GhostOptions
+    {
+      Vec2 gravity;            ///< g [m/s^2], for the hydrostatic term of eq. (16)
+      Real cutoff_extra = 0.;  ///< ghosts for 0 <= d < (R_i + cutoff_extra)/2
+      Real rho0 = 1000.;       ///< rho_0 [kg/m^3] of eq. (8)
+      Real c0   = 30.;         ///< C_0 [m/s] of eq. (8)
+    };
+
+    /**
+     * Mirror the fluid particles [0, n) across the panels @p geometry.
+     * A particle gets a ghost across every panel whose wet half-plane it is
+     * in, at a distance 0 <= d < (R_i + cutoff_extra)/2, with its projection
+     * on the panel (end points: first included, second excluded); of two
+     * candidate panels less than 45 degrees apart only the closer one is
+     * used (joints of a polyline). For two candidate panels between 45 and
+     * 120 degrees apart (a corner) it also gets the double mirror image
+     * across both. Ghost order is deterministic.
+     *
+     * If @p pressure_sum is not null, it receives for every panel the sum of
+     * P_i over the particles within R_i of the panel on its wet side
+     * (projection on the panel) and @p pressure_count their number: eq. (1).
+     */
+    void
+    build_ghosts(const std::vector<PanelGeometry> &geometry,
+                 const std::vector<Vec2>          &x,
+                 const std::vector<Vec2>          &v,
+                 const std::vector<Real>          &rho,
+                 const std::vector<Real>          &p,
+                 const std::vector<Real>          &omega,
+                 const std::vector<Real>          &R,
+                 std::size_t                       n,
+                 const GhostOptions               &options,
+                 GhostSet                         &ghosts,
+                 std::vector<Real>                *pressure_sum,
+                 std::vector<std::uint32_t>       *pressure_count) const;
+
+    /**
+     * Throw RuntimeError if a particle went from the wet side of a panel
+     * (geometry @p before, position @p x_before) to its dry side (geometry
+     * @p after, position @p x_after) through the panel. @p id names
+     * particles in the message, @p time is the time of @p after.
+     */
+    void
+    check_crossing(const std::vector<PanelGeometry> &before,
+                   const std::vector<PanelGeometry> &after,
+                   const std::vector<Vec2>          &x_before,
+                   const std::vector<Vec2>          &x_after,
+                   const std::vector<std::uint32_t> &id,
+                   std::size_t                       n,
+                   Real                              time) const;
+
+  private:
+    std::vector<PanelKinematics> kinematics;
+    std::vector<std::uint32_t>   panel_group;
+    std::vector<std::size_t>     group_begin;
+    std::vector<std::size_t>     group_end;
+  };
+} // namespace fsi::sph
+
+#endif

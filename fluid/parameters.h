@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file parameters.h
+ * @brief sph::Parameters: the plain input aggregate of the SPH solver, with
+ * in-class defaults and validate(). Only app/ binds it to a parameter file
+ * (section `Fluid`); the entry names below are relative to that section.
+ */
+#ifndef FSI_FLUID_PARAMETERS_H
+#define FSI_FLUID_PARAMETERS_H
+
+#include "fluid/riemann_solver.h"
+#include "fluid/types.h"
+
+#include <string>
+#include <vector>
+
+namespace fsi::sph
+{
+  /** An axis-aligned rectangle [lower.x, upper.x] x [lower.y, upper.y] [m]. */
+  struct Rectangle
+  {
+    Vec2 lower;
+    Vec2 upper;
+  };
+
+  /** A rigid wall: a polyline of at least two points [m]. The fluid is on the
+   * left of the direction from points[k] to points[k+1] (list a tank's
+   * walls counter-clockwise around the water). */
+  struct WallPolyline
+  {
+    std::vector<Vec2> points;
+  };
+
+  /** A rectangle of fluid filled with particles at rest and in hydrostatic
+   * equilibrium below its highest edge (the free surface). */
+  struct FluidBlock
+  {
+    Rectangle region;
+    Vec2      velocity; ///< initial velocity of all its particles [m/s]
+  };
+
+  /** A rectangle with its own particle spacing [m]. Zones may be nested
+   * (the innermost zone wins) but must not overlap partially; a nested zone
+   * is finer than its parent by at most a factor 2, so that the spacing
+   * changes gradually. */
+  struct ResolutionZone
+  {
+    Rectangle region;
+    Real      spacing = 0.;
+  };
+
+  /** A named pressure probe (history column NAME_p). */
+  struct Probe
+  {
+    std::string name;
+    Vec2        position;
+  };
+
+  /** The SPH scheme. */
+  enum class Scheme
+  {
+    riemann,
+    delta_sph
+  };
+
+  /** State reconstruction of the Riemann-SPH scheme. */
+  enum class Reconstruction
+  {
+    first_order,
+    muscl
+  };
+
+  /**
+   * All inputs of the SPH fluid solver. Units are SI. The comment of each
+   * field names its entry relative to the `Fluid` section.
+   */
+  struct Parameters
+  {
+    /** `Scheme`: "Riemann" (eqs. 30-34) or "delta-SPH" (eqs. 11-14). */
+    std::string scheme = "Riemann";
+    /** `Reconstruction`: "first order" or "MUSCL" (Riemann only). */
+    std::string reconstruction = "MUSCL";
+    /** `Limiter`: "minmod" or "van Leer" (MUSCL only). */
+    std::string limiter = "minmod";
+
+    /** `Reference density`: rho_0 of eq. (8) [kg/m^3]. */
+    Real reference_density = 1000.;
+    /** `Speed of sound`: C_0 of eq. (8) [m/s]. */
+    Real speed_of_sound = 30.;
+    /** `Gravity`: the body force per unit mass g [m/s^2]. */
+    Vec2 gravity{0., -9.81};
+
+    /** `Particle spacing`: the reference Delta x of the case, used outside
+     * every resolution zone [m]. */
+    Real particle_spacing = 0.0025;
+    /** `Kernel radius ratio`: R / Delta x, at least 2 (3 in Table 1, 4 in
+     * Table 2 of the paper). */
+    Real kernel_radius_ratio = 4.;
+
+    /** `CFL number`: dt = CFL min_i R_i / C_0, eq. (9); in (0, 1]. */
+    Real cfl = 0.375;
+    /** `Body force CFL number`: dt <= C_f sqrt(min_i R_i / |g|); in (0, 1]. */
+    Real body_force_cfl = 0.25;
+    /** `Fixed time step`: if > 0, stable_time_step() returns it [s]. */
+    Real fixed_time_step = 0.;
+
+    /** `Artificial viscosity alpha`: alpha_delta of eq. (14), >= 0. */
+    Real alpha_delta = 0.01;
+    /** `Density diffusion delta`: delta_delta of eq. (14), >= 0. */
+    Real delta_delta = 0.1;
+
+    /** `Reorder interval`: the particles are cell-sorted every this many
+     * steps (>= 1). */
+    unsigned int reorder_interval = 10;
+
+    /** `Walls`: rigid polylines. */
+    std::vector<WallPolyline> walls;
+    /** `Fluid blocks`: initial fluid, at least one. */
+    std::vector<FluidBlock> fluid_blocks;
+    /** `Resolution zones`: rectangles with their own spacing. */
+    std::vector<ResolutionZone> resolution_zones;
+    /** `Probes`: pressure probes. */
+    std::vector<Probe> probes;
+
+    /**
+     * Check every entry and the combinations of entries. Throws InputError
+     * naming the first offending entry, e.g. "Speed of sound".
+     */
+    void
+    validate() const;
+
+    /** The scheme as an enum (after validate()). */
+    Scheme
+    scheme_type() const;
+
+    /** The reconstruction as an enum (after validate()). */
+    Reconstruction
+    reconstruction_type() const;
+
+    /** The limiter as an enum (after validate()). */
+    Limiter
+    limiter_type() const;
+  };
+} // namespace fsi::sph
+
+#endif

@@ -1,0 +1,393 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solver.cc
+ * @brief sph::Solver: set-up, RK4 step, diagnostics and probes. The
+ * interaction sweeps are in solver_sweeps.cc.
+ */
+#include "fluid/solver.h"
+
+#include "fluid/errors.h"
+#include "fluid/kernel_wendland_c2.h"
+#include "fluid/particle_generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fsi::sph
+{
+  namespace
+  {
+    const Parameters &
+    validated(const Parameters &p)
+    {
+      p.validate();
+      return p;
+    }
+
+    std::size_t
+    n_blocks_of(const std::size_t n)
+    {
+      return (n + particle_block_size - 1) / particle_block_size;
+    }
+  } // namespace
+
+
+
+  Solver::Solver(const Parameters &parameters)
+    : prm(validated(parameters))
+    , eos(parameters.reference_density, parameters.speed_of_sound)
+    , scheme(parameters.scheme_type())
+    , reconstruction(parameters.reconstruction_type())
+    , limiter(parameters.limiter_type())
+  {
+    for (const auto &wall : prm.walls)
+      {
+        std::vector<PanelKinematics> k;
+        for (std::size_t i = 0; i + 1 < wall.points.size(); ++i)
+          k.push_back({wall.points[i], wall.points[i + 1], Vec2(), Vec2()});
+        add_panel_group(k);
+      }
+  }
+
+
+
+  void
+  Solver::initialize()
+  {
+    fluid = ParticleGenerator(prm).generate();
+    if (fluid.n_owned() == 0)
+      throw InputError("Fluid blocks", "the fluid blocks contain no particle.");
+    radius_min = *std::min_element(fluid.radius.begin(), fluid.radius.end());
+    radius_max = *std::max_element(fluid.radius.begin(), fluid.radius.end());
+    current_time = 0.;
+    n_steps      = 0;
+    n_pairs      = 0;
+    reorder_particles();
+    for (auto &group : loads)
+      std::fill(group.begin(), group.end(), PanelLoad());
+    const Diagnostics d = diagnostics();
+    ledger.reset(d.E_P_state, d.E_K_state);
+  }
+
+
+
+  unsigned int
+  Solver::add_panel_group(const std::vector<PanelKinematics> &k)
+  {
+    const unsigned int g = panels.add_group(k);
+    loads.emplace_back(k.size());
+    return g;
+  }
+
+
+
+  void
+  Solver::set_panel_kinematics(const unsigned int                  group,
+                               const std::vector<PanelKinematics> &k)
+  {
+    panels.set_kinematics(group, k);
+  }
+
+
+
+  std::vector<PanelKinematics>
+  Solver::panel_kinematics(const unsigned int group) const
+  {
+    return panels.group_kinematics(group);
+  }
+
+
+
+  unsigned int
+  Solver::n_panel_groups() const
+  {
+    return panels.n_groups();
+  }
+
+
+
+  const std::vector<PanelLoad> &
+  Solver::panel_loads(const unsigned int group) const
+  {
+    if (group >= loads.size())
+      throw RuntimeError("panel_loads: there is no panel group " + std::to_string(group));
+    return loads[group];
+  }
+
+
+
+  Real
+  Solver::stable_time_step() const
+  {
+    if (prm.fixed_time_step > 0.)
+      return prm.fixed_time_step;
+    // eq. (9) with the smallest kernel radius, and a body-force bound.
+    Real       dt = prm.cfl * radius_min / prm.speed_of_sound;
+    const Real g  = norm(prm.gravity);
+    if (g > 0.)
+      dt = std::min(dt, prm.body_force_cfl * std::sqrt(radius_min / g));
+    return dt;
+  }
+
+
+
+  void
+  Solver::reorder_particles()
+  {
+    // Stable counting sort by cell (cell size R_max): neighbours end up
+    // close in memory. Deterministic, hence thread-count independent.
+    CellList sort_cells;
+    sort_cells.build(fluid.position, fluid.n_owned(), radius_max,
+                     64 * fluid.n_owned() + 1000000);
+    fluid.reorder(sort_cells.sorted);
+  }
+
+
+
+  void
+  Solver::step(const Real dt)
+  {
+    if (!(dt > 0.) || !std::isfinite(dt))
+      throw RuntimeError("step: the time step must be positive and finite");
+    const std::size_t n = fluid.n_owned();
+    x0.assign(fluid.position.begin(), fluid.position.begin() + n);
+    v0.assign(fluid.velocity.begin(), fluid.velocity.begin() + n);
+    rho0.assign(fluid.density.begin(), fluid.density.begin() + n);
+    xs = x0;
+    vs = v0;
+    rhos = rho0;
+    dx_acc.assign(n, Vec2());
+    dv_acc.assign(n, Vec2());
+    drho_acc.assign(n, 0.);
+    ledger.begin_step();
+
+    const std::size_t np = panels.n_panels();
+    std::vector<Vec2> force_first(np), force_sum(np);
+    std::vector<Real> power_sum(np, 0.);
+
+    // Classical RK4 (section 3): stage times and weights.
+    const Real tau[4]    = {0., 0.5 * dt, 0.5 * dt, dt};
+    const Real weight[4] = {1., 2., 2., 1.};
+    const Real next[4]   = {0.5 * dt, 0.5 * dt, dt, 0.};
+    for (int s = 0; s < 4; ++s)
+      {
+        evaluate_stage(tau[s], s == 0);
+        ledger.add_stage(weight[s], stage_rates);
+        for (std::size_t k = 0; k < np; ++k)
+          {
+            force_sum[k] += weight[s] * stage_force[k];
+            power_sum[k] += weight[s] * stage_power[k];
+          }
+        if (s == 0)
+          force_first = stage_force;
+        const Real w = weight[s];
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            dx_acc[i] += w * vs[i];
+            dv_acc[i] += w * accel[i];
+            drho_acc[i] += w * drho[i];
+            if (s < 3)
+              {
+                // Next stage state y0 + c dt k_s, with k_s of this stage.
+                xs[i]   = x0[i] + next[s] * vs[i];
+                vs[i]   = v0[i] + next[s] * accel[i];
+                rhos[i] = rho0[i] + next[s] * drho[i];
+              }
+          }
+      }
+
+    // Complete the step.
+    const Real w6 = dt / 6.;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        fluid.position[i] = x0[i] + w6 * dx_acc[i];
+        fluid.velocity[i] = v0[i] + w6 * dv_acc[i];
+        fluid.density[i]  = rho0[i] + w6 * drho_acc[i];
+        fluid.pressure[i] = eos.pressure(fluid.density[i]);
+        fluid.volume[i]   = fluid.mass[i] / fluid.density[i];
+      }
+    ledger.end_step(dt);
+
+    // Panel loads of the step.
+    for (unsigned int g = 0; g < panels.n_groups(); ++g)
+      for (std::size_t k = 0; k < panels.n_panels(g); ++k)
+        {
+          const std::size_t gk = panels.first_panel(g) + k;
+          PanelLoad        &l  = loads[g][k];
+          l.n_averaged         = pressure_count[gk];
+          l.averaged_pressure  = pressure_count[gk] > 0 ? pressure_sum[gk] / pressure_count[gk] : 0.;
+          l.force              = force_first[gk];
+          l.force_rk_mean      = force_sum[gk] / 6.;
+          l.power              = power_sum[gk] / 6.;
+          l.work += dt * l.power;
+        }
+
+    // Move the panels with their velocity and check that nobody crossed.
+    std::vector<PanelGeometry> before, after;
+    panels.geometry_at(0., before);
+    panels.advance(dt);
+    panels.geometry_at(0., after);
+    current_time += dt;
+    ++n_steps;
+    panels.check_crossing(before, after, x0, fluid.position, fluid.id, n, current_time);
+
+    if (n_steps % prm.reorder_interval == 0)
+      reorder_particles();
+  }
+
+
+
+  void
+  Solver::evaluate_stage(const Real tau, const bool first_stage)
+  {
+    const std::size_t n = fluid.n_owned();
+    panels.geometry_at(tau, geometry);
+
+    // Fluid part of the stage arrays: EOS (8), omega = m / rho.
+    all_x.resize(n);
+    all_v.resize(n);
+    all_rho.resize(n);
+    all_p.resize(n);
+    all_omega.resize(n);
+    all_R.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        all_x[i]     = xs[i];
+        all_v[i]     = vs[i];
+        all_rho[i]   = rhos[i];
+        all_p[i]     = eos.pressure(rhos[i]);
+        all_omega[i] = fluid.mass[i] / rhos[i];
+        all_R[i]     = fluid.radius[i];
+      }
+
+    // Ghost particles, rebuilt at every stage (eqs. 16-17).
+    PanelBoundary::GhostOptions opt;
+    opt.gravity      = prm.gravity;
+    opt.cutoff_extra = radius_max;
+    opt.rho0         = prm.reference_density;
+    opt.c0           = prm.speed_of_sound;
+    panels.build_ghosts(geometry, all_x, all_v, all_rho, all_p, all_omega, all_R, n,
+                        opt, ghost,
+                        first_stage ? &pressure_sum : nullptr,
+                        first_stage ? &pressure_count : nullptr);
+    if (first_stage && pressure_sum.size() != panels.n_panels())
+      {
+        pressure_sum.assign(panels.n_panels(), 0.);
+        pressure_count.assign(panels.n_panels(), 0);
+      }
+    const std::size_t ng = ghost.size();
+    all_x.insert(all_x.end(), ghost.position.begin(), ghost.position.end());
+    all_v.insert(all_v.end(), ghost.velocity.begin(), ghost.velocity.end());
+    all_rho.insert(all_rho.end(), ghost.density.begin(), ghost.density.end());
+    all_p.insert(all_p.end(), ghost.pressure.begin(), ghost.pressure.end());
+    all_omega.insert(all_omega.end(), ghost.volume.begin(), ghost.volume.end());
+    all_R.insert(all_R.end(), ghost.radius.begin(), ghost.radius.end());
+
+    // Neighbour search with mixed radii: cells of size max R_i.
+    cells.build(all_x, n + ng, radius_max, 64 * (n + ng) + 1000000);
+    neighbors.build(cells, all_x, all_R, n);
+    n_pairs += neighbors.n_pairs();
+
+    const bool needs_gradients =
+      scheme == Scheme::delta_sph || reconstruction == Reconstruction::muscl;
+    if (needs_gradients)
+      gradient_sweep();
+
+    if (scheme == Scheme::delta_sph)
+      interaction_sweep<Scheme::delta_sph, false>(first_stage);
+    else if (reconstruction == Reconstruction::muscl)
+      interaction_sweep<Scheme::riemann, true>(first_stage);
+    else
+      interaction_sweep<Scheme::riemann, false>(first_stage);
+  }
+
+
+
+  Diagnostics
+  Solver::diagnostics() const
+  {
+    Diagnostics d;
+    d.time              = current_time;
+    d.E_P               = ledger.E_P;
+    d.E_K               = ledger.E_K;
+    d.E_C               = ledger.E_C;
+    d.E_V               = ledger.E_V;
+    d.E_TOT             = ledger.total();
+    d.E_M               = ledger.mechanical();
+    d.E_body_fluid      = ledger.E_bf;
+    d.closure           = ledger.closure();
+    d.boundary_force    = boundary_force_stage1;
+    d.n_particles       = fluid.n_owned();
+    d.n_ghosts          = ghost.size();
+    d.n_steps           = n_steps;
+    d.n_pair_interactions = n_pairs;
+
+    // Sums over fixed blocks, added in block order (thread independent).
+    const std::size_t n  = fluid.n_owned();
+    const std::size_t nb = n_blocks_of(n);
+    std::vector<Real> ek(nb, 0.), ep(nb, 0.), m(nb, 0.);
+    std::vector<Vec2> mom(nb);
+    Real              vmax2 = 0., front = -std::numeric_limits<Real>::max();
+#pragma omp parallel for schedule(static) reduction(max : vmax2, front)
+    for (std::size_t b = 0; b < nb; ++b)
+      {
+        const std::size_t e = std::min(n, (b + 1) * particle_block_size);
+        for (std::size_t i = b * particle_block_size; i < e; ++i)
+          {
+            const Real mi = fluid.mass[i];
+            const Real v2 = norm_square(fluid.velocity[i]);
+            ek[b] += 0.5 * mi * v2;
+            ep[b] -= mi * dot(prm.gravity, fluid.position[i]);
+            m[b] += mi;
+            mom[b] += mi * fluid.velocity[i];
+            vmax2 = std::max(vmax2, v2);
+            front = std::max(front, fluid.position[i].x);
+          }
+      }
+    for (std::size_t b = 0; b < nb; ++b)
+      {
+        d.E_K_state += ek[b];
+        d.E_P_state += ep[b];
+        d.mass += m[b];
+        d.momentum += mom[b];
+      }
+    d.v_max   = std::sqrt(vmax2);
+    d.front_x = front;
+    return d;
+  }
+
+
+
+  Real
+  Solver::probe_pressure(const Vec2 &point) const
+  {
+    // Shepard normalization over the fluid particles (serial: fixed order).
+    Real num = 0., den = 0.;
+    for (std::size_t j = 0; j < fluid.n_owned(); ++j)
+      {
+        const Real R = fluid.radius[j];
+        const Real r2 = norm_square(point - fluid.position[j]);
+        if (r2 >= R * R)
+          continue;
+        const Real w = WendlandC2Kernel::value(std::sqrt(r2), R) * fluid.volume[j];
+        num += w * fluid.pressure[j];
+        den += w;
+      }
+    return den > 0. ? num / den : 0.;
+  }
+
+
+
+  std::vector<std::pair<std::string, Real>>
+  Solver::probe_values() const
+  {
+    std::vector<std::pair<std::string, Real>> out;
+    for (const auto &p : prm.probes)
+      out.emplace_back(p.name, probe_pressure(p.position));
+    return out;
+  }
+} // namespace fsi::sph

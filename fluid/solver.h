@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solver.h
+ * @brief sph::Solver: the narrow public interface of the SPH fluid.
+ */
+#ifndef FSI_FLUID_SOLVER_H
+#define FSI_FLUID_SOLVER_H
+
+#include "fluid/cell_list.h"
+#include "fluid/energy_ledger.h"
+#include "fluid/equation_of_state.h"
+#include "fluid/panel_boundary.h"
+#include "fluid/parameters.h"
+#include "fluid/particle_set.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fsi::sph
+{
+  /** Loads of the fluid on one panel, from the last step (per unit depth). */
+  struct PanelLoad
+  {
+    /** Averaged pressure P_k of eq. (1) over the particles within R_i of the
+     * panel on its wet side, at the first RK stage of the last step [Pa]
+     * (0 if there is none). */
+    Real averaged_pressure = 0.;
+    /** N_a of eq. (1). */
+    unsigned int n_averaged = 0;
+    /** Force-conservative force of the fluid on the panel, eq. (44), at the
+     * first RK stage of the last step (the state at the start of the step)
+     * [N/m]. */
+    Vec2 force;
+    /** The same force averaged with the RK4 weights over the last step
+     * [N/m]; force_rk_mean . v_panel dt is the work of the step. */
+    Vec2 force_rk_mean;
+    /** The panel's share of dE_body/fluid/dt (eq. 29 / 40), averaged with
+     * the RK4 weights over the last step [W/m]. */
+    Real power = 0.;
+    /** The panel's share of E_body/fluid since the start [J/m]. */
+    Real work = 0.;
+  };
+
+  /** Global quantities of the fluid at the current time. */
+  struct Diagnostics
+  {
+    Real time = 0.;         ///< [s]
+    Real E_P  = 0.;         ///< potential energy from y = 0, eq. (18) [J/m]
+    Real E_K  = 0.;         ///< kinetic energy, eq. (21) [J/m]
+    Real E_C  = 0.;         ///< compressible energy, eq. (26) [J/m]
+    Real E_V  = 0.;         ///< dissipated energy, eq. (27) / (39) [J/m]
+    Real E_TOT = 0.;        ///< E_P + E_K + E_C + E_V, eq. (10) [J/m]
+    Real E_M   = 0.;        ///< E_P + E_K [J/m]
+    Real E_body_fluid = 0.; ///< eq. (29) / (40) integrated [J/m]
+    Real closure = 0.;      ///< (E_TOT - E_TOT(0)) - E_body_fluid, eq. (28) [J/m]
+    Real E_K_state = 0.;    ///< sum 1/2 m v^2 from the particles [J/m]
+    Real E_P_state = 0.;    ///< -sum m g . x from the particles [J/m]
+    Real mass = 0.;         ///< sum m_i [kg/m]
+    Vec2 momentum;          ///< sum m_i v_i [kg/s per m]
+    Vec2 boundary_force;    ///< force of the ghosts on the fluid at the first
+                            ///< RK stage of the last step: sum m_i (a_i - g) [N/m]
+    Real v_max   = 0.;      ///< largest particle speed [m/s]
+    Real front_x = 0.;      ///< largest x of a fluid particle [m]
+    std::size_t n_particles = 0;        ///< fluid particles
+    std::size_t n_ghosts    = 0;        ///< ghosts at the last stage
+    unsigned long long n_steps = 0;     ///< RK4 steps taken
+    unsigned long long n_pair_interactions = 0; ///< ordered pairs (i, j), r_ij < R_ij,
+                                                ///< over all stages since the start
+  };
+
+  /**
+   * The SPH fluid solver (doc/theory/sph.md): delta-SPH (eqs. 11-14) or
+   * Riemann-SPH (eqs. 30-34), RK4 in time, free-slip ghost particles
+   * (eqs. 16-17) across rigid walls and moving panel groups, and the energy
+   * ledger of section 3.
+   *
+   * Typical use:
+   * @code
+   *   sph::Solver fluid(parameters);     // validates; walls become groups 0..
+   *   fluid.initialize();                // particles
+   *   const unsigned g = fluid.add_panel_group(panels);
+   *   while (...)
+   *     {
+   *       fluid.set_panel_kinematics(g, panels_now);
+   *       fluid.step(fluid.stable_time_step());
+   *       const auto &loads = fluid.panel_loads(g);
+   *     }
+   * @endcode
+   */
+  class Solver
+  {
+  public:
+    /** Validate @p parameters (throws InputError) and add the walls of the
+     * parameters as panel groups 0, ..., walls.size() - 1. */
+    explicit Solver(const Parameters &parameters);
+
+    /** Generate the particles and reset time and energies. */
+    void
+    initialize();
+
+    /** Add a panel group (e.g. FE faces) at the current time; returns its
+     * id. Panels move with their velocities during a step. */
+    unsigned int
+    add_panel_group(const std::vector<PanelKinematics> &panels);
+
+    /** Set positions and velocities of a group's panels at the current time.
+     * The velocities are used during the next step (CPS: data at t^n). */
+    void
+    set_panel_kinematics(unsigned int group, const std::vector<PanelKinematics> &panels);
+
+    /** Current kinematics of a group (positions advanced by the steps). */
+    std::vector<PanelKinematics>
+    panel_kinematics(unsigned int group) const;
+
+    /** Number of panel groups, walls included. */
+    unsigned int
+    n_panel_groups() const;
+
+    /** The time step: `Fixed time step` if set, else
+     * min(CFL min_i R_i / C_0 (eq. 9), C_f sqrt(min_i R_i / |g|)) [s]. */
+    Real
+    stable_time_step() const;
+
+    /** One RK4 step of size @p dt [s]. Throws RuntimeError if a particle
+     * crosses a wall (the state is then that of the end of the step). */
+    void
+    step(Real dt);
+
+    /** Current time [s]. */
+    Real
+    time() const
+    {
+      return current_time;
+    }
+
+    /** Energies, closure and global quantities at the current time. */
+    Diagnostics
+    diagnostics() const;
+
+    /** Loads on the panels of @p group, from the last step. */
+    const std::vector<PanelLoad> &
+    panel_loads(unsigned int group) const;
+
+    /** Shepard-normalized pressure at @p point [Pa]:
+     * sum_j P_j W_j omega_j / sum_j W_j omega_j over the fluid particles with
+     * |x - x_j| < R_j; 0 if there is none. */
+    Real
+    probe_pressure(const Vec2 &point) const;
+
+    /** (name, pressure) of the probes of the parameters. */
+    std::vector<std::pair<std::string, Real>>
+    probe_values() const;
+
+    /** The particles (read access; positions, velocity, pressure, density,
+     * volume, mass, radius of the owned range [0, n_owned())). */
+    const ParticleSet &
+    particles() const
+    {
+      return fluid;
+    }
+
+    /** The ghosts of the last RK stage (for output and tests). */
+    const GhostSet &
+    ghosts() const
+    {
+      return ghost;
+    }
+
+    /** The validated parameters. */
+    const Parameters &
+    parameters() const
+    {
+      return prm;
+    }
+
+  private:
+    /** Evaluate the rates of the state (xs, vs, rhos) at time offset tau. */
+    void
+    evaluate_stage(Real tau, bool first_stage);
+
+    /** The interaction sweep of one stage, for one scheme. */
+    template <Scheme scheme, bool muscl>
+    void
+    interaction_sweep(bool first_stage);
+
+    /** Renormalized gradients of the fluid particles and their ghosts. */
+    void
+    gradient_sweep();
+
+    /** Cell-sort the particles. */
+    void
+    reorder_particles();
+
+    Parameters          prm;
+    TaitEquationOfState eos;
+    Scheme              scheme;
+    Reconstruction      reconstruction;
+    Limiter             limiter;
+
+    ParticleSet   fluid;
+    PanelBoundary panels;
+    EnergyLedger  ledger;
+
+    Real               current_time = 0.;
+    unsigned long long n_steps      = 0;
+    unsigned long long n_pairs      = 0;
+    Real               radius_min   = 0.;
+    Real               radius_max   = 0.;
+    Vec2               boundary_force_stage1;
+
+    // Runge-Kutta state: start of step, accumulated slopes, stage state.
+    std::vector<Vec2> x0, v0, dx_acc, dv_acc;
+    std::vector<Real> rho0, drho_acc;
+    std::vector<Vec2> xs, vs;
+    std::vector<Real> rhos;
+
+    // Stage data of fluid [0, n) and ghosts [n, n + n_ghosts).
+    std::vector<Vec2> all_x, all_v, grad_rho, grad_p;
+    std::vector<Mat2> grad_v;
+    std::vector<Real> all_rho, all_p, all_omega, all_R;
+    std::vector<Vec2> accel;
+    std::vector<Real> drho;
+    GhostSet          ghost;
+    CellList          cells;
+    NeighborList      neighbors;
+    std::vector<PanelGeometry> geometry;
+
+    // Per-block partial sums, reduced in block order.
+    std::vector<EnergyRates> block_rates;
+    std::vector<Vec2>        block_force;       ///< n_blocks x n_panels
+    std::vector<Real>        block_power;       ///< n_blocks x n_panels
+    std::vector<Vec2>        block_boundary;    ///< n_blocks
+    EnergyRates              stage_rates;
+    std::vector<Vec2>        stage_force;       ///< per panel
+    std::vector<Real>        stage_power;       ///< per panel
+    std::vector<Real>        pressure_sum;
+    std::vector<std::uint32_t> pressure_count;
+
+    std::vector<std::vector<PanelLoad>> loads;
+  };
+} // namespace fsi::sph
+
+#endif

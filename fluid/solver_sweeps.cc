@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file solver_sweeps.cc
+ * @brief The particle-interaction sweeps of sph::Solver: renormalized
+ * gradients, and the delta-SPH (eqs. 12-14) and Riemann-SPH (eqs. 31-34)
+ * right-hand sides with their energy rates (eqs. 18-29, 39-40) and the panel
+ * loads (eq. 44). Every particle gathers its own sums (no atomics); block
+ * sums are added in block order.
+ */
+#include "fluid/errors.h"
+#include "fluid/kernel_wendland_c2.h"
+#include "fluid/riemann_solver.h"
+#include "fluid/solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fsi::sph
+{
+  void
+  Solver::gradient_sweep()
+  {
+    const std::size_t n      = fluid.n_owned();
+    const std::size_t n_all  = all_x.size();
+    const bool        delta  = (scheme == Scheme::delta_sph);
+    grad_rho.resize(n_all);
+    grad_p.resize(n_all);
+    grad_v.resize(n_all);
+
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const Vec2 xi = all_x[i], vi = all_v[i];
+        const Real Ri = all_R[i], rhoi = all_rho[i], pi = all_p[i];
+        Mat2       A; // sum_j grad_i W_ij (x_j - x_i)^T omega_j
+        Vec2       s_rho, s_p, s_vx, s_vy;
+        for (const ParticleIndex *jp = neighbors.begin(i); jp != neighbors.end(i); ++jp)
+          {
+            const ParticleIndex j   = *jp;
+            const Vec2          xij = xi - all_x[j];
+            const Real          Rij = 0.5 * (Ri + all_R[j]);
+            const Vec2 G = (WendlandC2Kernel::gradient_factor(norm_square(xij), Rij)
+                            * all_omega[j]) * xij;
+            A.xx -= G.x * xij.x;
+            A.xy -= G.x * xij.y;
+            A.yx -= G.y * xij.x;
+            A.yy -= G.y * xij.y;
+            if (delta)
+              s_rho += (all_rho[j] - rhoi) * G;
+            else
+              {
+                s_p += (all_p[j] - pi) * G;
+                s_vx += (all_v[j].x - vi.x) * G;
+                s_vy += (all_v[j].y - vi.y) * G;
+              }
+          }
+        // Renormalization (gradient exact for linear fields). Near a free
+        // surface A degenerates; there the uncorrected sum is used.
+        const Real det = determinant(A);
+        Mat2       L   = Mat2::identity();
+        if (det > 0.1)
+          L = {A.yy / det, -A.xy / det, -A.yx / det, A.xx / det};
+        if (delta)
+          grad_rho[i] = L * s_rho;
+        else
+          {
+            grad_p[i]       = L * s_p;
+            const Vec2 gx   = L * s_vx, gy = L * s_vy;
+            grad_v[i]       = {gx.x, gx.y, gy.x, gy.y};
+          }
+      }
+
+    // Ghosts: the mirrored gradient, with the hydrostatic part of eq. (16)
+    // continued instead of mirrored: grad phi_G = M grad phi_i + (I - M) grad phi_hyd.
+    const std::size_t ng = ghost.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t g = 0; g < ng; ++g)
+      {
+        const ParticleIndex i  = ghost.mother[g];
+        const Mat2         &M  = ghost.mirror[g];
+        const Mat2          IM = {1. - M.xx, -M.xy, -M.yx, 1. - M.yy};
+        const Vec2 hyd_p = all_rho[i] * prm.gravity; // grad P of hydrostatics
+        if (delta)
+          {
+            const Real c = eos.sound_speed(all_rho[i]);
+            grad_rho[n + g] = M * grad_rho[i] + IM * (hyd_p / (c * c));
+          }
+        else
+          {
+            grad_p[n + g] = M * grad_p[i] + IM * hyd_p;
+            grad_v[n + g] = M * grad_v[i] * transpose(M);
+          }
+      }
+  }
+
+
+
+  template <Scheme scheme, bool muscl>
+  void
+  Solver::interaction_sweep(const bool first_stage)
+  {
+    const std::size_t n        = fluid.n_owned();
+    const std::size_t np       = panels.n_panels();
+    const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
+    const Vec2        g        = prm.gravity;
+    const Real        c0       = prm.speed_of_sound;
+    const Real        rho0     = prm.reference_density;
+    const Real        alpha    = prm.alpha_delta;
+    const Real        delta    = prm.delta_delta;
+    const Limiter     lim      = limiter;
+
+    accel.resize(n);
+    drho.resize(n);
+    block_rates.assign(n_blocks, EnergyRates());
+    block_force.assign(n_blocks * np, Vec2());
+    block_power.assign(n_blocks * np, 0.);
+    block_boundary.assign(n_blocks, Vec2());
+
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      {
+        EnergyRates       rates;
+        Vec2              boundary;
+        Vec2             *bforce = block_force.data() + b * np;
+        Real             *bpower = block_power.data() + b * np;
+        const std::size_t i_end  = std::min(n, (b + 1) * particle_block_size);
+        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
+          {
+            const Vec2 xi = all_x[i], vi = all_v[i];
+            const Real Ri = all_R[i], rhoi = all_rho[i], pi = all_p[i];
+            const Real wi = all_omega[i];
+            Vec2       force;   // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
+            Real       drho_i = 0.;
+            Real       ev     = 0.; // dE_V/dt / omega_i
+            Real       ebf    = 0.; // dE_body/fluid/dt / omega_i
+            for (const ParticleIndex *jp = neighbors.begin(i); jp != neighbors.end(i); ++jp)
+              {
+                const ParticleIndex j   = *jp;
+                const Vec2          xij = xi - all_x[j];
+                const Real          r2  = norm_square(xij);
+                const Real          Rij = 0.5 * (Ri + all_R[j]);
+                const Vec2 G  = WendlandC2Kernel::gradient_factor(r2, Rij) * xij;
+                const Vec2 vj = all_v[j];
+                const Real pj = all_p[j], rhoj = all_rho[j], wj = all_omega[j];
+                const Real dvG = dot(vj - vi, G);
+                Real       fterm; // -(P_i + P_j) + Pi_ij, eq. (13) / (38)
+                Real       visc;  // Pi_ij or Pi'_ij
+                if constexpr (scheme == Scheme::delta_sph)
+                  {
+                    // eq. (14), with x_ji = x_j - x_i in psi (Antuono et
+                    // al.: diffusion from high to low density).
+                    const Real h   = 0.5 * Rij;
+                    const Real eta = 1. / (r2 + 0.01 * h * h);
+                    visc           = alpha * h * c0 * rho0 * dot(xij, vi - vj) * eta;
+                    const Real bracket =
+                      (rhoj - rhoi) + 0.5 * dot(grad_rho[i] + grad_rho[j], xij);
+                    const Real psiG = -2. * delta * h * c0 * bracket * eta * dot(xij, G);
+                    fterm = -(pi + pj) + visc;
+                    drho_i += (-rhoi * dvG + psiG) * wj;        // eq. (12)
+                    ev += (-(pi / rhoi) * psiG + 0.5 * visc * dvG) * wj; // eqs. (25), (27)
+                  }
+                else
+                  {
+                    // Linearized Riemann problem along e = (x_j - x_i)/r.
+                    if (r2 == 0.)
+                      continue;
+                    const Real r  = std::sqrt(r2);
+                    const Vec2 e  = (-1. / r) * xij;
+                    const Real ui = dot(vi, e), uj = dot(vj, e);
+                    Real       pl = pi, pr = pj, ul = ui, ur = uj;
+                    if constexpr (muscl)
+                      {
+                        // MUSCL: limited linear extrapolation to the mid point.
+                        const Vec2 xji = -xij;
+                        const Real dp  = pj - pi, du = uj - ui;
+                        pl = pi + 0.5 * limit_slope(dot(grad_p[i], xji), dp, lim);
+                        pr = pj - 0.5 * limit_slope(dot(grad_p[j], xji), dp, lim);
+                        ul = ui + 0.5 * limit_slope(dot(e, grad_v[i] * xji), du, lim);
+                        ur = uj - 0.5 * limit_slope(dot(e, grad_v[j] * xji), du, lim);
+                      }
+                    const Real rho_m = 0.5 * (rhoi + rhoj);
+                    const Real Z     = rho_m * eos.sound_speed(rho_m);
+                    const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z);
+                    const Real eG = dot(e, G);
+                    fterm = -2. * star.pressure;                          // eq. (33)
+                    visc  = pi + pj - 2. * star.pressure;                 // eq. (36)
+                    drho_i += -2. * rhoi * (star.velocity - ui) * eG * wj; // eq. (34)
+                    const Real psiG = -rhoi * (2. * star.velocity - ui - uj) * eG; // eq. (35)
+                    ev += (-(pi / rhoi) * psiG + 0.5 * visc * dvG) * wj;  // eq. (39)
+                  }
+                force += (fterm * wj) * G;
+                if (j >= n)
+                  {
+                    // A ghost: boundary power, eq. (29) / (40), and the
+                    // force of the fluid on the panel, eq. (44).
+                    const std::size_t gi = j - n;
+                    const Real pair_power =
+                      (-(pi * dot(vj, G) + pj * dot(vi, G)) + 0.5 * visc * dot(vj + vi, G)) * wj;
+                    ebf += pair_power;
+                    const Vec2 f_on_body = (-fterm * wi * wj) * G;
+                    const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
+                    if (pb < 0)
+                      {
+                        bforce[pa] += f_on_body;
+                        bpower[pa] += wi * pair_power;
+                      }
+                    else
+                      {
+                        // Corner ghost: the force split along the two normals,
+                        // the power along the wall parts of v_G (see
+                        // doc/theory/sph.md, "Panel loads").
+                        const Vec2 na = geometry[pa].normal, nb = geometry[pb].normal;
+                        const Real det = cross(na, nb);
+                        const Real ca  = cross(f_on_body, nb) / det;
+                        const Real cb  = cross(na, f_on_body) / det;
+                        bforce[pa] += ca * na;
+                        bforce[pb] += cb * nb;
+                        const Real common = (-pi + 0.5 * visc) * wj * wi;
+                        const Real powa   = common * dot(ghost.wall_a[gi], G);
+                        const Real powb   = common * dot(ghost.wall_b[gi], G);
+                        const Real rest   = wi * pair_power - powa - powb;
+                        bpower[pa] += powa + 0.5 * rest;
+                        bpower[pb] += powb + 0.5 * rest;
+                      }
+                  }
+              }
+            const Real mi = fluid.mass[i];
+            const Vec2 ai = force / rhoi + g; // eq. (13) / (33)
+            accel[i]      = ai;
+            drho[i]       = drho_i;
+            rates.potential += -mi * dot(vi, g);          // eq. (18)
+            rates.kinetic += mi * dot(vi, ai);            // eq. (21)
+            rates.compressible += wi * pi / rhoi * drho_i; // eq. (26)
+            rates.viscous += wi * ev;                     // eq. (27) / (39)
+            rates.body_fluid += wi * ebf;                 // eq. (29) / (40)
+            if (first_stage)
+              boundary += (wi * rhoi) * (ai - g);
+          }
+        block_rates[b] = rates;
+        block_boundary[b] = boundary;
+      }
+
+    // Ordered reductions.
+    stage_rates = EnergyRates();
+    stage_force.assign(np, Vec2());
+    stage_power.assign(np, 0.);
+    Vec2 boundary;
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      {
+        stage_rates += block_rates[b];
+        boundary += block_boundary[b];
+        for (std::size_t k = 0; k < np; ++k)
+          {
+            stage_force[k] += block_force[b * np + k];
+            stage_power[k] += block_power[b * np + k];
+          }
+      }
+    if (first_stage)
+      boundary_force_stage1 = boundary;
+  }
+
+  template void Solver::interaction_sweep<Scheme::delta_sph, false>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, false>(bool);
+} // namespace fsi::sph
