@@ -6,6 +6,7 @@
  * neighbour pair counts once from each side); one RK4 step is four sweeps.
  *
  * Usage: sph_throughput [--steps N] [--peer-steps N] [--peer-only] [--quick]
+ *                       [--threads N]   (only this thread count; default 1 and 2)
  */
 #include "fluid/solver.h"
 
@@ -18,6 +19,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace fsi::sph;
 
@@ -76,7 +78,7 @@ namespace
 int
 main(int argc, char **argv)
 {
-  int  steps = 20, peer_steps = 1000;
+  int  steps = 20, peer_steps = 1000, only_threads = 0;
   bool peer_only = false, quick = false;
   for (int a = 1; a < argc; ++a)
     {
@@ -84,13 +86,17 @@ main(int argc, char **argv)
         steps = std::atoi(argv[++a]);
       else if (!std::strcmp(argv[a], "--peer-steps") && a + 1 < argc)
         peer_steps = std::atoi(argv[++a]);
+      else if (!std::strcmp(argv[a], "--threads") && a + 1 < argc)
+        only_threads = std::atoi(argv[++a]);
       else if (!std::strcmp(argv[a], "--peer-only"))
         peer_only = true;
       else if (!std::strcmp(argv[a], "--quick"))
         quick = true;
       else
         {
-          std::fprintf(stderr, "usage: %s [--steps N] [--peer-steps N] [--peer-only] [--quick]\n",
+          std::fprintf(stderr,
+                       "usage: %s [--steps N] [--peer-steps N] [--peer-only] [--quick] "
+                       "[--threads N]\n",
                        argv[0]);
           return 2;
         }
@@ -98,7 +104,10 @@ main(int argc, char **argv)
 
   // Like-for-like with the peer code: 1 m x 2 m column in a 4 m x 3 m tank,
   // dx = 0.01 m (20,000 particles), R = 2.83 dx, C_0 = 88.6 m/s, from rest.
-  for (const int threads : {1, 2})
+  std::vector<int> thread_counts = {1, 2};
+  if (only_threads > 0)
+    thread_counts = {only_threads};
+  for (const int threads : thread_counts)
     run("peer", dam_break("Riemann", 1., 2., 4., 3., 0.01, 2.83, 88.6), threads, peer_steps);
   if (peer_only)
     return 0;
@@ -108,7 +117,7 @@ main(int argc, char **argv)
   for (const double dx : sizes)
     for (const double ratio : {4., 3.})
       for (const char *scheme : {"Riemann", "delta-SPH"})
-        for (const int threads : {1, 2})
+        for (const int threads : thread_counts)
           {
             if (quick && (dx < sizes[0] || threads == 1))
               continue;

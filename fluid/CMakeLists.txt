@@ -13,5 +13,6 @@ add_library(fsi_fluid STATIC
 target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsi_fluid PUBLIC OpenMP::OpenMP_CXX)
 target_compile_features(fsi_fluid PUBLIC cxx_std_17)
-target_compile_options(fsi_fluid PRIVATE $<$<CONFIG:Release>:-O3>)
+# -fno-math-errno lets sqrt inline (results are unchanged: no errno users).
+target_compile_options(fsi_fluid PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno)
 fsi_set_warnings(fsi_fluid)

@@ -52,6 +52,18 @@ namespace fsi::sph
       return -gradient_constant / (R2 * R2) * q * q * q;
     }
 
+    /** The same factor F from the distance r and the inverse support radius
+     * 1/R (the form used in the sweeps: no division, one sqrt saved). */
+    static Real
+    gradient_factor_from_distance(const Real r, const Real inv_R)
+    {
+      const Real q = 1. - r * inv_R;
+      if (q <= 0.)
+        return 0.;
+      const Real inv_R2 = inv_R * inv_R;
+      return -gradient_constant * (inv_R2 * inv_R2) * (q * q * q);
+    }
+
     /** grad_i W(x_i - x_j, R) for x_ij = x_i - x_j [1/m^3]. */
     static Vec2
     gradient(const Vec2 &x_ij, const Real R)

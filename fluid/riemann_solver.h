@@ -38,10 +38,23 @@ namespace fsi::sph
                            const Real u_left,
                            const Real p_right,
                            const Real u_right,
-                           const Real impedance)
+                           const Real impedance,
+                           const Real half_inverse_impedance)
   {
     return {0.5 * (p_left + p_right) + 0.5 * impedance * (u_left - u_right),
-            0.5 * (u_left + u_right) + 0.5 * (p_left - p_right) / impedance};
+            0.5 * (u_left + u_right) + half_inverse_impedance * (p_left - p_right)};
+  }
+
+  /** The same with the impedance only (one division more). */
+  inline RiemannState
+  solve_linearized_riemann(const Real p_left,
+                           const Real u_left,
+                           const Real p_right,
+                           const Real u_right,
+                           const Real impedance)
+  {
+    return solve_linearized_riemann(p_left, u_left, p_right, u_right, impedance,
+                                    0.5 / impedance);
   }
 
   /** Slope limiters for the MUSCL reconstruction. */
@@ -59,10 +72,14 @@ namespace fsi::sph
   inline Real
   limit_slope(const Real a, const Real b, const Limiter limiter)
   {
+    if (limiter == Limiter::minmod)
+      {
+        // Branch-free minmod: (sign a + sign b)/2 min(|a|, |b|).
+        const Real fa = std::fabs(a), fb = std::fabs(b);
+        return (std::copysign(0.5, a) + std::copysign(0.5, b)) * (fa < fb ? fa : fb);
+      }
     if (a * b <= 0.)
       return 0.;
-    if (limiter == Limiter::minmod)
-      return (a > 0.) ? std::min(a, b) : std::max(a, b);
     return 2. * a * b / (a + b); // van Leer
   }
 } // namespace fsi::sph

@@ -286,6 +286,9 @@ namespace fsi::sph
     all_p.insert(all_p.end(), ghost.pressure.begin(), ghost.pressure.end());
     all_omega.insert(all_omega.end(), ghost.volume.begin(), ghost.volume.end());
     all_R.insert(all_R.end(), ghost.radius.begin(), ghost.radius.end());
+    all_inv_R.resize(all_R.size());
+    for (std::size_t k = 0; k < all_R.size(); ++k)
+      all_inv_R[k] = 1. / all_R[k];
 
     // Neighbour search with mixed radii: cells of size max R_i.
     cells.build(all_x, n + ng, radius_max, 64 * (n + ng) + 1000000);

@@ -218,7 +218,7 @@ namespace fsi::sph
     // Stage data of fluid [0, n) and ghosts [n, n + n_ghosts).
     std::vector<Vec2> all_x, all_v, grad_rho, grad_p;
     std::vector<Mat2> grad_v;
-    std::vector<Real> all_rho, all_p, all_omega, all_R;
+    std::vector<Real> all_rho, all_p, all_omega, all_R, all_inv_R;
     std::vector<Vec2> accel;
     std::vector<Real> drho;
     GhostSet          ghost;

@@ -31,15 +31,17 @@ namespace fsi::sph
     for (std::size_t i = 0; i < n; ++i)
       {
         const Vec2 xi = all_x[i], vi = all_v[i];
-        const Real Ri = all_R[i], rhoi = all_rho[i], pi = all_p[i];
+        const Real Ri = all_R[i], inv_Ri = all_inv_R[i], rhoi = all_rho[i], pi = all_p[i];
         Mat2       A; // sum_j grad_i W_ij (x_j - x_i)^T omega_j
         Vec2       s_rho, s_p, s_vx, s_vy;
         for (const ParticleIndex *jp = neighbors.begin(i); jp != neighbors.end(i); ++jp)
           {
-            const ParticleIndex j   = *jp;
-            const Vec2          xij = xi - all_x[j];
-            const Real          Rij = 0.5 * (Ri + all_R[j]);
-            const Vec2 G = (WendlandC2Kernel::gradient_factor(norm_square(xij), Rij)
+            const ParticleIndex j      = *jp;
+            const Vec2          xij    = xi - all_x[j];
+            const Real          Rj     = all_R[j];
+            const Real          inv_Rij = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj); // 1/R_ij
+            const Vec2 G = (WendlandC2Kernel::gradient_factor_from_distance(
+                              std::sqrt(norm_square(xij)), inv_Rij)
                             * all_omega[j]) * xij;
             A.xx -= G.x * xij.x;
             A.xy -= G.x * xij.y;
@@ -108,6 +110,10 @@ namespace fsi::sph
     const Real        alpha    = prm.alpha_delta;
     const Real        delta    = prm.delta_delta;
     const Limiter     lim      = limiter;
+    // Acoustic impedance of the linearized Riemann solver: the reference
+    // state rho_0 C_0 (doc/theory/sph.md eq. R1).
+    const Real        Z        = rho0 * c0;
+    const Real        half_inv_Z = 0.5 / Z;
 
     accel.resize(n);
     drho.resize(n);
@@ -127,7 +133,7 @@ namespace fsi::sph
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
             const Vec2 xi = all_x[i], vi = all_v[i];
-            const Real Ri = all_R[i], rhoi = all_rho[i], pi = all_p[i];
+            const Real Ri = all_R[i], inv_Ri = all_inv_R[i], rhoi = all_rho[i], pi = all_p[i];
             const Real wi = all_omega[i];
             Vec2       force;   // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
             Real       drho_i = 0.;
@@ -138,8 +144,11 @@ namespace fsi::sph
                 const ParticleIndex j   = *jp;
                 const Vec2          xij = xi - all_x[j];
                 const Real          r2  = norm_square(xij);
-                const Real          Rij = 0.5 * (Ri + all_R[j]);
-                const Vec2 G  = WendlandC2Kernel::gradient_factor(r2, Rij) * xij;
+                const Real          r   = std::sqrt(r2);
+                const Real          Rj  = all_R[j];
+                // 1/R_ij with R_ij = (R_i + R_j)/2, symmetric in i and j.
+                const Real inv_Rij = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj);
+                const Vec2 G  = WendlandC2Kernel::gradient_factor_from_distance(r, inv_Rij) * xij;
                 const Vec2 vj = all_v[j];
                 const Real pj = all_p[j], rhoj = all_rho[j], wj = all_omega[j];
                 const Real dvG = dot(vj - vi, G);
@@ -149,7 +158,7 @@ namespace fsi::sph
                   {
                     // eq. (14), with x_ji = x_j - x_i in psi (Antuono et
                     // al.: diffusion from high to low density).
-                    const Real h   = 0.5 * Rij;
+                    const Real h   = 0.5 / inv_Rij;
                     const Real eta = 1. / (r2 + 0.01 * h * h);
                     visc           = alpha * h * c0 * rho0 * dot(xij, vi - vj) * eta;
                     const Real bracket =
@@ -164,7 +173,6 @@ namespace fsi::sph
                     // Linearized Riemann problem along e = (x_j - x_i)/r.
                     if (r2 == 0.)
                       continue;
-                    const Real r  = std::sqrt(r2);
                     const Vec2 e  = (-1. / r) * xij;
                     const Real ui = dot(vi, e), uj = dot(vj, e);
                     Real       pl = pi, pr = pj, ul = ui, ur = uj;
@@ -178,9 +186,7 @@ namespace fsi::sph
                         ul = ui + 0.5 * limit_slope(dot(e, grad_v[i] * xji), du, lim);
                         ur = uj - 0.5 * limit_slope(dot(e, grad_v[j] * xji), du, lim);
                       }
-                    const Real rho_m = 0.5 * (rhoi + rhoj);
-                    const Real Z     = rho_m * eos.sound_speed(rho_m);
-                    const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z);
+                    const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z, half_inv_Z);
                     const Real eG = dot(e, G);
                     fterm = -2. * star.pressure;                          // eq. (33)
                     visc  = pi + pj - 2. * star.pressure;                 // eq. (36)
