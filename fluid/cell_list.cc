@@ -141,6 +141,16 @@ namespace fsi::sph
 
 
 
+  void
+  NeighborList::prepare(const std::size_t n_targets)
+  {
+    blocks.resize((n_targets + particle_block_size - 1) / particle_block_size);
+    first.resize(n_targets);
+    last.resize(n_targets);
+  }
+
+
+
   std::size_t
   NeighborList::n_pairs() const
   {

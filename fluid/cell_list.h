@@ -102,6 +102,27 @@ namespace fsi::sph
     std::size_t
     n_pairs() const;
 
+    /** @name Filling the lists from a fused sweep (see Solver::gradient_sweep):
+     * prepare(n), then per block b: block(b).clear(), and for every target i
+     * of the block set_range(i, first, last) with offsets into block(b). */
+    ///@{
+    void
+    prepare(std::size_t n_targets);
+
+    std::vector<ParticleIndex> &
+    block(const std::size_t b)
+    {
+      return blocks[b];
+    }
+
+    void
+    set_range(const std::size_t i, const std::uint32_t begin_offset, const std::uint32_t end_offset)
+    {
+      first[i] = begin_offset;
+      last[i]  = end_offset;
+    }
+    ///@}
+
   private:
     std::vector<std::vector<ParticleIndex>> blocks;
     std::vector<std::uint32_t>              first; ///< offset of i in its block

@@ -292,13 +292,13 @@ namespace fsi::sph
 
     // Neighbour search with mixed radii: cells of size max R_i.
     cells.build(all_x, n + ng, radius_max, 64 * (n + ng) + 1000000);
-    neighbors.build(cells, all_x, all_R, n);
-    n_pairs += neighbors.n_pairs();
-
     const bool needs_gradients =
       scheme == Scheme::delta_sph || reconstruction == Reconstruction::muscl;
     if (needs_gradients)
-      gradient_sweep();
+      gradient_sweep(); // builds the neighbour lists too
+    else
+      neighbors.build(cells, all_x, all_R, n);
+    n_pairs += neighbors.n_pairs();
 
     if (scheme == Scheme::delta_sph)
       interaction_sweep<Scheme::delta_sph, false>(first_stage);

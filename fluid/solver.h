@@ -184,7 +184,8 @@ namespace fsi::sph
     void
     interaction_sweep(bool first_stage);
 
-    /** Renormalized gradients of the fluid particles and their ghosts. */
+    /** Neighbour lists and renormalized gradients of the fluid particles
+     * (one fused pass), then the gradients of the ghosts. */
     void
     gradient_sweep();
 

@@ -20,55 +20,81 @@ namespace fsi::sph
   void
   Solver::gradient_sweep()
   {
-    const std::size_t n      = fluid.n_owned();
-    const std::size_t n_all  = all_x.size();
-    const bool        delta  = (scheme == Scheme::delta_sph);
+    // Fused with the neighbour search: the pairs found are stored in the
+    // neighbour list and, at the same time, summed into the renormalized
+    // gradients (one pass over the candidates instead of two).
+    const std::size_t n       = fluid.n_owned();
+    const std::size_t n_all   = all_x.size();
+    const bool        delta   = (scheme == Scheme::delta_sph);
+    const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
     grad_rho.resize(n_all);
     grad_p.resize(n_all);
     grad_v.resize(n_all);
+    neighbors.prepare(n);
 
-#pragma omp parallel for schedule(dynamic, 64)
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < n_blocks; ++b)
       {
-        const Vec2 xi = all_x[i], vi = all_v[i];
-        const Real Ri = all_R[i], inv_Ri = all_inv_R[i], rhoi = all_rho[i], pi = all_p[i];
-        Mat2       A; // sum_j grad_i W_ij (x_j - x_i)^T omega_j
-        Vec2       s_rho, s_p, s_vx, s_vy;
-        for (const ParticleIndex *jp = neighbors.begin(i); jp != neighbors.end(i); ++jp)
+        std::vector<ParticleIndex> &list  = neighbors.block(b);
+        list.clear();
+        const std::size_t           i_end = std::min(n, (b + 1) * particle_block_size);
+        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
-            const ParticleIndex j      = *jp;
-            const Vec2          xij    = xi - all_x[j];
-            const Real          Rj     = all_R[j];
-            const Real          inv_Rij = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj); // 1/R_ij
-            const Vec2 G = (WendlandC2Kernel::gradient_factor_from_distance(
-                              std::sqrt(norm_square(xij)), inv_Rij)
-                            * all_omega[j]) * xij;
-            A.xx -= G.x * xij.x;
-            A.xy -= G.x * xij.y;
-            A.yx -= G.y * xij.x;
-            A.yy -= G.y * xij.y;
+            const Vec2 xi = all_x[i], vi = all_v[i];
+            const Real Ri = all_R[i], inv_Ri = all_inv_R[i], rhoi = all_rho[i], pi = all_p[i];
+            Mat2       A; // sum_j grad_i W_ij (x_j - x_i)^T omega_j
+            Vec2       s_rho, s_p, s_vx, s_vy;
+            const auto first = static_cast<std::uint32_t>(list.size());
+            int        cx, cy;
+            cells.cell_coordinates(xi, cx, cy);
+            for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, cells.n_y - 1); ++jy)
+              {
+                const std::size_t row = static_cast<std::size_t>(jy) * cells.n_x;
+                const std::uint32_t k0 = cells.cell_start[row + std::max(cx - 1, 0)];
+                const std::uint32_t k1 = cells.cell_start[row + std::min(cx + 1, cells.n_x - 1) + 1];
+                for (std::uint32_t k = k0; k < k1; ++k)
+                  {
+                    const ParticleIndex j   = cells.sorted[k];
+                    const Vec2          xij = xi - all_x[j];
+                    const Real          r2  = norm_square(xij);
+                    const Real          Rj  = all_R[j];
+                    const Real          Rij = 0.5 * (Ri + Rj);
+                    if (!(r2 < Rij * Rij) || j == i)
+                      continue;
+                    list.push_back(j);
+                    const Real inv_Rij = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj); // 1/R_ij
+                    const Vec2 G = (WendlandC2Kernel::gradient_factor_from_distance(
+                                      std::sqrt(r2), inv_Rij)
+                                    * all_omega[j]) * xij;
+                    A.xx -= G.x * xij.x;
+                    A.xy -= G.x * xij.y;
+                    A.yx -= G.y * xij.x;
+                    A.yy -= G.y * xij.y;
+                    if (delta)
+                      s_rho += (all_rho[j] - rhoi) * G;
+                    else
+                      {
+                        s_p += (all_p[j] - pi) * G;
+                        s_vx += (all_v[j].x - vi.x) * G;
+                        s_vy += (all_v[j].y - vi.y) * G;
+                      }
+                  }
+              }
+            neighbors.set_range(i, first, static_cast<std::uint32_t>(list.size()));
+            // Renormalization (gradient exact for linear fields). Near a free
+            // surface A degenerates; there the uncorrected sum is used.
+            const Real det = determinant(A);
+            Mat2       L   = Mat2::identity();
+            if (det > 0.1)
+              L = {A.yy / det, -A.xy / det, -A.yx / det, A.xx / det};
             if (delta)
-              s_rho += (all_rho[j] - rhoi) * G;
+              grad_rho[i] = L * s_rho;
             else
               {
-                s_p += (all_p[j] - pi) * G;
-                s_vx += (all_v[j].x - vi.x) * G;
-                s_vy += (all_v[j].y - vi.y) * G;
+                grad_p[i]     = L * s_p;
+                const Vec2 gx = L * s_vx, gy = L * s_vy;
+                grad_v[i]     = {gx.x, gx.y, gy.x, gy.y};
               }
-          }
-        // Renormalization (gradient exact for linear fields). Near a free
-        // surface A degenerates; there the uncorrected sum is used.
-        const Real det = determinant(A);
-        Mat2       L   = Mat2::identity();
-        if (det > 0.1)
-          L = {A.yy / det, -A.xy / det, -A.yx / det, A.xx / det};
-        if (delta)
-          grad_rho[i] = L * s_rho;
-        else
-          {
-            grad_p[i]       = L * s_p;
-            const Vec2 gx   = L * s_vx, gy = L * s_vy;
-            grad_v[i]       = {gx.x, gx.y, gy.x, gy.y};
           }
       }
 
