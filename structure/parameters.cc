@@ -418,8 +418,9 @@ namespace fsi::structure
     {
       prm.declare_entry("Maximum iterations", "25", Patterns::Integer(1),
                         "Newton-Raphson iterations per step before the run stops.");
-      prm.declare_entry("Relative residual tolerance", "1e-10", Patterns::Double(0.),
-                        "Converged when |r| <= this times |r| of the step's first iteration.");
+      prm.declare_entry("Relative residual tolerance", "1e-8", Patterns::Double(0.),
+                        "Converged when |r| <= this times the largest of |r| at the step's first "
+                        "iteration, |f_int| and |f_ext| (free dofs).");
       prm.declare_entry("Absolute residual tolerance", "1e-8", Patterns::Double(0.),
                         "Converged when |r| <= this [N/m].");
     }

@@ -45,6 +45,15 @@ namespace fsi::structure
 
 
 
+  /** Thrown by the assembly when a deformation gradient has J <= 0. */
+  class InvertedElement : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+
+
   /** One straight face of a boundary part, in the current configuration. */
   struct InterfaceFace
   {
@@ -107,7 +116,12 @@ namespace fsi::structure
     const dealii::Vector<double> &velocity() const { return v; }
     const dealii::Vector<double> &acceleration() const { return a; }
 
-    const SolidEnergies &energies() const { return energy; }
+    /**
+     * Energies at the current time. The strain energy is integrated over the
+     * body by quadrature (on demand for the linear law: a rigid motion then
+     * gives zero to round-off of the strains, not of K u).
+     */
+    const SolidEnergies &energies() const;
     double initial_total_energy() const { return energy_at_start; }
     const StepStatistics &last_step() const { return stats; }
 
@@ -174,9 +188,18 @@ namespace fsi::structure
     void imposed_velocity(const double t, std::vector<double> &values) const;
     void factorize(const dealii::SparseMatrix<double> &matrix);
     void apply_dirichlet_to_matrix(dealii::SparseMatrix<double> &m) const;
+    /**
+     * Internal force and tangent at u; if an element inverts, backtracks
+     * u -= du/2 (at most 8 times) and returns the number of halvings.
+     */
+    unsigned int evaluate_with_backtracking(dealii::Vector<double> &du, double &strain_energy);
+    /** Norm of the larger of the internal and external forces on free dofs. */
+    double force_scale(const dealii::Vector<double> &f_internal,
+                       const dealii::Vector<double> &f_external) const;
     void solve_initial_acceleration();
     void advance_dynamic(const double dt);
     void advance_quasi_static(const double dt);
+    void advance_quasi_static_with_cutting(const double dt, const unsigned int depth);
     void finish_step(const double dt, const dealii::Vector<double> &u_old,
                      const dealii::Vector<double> &f_ext_new);
 
@@ -226,7 +249,10 @@ namespace fsi::structure
     dealii::Vector<double> f_interface;  ///< interface loads (held over the step)
     std::map<std::string, dealii::Vector<double>> interface_loads_of;   ///< per part
     dealii::Vector<double> f_dead_unit;  ///< gravity part of the dead loads (time independent)
-    SolidEnergies          energy;
+    dealii::Vector<double> last_quasi_static_increment;   ///< for the secant predictor
+    double                 last_quasi_static_dt = -1.;
+    mutable SolidEnergies  energy;
+    mutable bool           strain_energy_current = false;
     double                 energy_at_start = 0.;
     StepStatistics         stats;
   };

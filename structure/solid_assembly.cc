@@ -93,9 +93,9 @@ namespace fsi::structure
               }
             Jq[q]  = determinant(F[q]);
             JxW[q] = fe_values.JxW(q);
-            AssertThrow(Jq[q] > 0.,
-                        ExcMessage("inverted element (J = " + Utilities::to_string(Jq[q]) +
-                                   ") in cell " + std::to_string(cell->active_cell_index())));
+            if (!(Jq[q] > 0.))
+              throw InvertedElement("inverted element (J = " + Utilities::to_string(Jq[q]) +
+                                    ") in cell " + std::to_string(cell->active_cell_index()));
           }
 
         // Three-field form: project J and U'(J~) onto P_{k-1}; doc/theory/solid.md eqs. (10)-(12).
@@ -118,7 +118,9 @@ namespace fsi::structure
                 Jt[q] = 0.;
                 for (unsigned int a_ = 0; a_ < nl; ++a_)
                   Jt[q] += cJ(a_) * Nl[q][a_];
-                AssertThrow(Jt[q] > 0., ExcMessage("non-positive element dilatation"));
+                if (!(Jt[q] > 0.))
+                  throw InvertedElement("non-positive element dilatation in cell " +
+                                        std::to_string(cell->active_cell_index()));
                 double U, dU;
                 material->volumetric(Jt[q], U, dU, d2U[q]);
                 energy_sum += U * JxW[q];

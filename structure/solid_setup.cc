@@ -298,6 +298,7 @@ namespace fsi::structure
       v[imposed[k]] = vd[k];
 
     compute_internal_force(u, f_int, nullptr, &energy.elastic);
+    strain_energy_current = true;
     external_force(t0, f_ext);
     if (prm.time_integration.quasi_static)
       a = 0.;

@@ -21,6 +21,45 @@ namespace fsi::structure
 {
   using namespace dealii;
 
+  unsigned int
+  Solid::evaluate_with_backtracking(Vector<double> &du, double &strain_energy)
+  {
+    for (unsigned int halvings = 0;; ++halvings)
+      {
+        try
+          {
+            compute_internal_force(u, f_int, &stiffness, &strain_energy);
+            return halvings;
+          }
+        catch (const InvertedElement &e)
+          {
+            if (halvings == 8 || du.l2_norm() == 0.)
+              throw NewtonFailure(std::string(e.what()) + " at t = " +
+                                  Utilities::to_string(current_time) +
+                                  " s; reduce the time step or load increment");
+            du *= 0.5;
+            u -= du;   // back to the midpoint of the last increment
+          }
+      }
+  }
+
+
+
+  double
+  Solid::force_scale(const Vector<double> &f_internal, const Vector<double> &f_external) const
+  {
+    double a = 0., b = 0.;
+    for (unsigned int i = 0; i < f_internal.size(); ++i)
+      if (!is_constrained[i])
+        {
+          a += f_internal[i] * f_internal[i];
+          b += f_external[i] * f_external[i];
+        }
+    return std::sqrt(std::max(a, b));
+  }
+
+
+
   void
   Solid::apply_dirichlet_to_matrix(SparseMatrix<double> &m) const
   {
@@ -81,12 +120,26 @@ namespace fsi::structure
 
 
 
+  const SolidEnergies &
+  Solid::energies() const
+  {
+    if (!strain_energy_current)
+      {
+        Vector<double> tmp(dof_handler.n_dofs());
+        compute_internal_force(u, tmp, nullptr, &energy.elastic);
+        strain_energy_current = true;
+      }
+    return energy;
+  }
+
+
+
   void
   Solid::advance(const double dt)
   {
     AssertThrow(dt > 0., ExcMessage("time step must be positive"));
     if (prm.time_integration.quasi_static)
-      advance_quasi_static(dt);
+      advance_quasi_static_with_cutting(dt, 0);
     else
       advance_dynamic(dt);
   }
@@ -167,14 +220,25 @@ namespace fsi::structure
         if (linear)
           stiffness.vmult(f_int, u);
         else
-          compute_internal_force(u, f_int, &stiffness, &strain_energy);
+          try
+            {
+              evaluate_with_backtracking(du, strain_energy);
+            }
+          catch (const NewtonFailure &)
+            {
+              u     = u_old;
+              f_int = f_int_old;
+              throw;
+            }
         residual = r_const;
         residual.add(1. - am, Macc, 1. - af, f_int);
         for (const unsigned int i : constrained)
           residual[i] = 0.;
         rnorm = residual.l2_norm();
-        if (it == 0)
-          r0 = rnorm;
+        // Relative to the step's first residual, or to the size of the forces
+        // in balance when that is larger: the round-off floor of a nearly
+        // incompressible law scales with |f_int|, not with a small first residual.
+        r0 = std::max({r0, rnorm, force_scale(f_int, f_ext_new)});
         const bool converged =
           (linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
           rnorm <= prm.nonlinear_solver.relative_tolerance * r0;
@@ -184,7 +248,7 @@ namespace fsi::structure
           {
             std::ostringstream msg;
             msg << "Newton-Raphson did not converge in " << it << " iterations in the step to t = "
-                << t1 << " s (dt = " << dt << " s): residual " << rnorm << " N/m, first "
+                << t1 << " s (dt = " << dt << " s): residual " << rnorm << " N/m, reference "
                 << r0 << " N/m, tolerances "
                 << prm.nonlinear_solver.relative_tolerance << " (relative) and "
                 << prm.nonlinear_solver.absolute_tolerance << " N/m (absolute)";
@@ -217,11 +281,31 @@ namespace fsi::structure
     a = acc;
     v = v_old;
     v.add(dt * (1. - gamma), a_old, dt * gamma, a);
-    if (linear)
-      strain_energy = 0.5 * (u * f_int);
-    energy.elastic = strain_energy;
-    current_time   = t1;
+    energy.elastic        = strain_energy;
+    strain_energy_current = !linear;
+    current_time          = t1;
     finish_step(dt, u_old, f_ext_new);
+  }
+
+
+
+  void
+  Solid::advance_quasi_static_with_cutting(const double dt, const unsigned int depth)
+  {
+    // A load step that Newton cannot take is cut in two, up to 5 times (1/32).
+    try
+      {
+        advance_quasi_static(dt);
+      }
+    catch (const NewtonFailure &e)
+      {
+        if (depth == 5)
+          throw;
+        log << "  quasi-static step to t = " << current_time + dt << " s cut in two: " << e.what()
+            << "\n";
+        advance_quasi_static_with_cutting(0.5 * dt, depth + 1);
+        advance_quasi_static_with_cutting(0.5 * dt, depth + 1);
+      }
   }
 
 
@@ -232,10 +316,16 @@ namespace fsi::structure
     const unsigned int n  = dof_handler.n_dofs();
     const double       t1 = current_time + dt;
     const bool         linear = material->is_linear();
-    Vector<double>     u_old(u), f_ext_new(n);
+    Vector<double>     u_old(u), f_int_old(f_int), f_ext_new(n);
     external_force(t1, f_ext_new);
 
-    // Imposed dofs move by the integral of V (trapezoidal rule).
+    // Predictor: extrapolate the last load step (secant), which keeps Newton
+    // in its basin for large load increments. Imposed dofs then move by the
+    // integral of V (trapezoidal rule).
+    if (last_quasi_static_dt > 0.)
+      u.add(dt / last_quasi_static_dt, last_quasi_static_increment);
+    for (const unsigned int i : constrained)
+      u[i] = u_old[i];
     std::vector<double> vd0, vd1;
     imposed_velocity(current_time, vd0);
     imposed_velocity(t1, vd1);
@@ -247,14 +337,22 @@ namespace fsi::structure
     unsigned int   it = 0;
     for (;; ++it)
       {
-        compute_internal_force(u, f_int, &stiffness, &strain_energy);
+        try
+          {
+            evaluate_with_backtracking(du, strain_energy);
+          }
+        catch (const NewtonFailure &)
+          {
+            u     = u_old;
+            f_int = f_int_old;
+            throw;
+          }
         residual = f_int;
         residual -= f_ext_new;
         for (const unsigned int i : constrained)
           residual[i] = 0.;
         rnorm = residual.l2_norm();
-        if (it == 0)
-          r0 = std::max(rnorm, f_ext_new.l2_norm());
+        r0    = std::max({r0, rnorm, force_scale(f_int, f_ext_new)});
         if ((linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
             rnorm <= prm.nonlinear_solver.relative_tolerance * r0)
           break;
@@ -264,7 +362,8 @@ namespace fsi::structure
             msg << "Newton-Raphson did not converge in " << it
                 << " iterations in the quasi-static step to t = " << t1 << " s: residual "
                 << rnorm << " N/m (reference " << r0 << " N/m)";
-            u = u_old;
+            u     = u_old;
+            f_int = f_int_old;
             throw NewtonFailure(msg.str());
           }
         system.copy_from(stiffness);
@@ -280,9 +379,13 @@ namespace fsi::structure
       }
     stats.newton_iterations = it;
     stats.residual          = rnorm;
+    last_quasi_static_increment = u;
+    last_quasi_static_increment -= u_old;
+    last_quasi_static_dt = dt;
     v                       = 0.;
     a                       = 0.;
     energy.elastic          = strain_energy;
+    strain_energy_current   = true;
     current_time            = t1;
     finish_step(dt, u_old, f_ext_new);
   }

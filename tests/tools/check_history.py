@@ -59,6 +59,49 @@ def zero_crossing_frequency(t, y):
     return 1.0 / (2.0 * np.mean(half)), len(tc)
 
 
+def elastica_tip(k, n=4000):
+    """Tip displacement (ux, uy) of an inextensible cantilever of unit length
+    under a dead transverse tip load with k = P L^2 / (EI) (pointing to -y).
+
+    theta'' = -k cos(theta), theta(0) = 0, theta'(1) = 0; x' = cos, y' = -sin.
+    Shooting on theta'(0) with RK4 and bisection."""
+    def shoot(c):
+        h = 1.0 / n
+        th, om, x, y = 0.0, c, 0.0, 0.0
+        f = lambda th, om: (om, -k * math.cos(th), math.cos(th), -math.sin(th))
+        for _ in range(n):
+            k1 = f(th, om)
+            k2 = f(th + 0.5 * h * k1[0], om + 0.5 * h * k1[1])
+            k3 = f(th + 0.5 * h * k2[0], om + 0.5 * h * k2[1])
+            k4 = f(th + h * k3[0], om + h * k3[1])
+            th, om, x, y = (th + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]),
+                            om + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]),
+                            x + h / 6 * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2]),
+                            y + h / 6 * (k1[3] + 2 * k2[3] + 2 * k3[3] + k4[3]))
+        return om, th, x, y
+    lo, hi = 0.0, k  # theta'(1) > 0 at c = k (straight-beam upper bound), < 0 at 0
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        if shoot(mid)[0] > 0:
+            hi = mid
+        else:
+            lo = mid
+    om, th, x, y = shoot(0.5 * (lo + hi))
+    return x - 1.0, y, th
+
+
+def cmd_elastica(a):
+    h = read_history(a.history)
+    ux, uy, th = elastica_tip(a.k)
+    ux, uy = ux * a.L, uy * a.L
+    fx, fy = h[a.prefix + "_ux"][-1], h[a.prefix + "_uy"][-1]
+    ex, ey = abs(fx - ux) / abs(ux), abs(fy - uy) / abs(uy)
+    print(f"elastica (k = {a.k}): tip rotation {math.degrees(th):.2f} deg, ux = {ux:.6e}, "
+          f"uy = {uy:.6e}; FE ux = {fx:.6e} ({100 * ex:.3f} %), uy = {fy:.6e} ({100 * ey:.3f} %),"
+          f" allowed {100 * a.rtol:.2f} %")
+    return ex <= a.rtol and ey <= a.rtol and math.degrees(th) > 30.0
+
+
 def cmd_frequency(a):
     h = read_history(a.history)
     f_fe, n = zero_crossing_frequency(h["time"], h[a.column])
@@ -145,10 +188,17 @@ def main():
     v.add_argument("--expected", type=float, required=True)
     v.add_argument("--rtol", type=float, required=True)
     v.add_argument("--at", type=float)
+    el = sub.add_parser("elastica")
+    el.add_argument("history")
+    el.add_argument("--prefix", required=True, help="monitor point name")
+    el.add_argument("--k", type=float, required=True, help="P L^2 / (E I)")
+    el.add_argument("--L", type=float, required=True)
+    el.add_argument("--rtol", type=float, required=True)
     a = p.parse_args()
     try:
         ok = {"frequency": cmd_frequency, "constant": cmd_constant, "bound": cmd_bound,
-              "ratio": cmd_ratio, "value": cmd_value}[a.cmd](a)
+              "ratio": cmd_ratio, "value": cmd_value,
+              "elastica": cmd_elastica}[a.cmd](a)
     except (OSError, KeyError, ValueError) as e:
         print(f"check_history: error: {e}", file=sys.stderr)
         sys.exit(2)

@@ -6,6 +6,7 @@
 
 Each --check is a check_history.py command line without the history file,
 which is DIR/history.csv. Exit 0 only if the run and every check pass.
+In --set values, "<sc>" stands for ";" (CMake lists cannot carry it).
 """
 import argparse
 import os
@@ -29,7 +30,7 @@ def main():
     shutil.rmtree(a.out, ignore_errors=True)
     cmd = [a.fsi, a.prm, "--output", a.out, "--set", "Output/Progress interval=10"]
     for s in a.set:
-        cmd += ["--set", s]
+        cmd += ["--set", s.replace("<sc>", ";")]
     print("run:", " ".join(shlex.quote(c) for c in cmd), flush=True)
     r = subprocess.run(cmd)
     if r.returncode != 0:

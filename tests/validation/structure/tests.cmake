@@ -10,3 +10,75 @@ fsi_add_case_test(NAME validation.structure.cantilever_vibration
   SET "Output/Field output interval=0.01"
   CHECKS "frequency --column tip_uy --E 67.5e9 --nu 0.34 --rho 2700 --L 0.6 --e 0.04 --rtol 0.015"
          "constant --columns E_S_kin+E_S_el --rtol 1e-9")
+
+# fsi_add_convergence_test(NAME n PRM file LABELS l... ARGS ...): tests/tools/convergence.py
+function(fsi_add_convergence_test)
+  cmake_parse_arguments(T "" "NAME;PRM" "LABELS;ARGS" ${ARGN})
+  add_test(NAME ${T_NAME}
+    COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/convergence.py --fsi $<TARGET_FILE:fsi>
+            --prm ${CMAKE_SOURCE_DIR}/${T_PRM} --out ${CMAKE_BINARY_DIR}/tests/output/${T_NAME}
+            ${T_ARGS})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+# Static tip shear: the 4 x 40 Q2 mesh within 1 % of plane-strain Timoshenko
+# theory (w = P L^3/(3 E' I) + P L/(kappa G A) = 1.77595e-2 m; the 2D solution
+# converges to 0.3 % below it: clamped-end and thickness effects the beam model
+# lacks). Under uniform refinement the tip deflection converges at the rate set
+# by the stress singularity at the clamped-free corners, not by the Q2 degree:
+# the observed order is 1.4-1.6 on every pair of levels (doc/validation/structure.md).
+fsi_add_convergence_test(NAME validation.structure.cantilever_static_convergence
+  PRM prm/structure/cantilever_static.prm
+  LABELS validation structure
+  ARGS --column tip_uy --expected=-1.7759466667e-2 --rtol 0.01 --check-level 2
+       --rate-min 1.3 --rate-max 1.8
+       --level "Structure/Mesh/Subdivisions along length=10<sc>Structure/Mesh/Subdivisions across thickness=1"
+       --level "Structure/Mesh/Subdivisions along length=20<sc>Structure/Mesh/Subdivisions across thickness=2"
+       --level "Structure/Mesh/Subdivisions along length=40<sc>Structure/Mesh/Subdivisions across thickness=4"
+       --level "Structure/Mesh/Subdivisions along length=80<sc>Structure/Mesh/Subdivisions across thickness=8"
+       --level "Structure/Mesh/Subdivisions along length=160<sc>Structure/Mesh/Subdivisions across thickness=16")
+
+# A ramped quasi-static load: the work of the traction equals the strain energy.
+fsi_add_case_test(NAME validation.structure.cantilever_static_work
+  PRM prm/structure/cantilever_static.prm
+  LABELS validation structure
+  CHECKS "ratio --numerator E_S_dissipated --denominator E_S_el --below 1e-7")
+
+# Rigid translation at the impact velocity: strain energy at round-off of the
+# strains; the reactions (round-off of K u with |u| = 6 cm, 1000 steps) do
+# almost no work and E_S_kin changes by round-off only (measured 7e-10, 3e-11).
+fsi_add_case_test(NAME validation.structure.driven_beam_rigid_translation
+  PRM prm/structure/driven_beam.prm
+  LABELS validation structure
+  SET "Output/Field output interval=1"
+  CHECKS "ratio --numerator E_S_el --denominator E_S_kin --below 1e-12"
+         "ratio --numerator W_imposed --denominator E_S_kin --below 1e-8"
+         "constant --columns E_S_kin --rtol 1e-9")
+
+# From rest, both ends ramped to 30 m/s in 0.2 ms: the work of the imposed
+# motion is what the beam holds (average-acceleration Newmark conserves energy).
+fsi_add_case_test(NAME validation.structure.driven_beam_energy_balance
+  PRM prm/structure/driven_beam.prm
+  LABELS validation structure
+  SET "Output/Field output interval=1" "Structure/Initial velocity=0<sc> 0"
+      "Structure/Boundary conditions/Imposed velocity=0<sc> -30*min(t/2e-4, 1)"
+  CHECKS "ratio --numerator E_S_dissipated --denominator E_S --below 1e-9"
+         "bound --column W_imposed --stat last --above 2e4")
+
+# Nearly incompressible neo-Hookean Cook membrane: no locking, the 4 x 4 Q2
+# mesh is within 3 % of the 32 x 32 one (measured 0.3 %).
+fsi_add_convergence_test(NAME validation.structure.cook_membrane_locking
+  PRM prm/structure/cook_membrane.prm
+  LABELS validation structure
+  ARGS --column tip_uy --coarse-vs-finest 0.03
+       --level "Structure/Mesh/Subdivisions along length=4<sc>Structure/Mesh/Subdivisions across thickness=4"
+       --level "Structure/Mesh/Subdivisions along length=8<sc>Structure/Mesh/Subdivisions across thickness=8"
+       --level "Structure/Mesh/Subdivisions along length=16<sc>Structure/Mesh/Subdivisions across thickness=16"
+       --level "Structure/Mesh/Subdivisions along length=32<sc>Structure/Mesh/Subdivisions across thickness=32")
+
+# St Venant-Kirchhoff cantilever, P L^2/(EI) = 2, tip rotation 45 degrees:
+# tip displacement within 1 % of the inextensible elastica (measured 0.02 %).
+fsi_add_case_test(NAME validation.structure.large_deflection_elastica
+  PRM prm/structure/large_deflection_cantilever.prm
+  LABELS validation structure
+  CHECKS "elastica --prefix tip --k 2 --L 1 --rtol 0.01")
