@@ -17,10 +17,13 @@ namespace fsi::sph
   CellList::build(const std::vector<Vec2> &points,
                   const std::size_t        n,
                   const Real               cell_size,
-                  const std::size_t        max_cells)
+                  const std::size_t        max_cells,
+                  const int                search_range)
   {
     SPH_ASSERT(cell_size > 0., "cell size must be positive");
-    size = cell_size;
+    SPH_ASSERT(search_range >= 1, "search range must be at least 1");
+    size  = cell_size;
+    range = search_range;
     Vec2 lo{std::numeric_limits<Real>::max(), std::numeric_limits<Real>::max()};
     Vec2 hi{-lo.x, -lo.y};
     for (std::size_t k = 0; k < n; ++k)
@@ -93,12 +96,12 @@ namespace fsi::sph
     const Real Ri = radii[i];
     int        cx, cy;
     cell_coordinates(xi, cx, cy);
-    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, n_y - 1); ++jy)
+    for (int jy = std::max(cy - range, 0); jy <= std::min(cy + range, n_y - 1); ++jy)
       {
-        // The three cells of a row are contiguous in the sorted array.
+        // The cells of a row are contiguous in the sorted array.
         const std::size_t row = static_cast<std::size_t>(jy) * n_x;
-        const std::size_t c0  = row + std::max(cx - 1, 0);
-        const std::size_t c1  = row + std::min(cx + 1, n_x - 1);
+        const std::size_t c0  = row + std::max(cx - range, 0);
+        const std::size_t c1  = row + std::min(cx + range, n_x - 1);
         for (std::uint32_t k = cell_start[c0]; k < cell_start[c1 + 1]; ++k)
           {
             const ParticleIndex j = sorted[k];

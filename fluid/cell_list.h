@@ -22,8 +22,10 @@ namespace fsi::sph
   /**
    * A uniform grid of square cells over the bounding box of a point set, with
    * the points counting-sorted by cell (stable, so the order is
-   * deterministic). With a cell size of at least max_i R_i, every pair with
-   * r_ij < R_ij = (R_i + R_j)/2 lies in the same or in adjacent cells.
+   * deterministic). With a cell size of at least max_i R_i / search_range,
+   * every pair with r_ij < R_ij = (R_i + R_j)/2 lies within search_range
+   * cells in x and y (search_range = 2 with half cells tests about 30 %
+   * fewer candidates than 1 with full cells).
    */
   class CellList
   {
@@ -37,7 +39,8 @@ namespace fsi::sph
     build(const std::vector<Vec2> &points,
           std::size_t              n,
           Real                     cell_size,
-          std::size_t              max_cells = 0);
+          std::size_t              max_cells = 0,
+          int                      search_range = 1);
 
     /** Cell coordinates of a point, clamped to the grid. */
     void
@@ -58,6 +61,7 @@ namespace fsi::sph
                    ParticleIndex            i,
                    std::vector<ParticleIndex> &out) const;
 
+    int                        range = 1;    ///< cells searched on each side
     int                        n_x = 0;      ///< cells in x
     int                        n_y = 0;      ///< cells in y
     Real                       size = 0.;    ///< cell size [m]

@@ -291,7 +291,7 @@ namespace fsi::sph
       all_inv_R[k] = 1. / all_R[k];
 
     // Neighbour search with mixed radii: cells of size max R_i.
-    cells.build(all_x, n + ng, radius_max, 64 * (n + ng) + 1000000);
+    cells.build(all_x, n + ng, radius_max, 64 * (n + ng) + 1000000, 1);
     const bool needs_gradients =
       scheme == Scheme::delta_sph || reconstruction == Reconstruction::muscl;
     if (needs_gradients)

@@ -47,11 +47,12 @@ namespace fsi::sph
             const auto first = static_cast<std::uint32_t>(list.size());
             int        cx, cy;
             cells.cell_coordinates(xi, cx, cy);
-            for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, cells.n_y - 1); ++jy)
+            const int rg = cells.range;
+            for (int jy = std::max(cy - rg, 0); jy <= std::min(cy + rg, cells.n_y - 1); ++jy)
               {
                 const std::size_t row = static_cast<std::size_t>(jy) * cells.n_x;
-                const std::uint32_t k0 = cells.cell_start[row + std::max(cx - 1, 0)];
-                const std::uint32_t k1 = cells.cell_start[row + std::min(cx + 1, cells.n_x - 1) + 1];
+                const std::uint32_t k0 = cells.cell_start[row + std::max(cx - rg, 0)];
+                const std::uint32_t k1 = cells.cell_start[row + std::min(cx + rg, cells.n_x - 1) + 1];
                 for (std::uint32_t k = k0; k < k1; ++k)
                   {
                     const ParticleIndex j   = cells.sorted[k];
