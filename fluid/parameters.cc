@@ -183,6 +183,9 @@ namespace fsi::sph
     if (!(std::isfinite(alpha_delta) && alpha_delta >= 0.))
       throw InputError("Artificial viscosity alpha",
                        "must be >= 0, but is " + str(alpha_delta) + ".");
+    if (!std::isfinite(wall_alpha))
+      throw InputError("Wall viscosity alpha",
+                       "must be finite (negative: use 'Artificial viscosity alpha').");
     if (!(std::isfinite(delta_delta) && delta_delta >= 0.))
       throw InputError("Density diffusion delta",
                        "must be >= 0, but is " + str(delta_delta) + ".");

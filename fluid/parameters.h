@@ -108,6 +108,11 @@ namespace fsi::sph
     Real alpha_delta = 0.01;
     /** `Density diffusion delta`: delta_delta of eq. (14), >= 0. */
     Real delta_delta = 0.1;
+    /** `Wall viscosity alpha`: alpha of the Pi_ij term of eq. (14) for the
+     * pairs of a fluid particle and a ghost (delta-SPH only), >= 0; a
+     * negative value (the default) means the same as `Artificial viscosity
+     * alpha`, as in the paper. */
+    Real wall_alpha = -1.;
 
     /** `Reorder interval`: the particles are cell-sorted every this many
      * steps (>= 1). */

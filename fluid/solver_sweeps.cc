@@ -135,6 +135,7 @@ namespace fsi::sph
     const Real        c0       = prm.speed_of_sound;
     const Real        rho0     = prm.reference_density;
     const Real        alpha    = prm.alpha_delta;
+    const Real        alpha_w  = prm.wall_alpha < 0. ? prm.alpha_delta : prm.wall_alpha;
     const Real        delta    = prm.delta_delta;
     const Limiter     lim      = limiter;
     // Acoustic impedance of the linearized Riemann solver: the reference
@@ -187,7 +188,7 @@ namespace fsi::sph
                     // al.: diffusion from high to low density).
                     const Real h   = 0.5 / inv_Rij;
                     const Real eta = 1. / (r2 + 0.01 * h * h);
-                    visc           = alpha * h * c0 * rho0 * dot(xij, vi - vj) * eta;
+                    visc = (j < n ? alpha : alpha_w) * h * c0 * rho0 * dot(xij, vi - vj) * eta;
                     const Real bracket =
                       (rhoj - rhoi) + 0.5 * dot(grad_rho[i] + grad_rho[j], xij);
                     const Real psiG = -2. * delta * h * c0 * bracket * eta * dot(xij, G);

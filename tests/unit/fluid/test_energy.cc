@@ -18,10 +18,12 @@ namespace
   check_dam_break_closure(const std::string &scheme,
                           const std::string &reconstruction,
                           const int          wet_bed_layers,
-                          const Real         min_front_over_L)
+                          const Real         min_front_over_L,
+                          const Real         wall_alpha = -1.)
   {
     Parameters p     = test::dam_break(scheme, 0.146, 15, wet_bed_layers);
     p.reconstruction = reconstruction;
+    p.wall_alpha     = wall_alpha;
     Solver s(p);
     s.initialize();
     const Real  T_end = 2.5; // T = t sqrt(2 g / L)
@@ -73,6 +75,14 @@ TEST(EnergyLedger, ClosesOnWetBedDamBreakDeltaSph)
   // P <= 0; see doc/theory/sph.md, "Known limitations"), so delta-SPH is
   // checked on a wet bed of three particle rows.
   check_dam_break_closure("delta-SPH", "MUSCL", 3, 3.);
+}
+
+TEST(EnergyLedger, ClosesOnDryBedDamBreakDeltaSphWithWallViscosity)
+{
+  // With `Wall viscosity alpha` = 0.2 on fluid-ghost pairs (beyond the
+  // paper) the dry-bed front stays above the floor; the extra dissipation
+  // goes to E_V, and eq. (28) still closes.
+  check_dam_break_closure("delta-SPH", "MUSCL", 0, 3., 0.2);
 }
 
 TEST(EnergyLedger, FixedFlatWallsWithoutGravityExchangeNoEnergy)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 using namespace fsi::sph;
@@ -42,6 +43,8 @@ TEST(Parameters, RejectsMalformedInputNamingTheEntry)
     {"unknown limiter", "Limiter", [](Parameters &p) { p.limiter = "superbee"; }},
     {"negative alpha", "Artificial viscosity alpha", [](Parameters &p) { p.alpha_delta = -0.1; }},
     {"negative delta", "Density diffusion delta", [](Parameters &p) { p.delta_delta = -1.; }},
+    {"non-finite wall alpha", "Wall viscosity alpha",
+     [](Parameters &p) { p.wall_alpha = std::nan(""); }},
     {"fixed dt above acoustic limit", "Fixed time step",
      [](Parameters &p) { p.fixed_time_step = 1.; }},
     {"negative fixed dt", "Fixed time step", [](Parameters &p) { p.fixed_time_step = -1e-4; }},
