@@ -124,19 +124,27 @@ namespace fsi::sph
   {
     const std::size_t n_blocks =
       (n_targets + particle_block_size - 1) / particle_block_size;
-    blocks.resize(n_blocks);
-    first.resize(n_targets);
-    last.resize(n_targets);
+    prepare(n_targets);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
         auto &list = blocks[b];
         list.clear();
+        std::vector<ParticleIndex> found, others;
         const std::size_t i_end = std::min(n_targets, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
+            found.clear();
+            others.clear();
+            cells.find_neighbors(points, radii, static_cast<ParticleIndex>(i), found);
             first[i] = static_cast<std::uint32_t>(list.size());
-            cells.find_neighbors(points, radii, static_cast<ParticleIndex>(i), list);
+            for (const ParticleIndex j : found)
+              if (j < n_targets)
+                list.push_back(j);
+              else
+                others.push_back(j);
+            middle[i] = static_cast<std::uint32_t>(list.size());
+            list.insert(list.end(), others.begin(), others.end());
             last[i] = static_cast<std::uint32_t>(list.size());
           }
       }
@@ -149,6 +157,7 @@ namespace fsi::sph
   {
     blocks.resize((n_targets + particle_block_size - 1) / particle_block_size);
     first.resize(n_targets);
+    middle.resize(n_targets);
     last.resize(n_targets);
   }
 

@@ -76,7 +76,9 @@ namespace fsi::sph
    * Neighbour lists of the target points [0, n_targets) (the fluid
    * particles) among all points of a stage (fluid and ghost particles),
    * stored per block of particle_block_size targets. Built in parallel; the
-   * lists are identical for any number of threads.
+   * lists are identical for any number of threads. Each list holds first the
+   * neighbours j < n_targets (fluid), then the others (ghosts), each part in
+   * cell order: [begin(i), split(i)) and [split(i), end(i)).
    */
   class NeighborList
   {
@@ -93,6 +95,13 @@ namespace fsi::sph
     begin(const std::size_t i) const
     {
       return blocks[i / particle_block_size].data() + first[i];
+    }
+
+    /** First neighbour of target i that is not a target (a ghost). */
+    const ParticleIndex *
+    split(const std::size_t i) const
+    {
+      return blocks[i / particle_block_size].data() + middle[i];
     }
 
     /** One past the last neighbour of target i. */
@@ -120,17 +129,22 @@ namespace fsi::sph
     }
 
     void
-    set_range(const std::size_t i, const std::uint32_t begin_offset, const std::uint32_t end_offset)
+    set_range(const std::size_t   i,
+              const std::uint32_t begin_offset,
+              const std::uint32_t split_offset,
+              const std::uint32_t end_offset)
     {
-      first[i] = begin_offset;
-      last[i]  = end_offset;
+      first[i]  = begin_offset;
+      middle[i] = split_offset;
+      last[i]   = end_offset;
     }
     ///@}
 
   private:
     std::vector<std::vector<ParticleIndex>> blocks;
-    std::vector<std::uint32_t>              first; ///< offset of i in its block
-    std::vector<std::uint32_t>              last;  ///< one past, in its block
+    std::vector<std::uint32_t>              first;  ///< offset of i in its block
+    std::vector<std::uint32_t>              middle; ///< first ghost, in its block
+    std::vector<std::uint32_t>              last;   ///< one past, in its block
   };
 } // namespace fsi::sph
 

@@ -36,6 +36,7 @@ namespace fsi::sph
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
         std::vector<ParticleIndex> &list  = neighbors.block(b);
+        std::vector<ParticleIndex>  ghost_nbrs;
         list.clear();
         const std::size_t           i_end = std::min(n, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
@@ -45,6 +46,7 @@ namespace fsi::sph
             Mat2       A; // sum_j grad_i W_ij (x_j - x_i)^T omega_j
             Vec2       s_rho, s_p, s_vx, s_vy;
             const auto first = static_cast<std::uint32_t>(list.size());
+            ghost_nbrs.clear();
             int        cx, cy;
             cells.cell_coordinates(xi, cx, cy);
             const int rg = cells.range;
@@ -62,7 +64,10 @@ namespace fsi::sph
                     const Real          Rij = 0.5 * (Ri + Rj);
                     if (!(r2 < Rij * Rij) || j == i)
                       continue;
-                    list.push_back(j);
+                    if (j < n)
+                      list.push_back(j);
+                    else
+                      ghost_nbrs.push_back(j);
                     const Real inv_Rij = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj); // 1/R_ij
                     const Vec2 G = (WendlandC2Kernel::gradient_factor_from_distance(
                                       std::sqrt(r2), inv_Rij)
@@ -81,7 +86,9 @@ namespace fsi::sph
                       }
                   }
               }
-            neighbors.set_range(i, first, static_cast<std::uint32_t>(list.size()));
+            const auto middle = static_cast<std::uint32_t>(list.size());
+            list.insert(list.end(), ghost_nbrs.begin(), ghost_nbrs.end());
+            neighbors.set_range(i, first, middle, static_cast<std::uint32_t>(list.size()));
             // Renormalization (gradient exact for linear fields). Near a free
             // surface A degenerates; there the uncorrected sum is used.
             const Real det = determinant(A);
@@ -124,6 +131,28 @@ namespace fsi::sph
 
 
 
+  namespace
+  {
+    /** The terms of one pair (i, j) of the right-hand side. */
+    struct PairTerms
+    {
+      Vec2 G;     ///< grad_i W_ij
+      Real fterm; ///< -(P_i + P_j) + Pi_ij, eqs. (13), (33), (38)
+      Real visc;  ///< Pi_ij (14) or Pi'_ij (36)
+      Real drho;  ///< contribution to drho_i/dt, eqs. (12), (34)
+      Real ev;    ///< contribution to dE_V/dt / omega_i, eqs. (25)+(27), (39)
+    };
+
+    /** Everything a pair needs of particle i. */
+    struct Side
+    {
+      Vec2 x, v;
+      Real R, inv_R, rho, p;
+    };
+  } // namespace
+
+
+
   template <Scheme scheme, bool muscl>
   void
   Solver::interaction_sweep(const bool first_stage)
@@ -140,8 +169,69 @@ namespace fsi::sph
     const Limiter     lim      = limiter;
     // Acoustic impedance of the linearized Riemann solver: the reference
     // state rho_0 C_0 (doc/theory/sph.md eq. R1).
-    const Real        Z        = rho0 * c0;
+    const Real        Z          = rho0 * c0;
     const Real        half_inv_Z = 0.5 / Z;
+
+    const Vec2 *X = all_x.data(), *V = all_v.data(), *GP = grad_p.data(), *GR = grad_rho.data();
+    const Mat2 *GV = grad_v.data();
+    const Real *P = all_p.data(), *RHO = all_rho.data(), *W = all_omega.data(), *RR = all_R.data();
+
+    // The pair terms, written once for the fluid and the ghost loops.
+    // Branch-free (selects only), so that the fluid loop vectorizes.
+    const auto pair = [&](const std::size_t i, const Side &si, const ParticleIndex j,
+                          const Real alpha_pair) -> PairTerms {
+      PairTerms  t;
+      const Vec2 xij = si.x - X[j];
+      const Real r2  = norm_square(xij);
+      const Real r   = std::sqrt(r2);
+      const Real Rj  = RR[j];
+      // 1/R_ij with R_ij = (R_i + R_j)/2, symmetric in i and j.
+      const Real inv_Rij = (Rj == si.R) ? si.inv_R : 2. / (si.R + Rj);
+      t.G                = WendlandC2Kernel::gradient_factor_from_distance(r, inv_Rij) * xij;
+      const Vec2 vj      = V[j];
+      const Real pj = P[j], wj = W[j];
+      const Real dvG = dot(vj - si.v, t.G);
+      if constexpr (scheme == Scheme::delta_sph)
+        {
+          // eq. (14), with x_ji = x_j - x_i in psi (Antuono et al.:
+          // diffusion from high to low density).
+          const Real h   = 0.5 / inv_Rij;
+          const Real eta = 1. / (r2 + 0.01 * h * h);
+          t.visc = alpha_pair * h * c0 * rho0 * dot(xij, si.v - vj) * eta;
+          const Real bracket = (RHO[j] - si.rho) + 0.5 * dot(GR[i] + GR[j], xij);
+          const Real psiG    = -2. * delta * h * c0 * bracket * eta * dot(xij, t.G);
+          t.fterm = -(si.p + pj) + t.visc;
+          t.drho  = (-si.rho * dvG + psiG) * wj;                         // eq. (12)
+          t.ev    = (-(si.p / si.rho) * psiG + 0.5 * t.visc * dvG) * wj; // eqs. (25), (27)
+        }
+      else
+        {
+          // Linearized Riemann problem along e = (x_j - x_i)/r; r = 0 gives
+          // G = 0 and e = 0, hence no contribution.
+          const Real inv_r = (r2 > 0.) ? 1. / r : 0.;
+          const Vec2 e     = (-inv_r) * xij;
+          const Real ui = dot(si.v, e), uj = dot(vj, e);
+          Real       pl = si.p, pr = pj, ul = ui, ur = uj;
+          if constexpr (muscl)
+            {
+              // MUSCL: limited linear extrapolation to the mid point.
+              const Vec2 xji = -xij;
+              const Real dp  = pj - si.p, du = uj - ui;
+              pl = si.p + 0.5 * limit_slope(dot(GP[i], xji), dp, lim);
+              pr = pj - 0.5 * limit_slope(dot(GP[j], xji), dp, lim);
+              ul = ui + 0.5 * limit_slope(dot(e, GV[i] * xji), du, lim);
+              ur = uj - 0.5 * limit_slope(dot(e, GV[j] * xji), du, lim);
+            }
+          const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z, half_inv_Z);
+          const Real         eG   = dot(e, t.G);
+          t.fterm = -2. * star.pressure;                                  // eq. (33)
+          t.visc  = si.p + pj - 2. * star.pressure;                       // eq. (36)
+          t.drho  = -2. * si.rho * (star.velocity - ui) * eG * wj;        // eq. (34)
+          const Real psiG = -si.rho * (2. * star.velocity - ui - uj) * eG; // eq. (35)
+          t.ev = (-(si.p / si.rho) * psiG + 0.5 * t.visc * dvG) * wj;     // eq. (39)
+        }
+      return t;
+    };
 
     accel.resize(n);
     drho.resize(n);
@@ -160,117 +250,84 @@ namespace fsi::sph
         const std::size_t i_end  = std::min(n, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
-            const Vec2 xi = all_x[i], vi = all_v[i];
-            const Real Ri = all_R[i], inv_Ri = all_inv_R[i], rhoi = all_rho[i], pi = all_p[i];
-            const Real wi = all_omega[i];
-            Vec2       force;   // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
-            Real       drho_i = 0.;
-            Real       ev     = 0.; // dE_V/dt / omega_i
-            Real       ebf    = 0.; // dE_body/fluid/dt / omega_i
-            for (const ParticleIndex *jp = neighbors.begin(i); jp != neighbors.end(i); ++jp)
+            const Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i]};
+            const Real wi = W[i];
+            // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
+            Real fx = 0., fy = 0., drho_i = 0., ev = 0.; // ev: dE_V/dt / omega_i
+            Real ebf = 0.; // dE_body/fluid/dt / omega_i
+
+            // Fluid neighbours.
+            const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
+            const std::ptrdiff_t nf = js - jb;
+#pragma omp simd reduction(+ : fx, fy, drho_i, ev)
+            for (std::ptrdiff_t k = 0; k < nf; ++k)
               {
-                const ParticleIndex j   = *jp;
-                const Vec2          xij = xi - all_x[j];
-                const Real          r2  = norm_square(xij);
-                const Real          r   = std::sqrt(r2);
-                const Real          Rj  = all_R[j];
-                // 1/R_ij with R_ij = (R_i + R_j)/2, symmetric in i and j.
-                const Real inv_Rij = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj);
-                const Vec2 G  = WendlandC2Kernel::gradient_factor_from_distance(r, inv_Rij) * xij;
-                const Vec2 vj = all_v[j];
-                const Real pj = all_p[j], rhoj = all_rho[j], wj = all_omega[j];
-                const Real dvG = dot(vj - vi, G);
-                Real       fterm; // -(P_i + P_j) + Pi_ij, eq. (13) / (38)
-                Real       visc;  // Pi_ij or Pi'_ij
-                if constexpr (scheme == Scheme::delta_sph)
+                const ParticleIndex j  = jb[k];
+                const PairTerms     t  = pair(i, si, j, alpha);
+                const Real          fw = t.fterm * W[j];
+                fx += fw * t.G.x;
+                fy += fw * t.G.y;
+                drho_i += t.drho;
+                ev += t.ev;
+              }
+
+            // Ghost neighbours: also the boundary power, eq. (29) / (40), and
+            // the force of the fluid on the panel, eq. (44).
+            for (const ParticleIndex *jp = js; jp != neighbors.end(i); ++jp)
+              {
+                const ParticleIndex j  = *jp;
+                const PairTerms     t  = pair(i, si, j, alpha_w);
+                const Real          wj = W[j];
+                fx += t.fterm * wj * t.G.x;
+                fy += t.fterm * wj * t.G.y;
+                drho_i += t.drho;
+                ev += t.ev;
+                const Vec2        vj = V[j];
+                const Real        pj = P[j];
+                const std::size_t gi = j - n;
+                const Real        pair_power =
+                  (-(si.p * dot(vj, t.G) + pj * dot(si.v, t.G))
+                   + 0.5 * t.visc * dot(vj + si.v, t.G)) * wj;
+                ebf += pair_power;
+                const Vec2 f_on_body = (-t.fterm * wi * wj) * t.G;
+                const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
+                if (pb < 0)
                   {
-                    // eq. (14), with x_ji = x_j - x_i in psi (Antuono et
-                    // al.: diffusion from high to low density).
-                    const Real h   = 0.5 / inv_Rij;
-                    const Real eta = 1. / (r2 + 0.01 * h * h);
-                    visc = (j < n ? alpha : alpha_w) * h * c0 * rho0 * dot(xij, vi - vj) * eta;
-                    const Real bracket =
-                      (rhoj - rhoi) + 0.5 * dot(grad_rho[i] + grad_rho[j], xij);
-                    const Real psiG = -2. * delta * h * c0 * bracket * eta * dot(xij, G);
-                    fterm = -(pi + pj) + visc;
-                    drho_i += (-rhoi * dvG + psiG) * wj;        // eq. (12)
-                    ev += (-(pi / rhoi) * psiG + 0.5 * visc * dvG) * wj; // eqs. (25), (27)
+                    bforce[pa] += f_on_body;
+                    bpower[pa] += wi * pair_power;
                   }
                 else
                   {
-                    // Linearized Riemann problem along e = (x_j - x_i)/r.
-                    if (r2 == 0.)
-                      continue;
-                    const Vec2 e  = (-1. / r) * xij;
-                    const Real ui = dot(vi, e), uj = dot(vj, e);
-                    Real       pl = pi, pr = pj, ul = ui, ur = uj;
-                    if constexpr (muscl)
-                      {
-                        // MUSCL: limited linear extrapolation to the mid point.
-                        const Vec2 xji = -xij;
-                        const Real dp  = pj - pi, du = uj - ui;
-                        pl = pi + 0.5 * limit_slope(dot(grad_p[i], xji), dp, lim);
-                        pr = pj - 0.5 * limit_slope(dot(grad_p[j], xji), dp, lim);
-                        ul = ui + 0.5 * limit_slope(dot(e, grad_v[i] * xji), du, lim);
-                        ur = uj - 0.5 * limit_slope(dot(e, grad_v[j] * xji), du, lim);
-                      }
-                    const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z, half_inv_Z);
-                    const Real eG = dot(e, G);
-                    fterm = -2. * star.pressure;                          // eq. (33)
-                    visc  = pi + pj - 2. * star.pressure;                 // eq. (36)
-                    drho_i += -2. * rhoi * (star.velocity - ui) * eG * wj; // eq. (34)
-                    const Real psiG = -rhoi * (2. * star.velocity - ui - uj) * eG; // eq. (35)
-                    ev += (-(pi / rhoi) * psiG + 0.5 * visc * dvG) * wj;  // eq. (39)
-                  }
-                force += (fterm * wj) * G;
-                if (j >= n)
-                  {
-                    // A ghost: boundary power, eq. (29) / (40), and the
-                    // force of the fluid on the panel, eq. (44).
-                    const std::size_t gi = j - n;
-                    const Real pair_power =
-                      (-(pi * dot(vj, G) + pj * dot(vi, G)) + 0.5 * visc * dot(vj + vi, G)) * wj;
-                    ebf += pair_power;
-                    const Vec2 f_on_body = (-fterm * wi * wj) * G;
-                    const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
-                    if (pb < 0)
-                      {
-                        bforce[pa] += f_on_body;
-                        bpower[pa] += wi * pair_power;
-                      }
-                    else
-                      {
-                        // Corner ghost: the force split along the two normals,
-                        // the power along the wall parts of v_G (see
-                        // doc/theory/sph.md, "Panel loads").
-                        const Vec2 na = geometry[pa].normal, nb = geometry[pb].normal;
-                        const Real det = cross(na, nb);
-                        const Real ca  = cross(f_on_body, nb) / det;
-                        const Real cb  = cross(na, f_on_body) / det;
-                        bforce[pa] += ca * na;
-                        bforce[pb] += cb * nb;
-                        const Real common = (-pi + 0.5 * visc) * wj * wi;
-                        const Real powa   = common * dot(ghost.wall_a[gi], G);
-                        const Real powb   = common * dot(ghost.wall_b[gi], G);
-                        const Real rest   = wi * pair_power - powa - powb;
-                        bpower[pa] += powa + 0.5 * rest;
-                        bpower[pb] += powb + 0.5 * rest;
-                      }
+                    // Corner ghost: the force split along the two normals, the
+                    // power along the wall parts of v_G (doc/theory/sph.md,
+                    // "Panel loads").
+                    const Vec2 na = geometry[pa].normal, nb = geometry[pb].normal;
+                    const Real det = cross(na, nb);
+                    const Real ca  = cross(f_on_body, nb) / det;
+                    const Real cb  = cross(na, f_on_body) / det;
+                    bforce[pa] += ca * na;
+                    bforce[pb] += cb * nb;
+                    const Real common = (-si.p + 0.5 * t.visc) * wj * wi;
+                    const Real powa   = common * dot(ghost.wall_a[gi], t.G);
+                    const Real powb   = common * dot(ghost.wall_b[gi], t.G);
+                    const Real rest   = wi * pair_power - powa - powb;
+                    bpower[pa] += powa + 0.5 * rest;
+                    bpower[pb] += powb + 0.5 * rest;
                   }
               }
             const Real mi = fluid.mass[i];
-            const Vec2 ai = force / rhoi + g; // eq. (13) / (33)
+            const Vec2 ai = Vec2(fx, fy) / si.rho + g; // eq. (13) / (33)
             accel[i]      = ai;
             drho[i]       = drho_i;
-            rates.potential += -mi * dot(vi, g);          // eq. (18)
-            rates.kinetic += mi * dot(vi, ai);            // eq. (21)
-            rates.compressible += wi * pi / rhoi * drho_i; // eq. (26)
-            rates.viscous += wi * ev;                     // eq. (27) / (39)
-            rates.body_fluid += wi * ebf;                 // eq. (29) / (40)
+            rates.potential += -mi * dot(si.v, g);           // eq. (18)
+            rates.kinetic += mi * dot(si.v, ai);             // eq. (21)
+            rates.compressible += wi * si.p / si.rho * drho_i; // eq. (26)
+            rates.viscous += wi * ev;                        // eq. (27) / (39)
+            rates.body_fluid += wi * ebf;                    // eq. (29) / (40)
             if (first_stage)
-              boundary += (wi * rhoi) * (ai - g);
+              boundary += (wi * si.rho) * (ai - g);
           }
-        block_rates[b] = rates;
+        block_rates[b]    = rates;
         block_boundary[b] = boundary;
       }
 
