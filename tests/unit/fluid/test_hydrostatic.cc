@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-// A water column at rest in a rigid tank stays at rest with p = rho g h.
+// A water column at rest in a rigid tank stays at rest with p = rho g h, and
+// the wall loads of eqs. (1) and (44) are the hydrostatic ones.
 #include "fluid/solver.h"
 
 #include "cases.h"
@@ -41,6 +42,33 @@ namespace
     // At rest: 2 % of sqrt(g H) after the initial settling.
     EXPECT_LT(v_max_late, 0.02 * std::sqrt(g * H));
     EXPECT_EQ(d.n_particles, 20u * 28u);
+
+    // Loads on the tank (group 0: left wall, bottom, right wall), first RK
+    // stage of the last step. eq. (44): the bottom carries the weight of the
+    // water, the free-slip side walls only the hydrostatic thrust
+    // rho g H^2 / 2; eq. (1): the particles within R = 2 cm of the bottom
+    // (rows at 2.5 ... 17.5 mm, mean 10 mm) average rho g (H - 0.01).
+    const auto &loads  = s.panel_loads(0);
+    const Real  weight = d.mass * g, thrust = 0.5 * 1000. * g * H * H;
+    const Real  p_avg  = 1000. * g * (H - 0.01);
+    std::printf("[ %s ] bottom force (%.4f, %.4f) N/m (weight %.4f), left wall (%.4f, %.4f), "
+                "right wall (%.4f, %.4f) N/m (thrust %.4f); bottom P_k = %.2f Pa (%.2f) from %u "
+                "particles\n",
+                scheme.c_str(), loads[1].force.x, loads[1].force.y, weight, loads[0].force.x,
+                loads[0].force.y, loads[2].force.x, loads[2].force.y, thrust,
+                loads[1].averaged_pressure, p_avg, loads[1].n_averaged);
+    // 1 %: the column is at rest to 2e-4 m/s; what remains is the SPH
+    // discretization error near the free surface and the corners (measured:
+    // weight 0.03 %, thrust 0.1 %, P_k 0.12 %).
+    EXPECT_NEAR(loads[1].force.y, -weight, 0.01 * weight);
+    EXPECT_NEAR(loads[1].force.x, 0., 0.01 * weight);
+    // The side walls: the thrust, and no vertical load (free slip).
+    EXPECT_NEAR(loads[0].force.x, -thrust, 0.01 * thrust);
+    EXPECT_NEAR(loads[2].force.x, thrust, 0.01 * thrust);
+    EXPECT_NEAR(loads[0].force.y, 0., 0.01 * weight);
+    EXPECT_NEAR(loads[2].force.y, 0., 0.01 * weight);
+    EXPECT_EQ(loads[1].n_averaged, 4u * 20u);
+    EXPECT_NEAR(loads[1].averaged_pressure, p_avg, 0.01 * p_avg);
   }
 } // namespace
 
