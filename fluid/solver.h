@@ -160,7 +160,9 @@ namespace fsi::sph
       return fluid;
     }
 
-    /** The ghosts of the last RK stage (for output and tests). */
+    /** The ghosts of the last RK stage (for output and tests). Their mother
+     * indices refer to the particle order of that stage, which a periodic
+     * reorder (`Reorder interval`) may have changed since. */
     const GhostSet &
     ghosts() const
     {
