@@ -1,6 +1,7 @@
 # fsi_structure: the deal.II plane-strain solid. Knows faces and forces, never particles.
 add_library(fsi_structure
   parameters.cc
+  banded_cholesky.cc
   material.cc
   material_fit.cc
   solid_setup.cc
@@ -9,4 +10,6 @@ add_library(fsi_structure
   solid_output.cc)
 target_include_directories(fsi_structure PUBLIC ${CMAKE_SOURCE_DIR})
 deal_ii_setup_target(fsi_structure)
+find_package(LAPACK REQUIRED)
+target_link_libraries(fsi_structure ${LAPACK_LIBRARIES})
 fsi_set_warnings(fsi_structure)

@@ -423,6 +423,10 @@ namespace fsi::structure
                         "iteration, |f_int| and |f_ext| (free dofs).");
       prm.declare_entry("Absolute residual tolerance", "1e-8", Patterns::Double(0.),
                         "Converged when |r| <= this [N/m].");
+      prm.declare_entry("Displacement tolerance", "1e-14", Patterns::Double(0.),
+                        "Also converged when the last Newton correction is below this in the "
+                        "max norm [m]: the residual of a nearly incompressible law stagnates at "
+                        "round-off of kappa-sized terms.");
     }
     prm.leave_subsection();
   }
@@ -436,6 +440,7 @@ namespace fsi::structure
     max_iterations     = prm.get_integer("Maximum iterations");
     relative_tolerance = prm.get_double("Relative residual tolerance");
     absolute_tolerance = prm.get_double("Absolute residual tolerance");
+    displacement_tolerance = prm.get_double("Displacement tolerance");
     prm.leave_subsection();
   }
 

@@ -10,6 +10,7 @@
  */
 #pragma once
 
+#include "structure/banded_cholesky.h"
 #include "structure/material.h"
 #include "structure/parameters.h"
 
@@ -125,6 +126,12 @@ namespace fsi::structure
     double initial_total_energy() const { return energy_at_start; }
     const StepStatistics &last_step() const { return stats; }
 
+    /** Half-bandwidth of the band Cholesky factor, or 0 if the sparse LU fallback was used. */
+    unsigned int factorization_bandwidth() const
+    {
+      return solver.is_banded() ? solver.bandwidth() : 0;
+    }
+
     /** Largest von Mises stress over all quadrature points [Pa]. */
     double compute_von_mises_max() const;
 
@@ -215,14 +222,19 @@ namespace fsi::structure
     dealii::QGauss<1>                     face_quadrature;
     std::vector<Point<2>>                 support_points;
     std::vector<unsigned int>             component_of;   ///< vector component of each dof
+    // Reference-configuration data cached at setup (total Lagrangian: constant).
+    std::vector<dealii::types::global_dof_index> cell_dofs;   ///< [cell][i]
+    std::vector<double>                          cell_JxW;    ///< [cell][q]
+    std::vector<dealii::Tensor<1, 2>>            cell_grads;  ///< [cell][q][i]
 
     dealii::SparsityPattern      sparsity;
     dealii::SparseMatrix<double> mass;
     dealii::SparseMatrix<double> stiffness;   ///< linear law: K; else the last tangent
     dealii::SparseMatrix<double> system;      ///< effective matrix with Dirichlet rows
-    dealii::SparseDirectUMFPACK  solver;
+    BandedCholesky               solver;
     double                       factorized_dt = -1.;   ///< dt of the factorized effective matrix
     bool                         linear_stiffness_ready = false;
+    bool tangent_is_current = false;   ///< f_int, stiffness, energy.elastic are those at u
 
     std::vector<unsigned int> constrained;          ///< Dirichlet dofs
     std::vector<bool>         is_constrained;
@@ -232,6 +244,21 @@ namespace fsi::structure
     std::unique_ptr<dealii::FunctionParser<2>> pressure_function;
 
     std::map<std::string, std::vector<FaceRef>> faces_of;   ///< boundary name -> faces
+
+    /** A quadrature point of a loaded face with its consistent nodal weights. */
+    struct LoadPoint
+    {
+      struct Weight
+      {
+        unsigned int dof, component;
+        double       weight;   ///< N_i JxW
+      };
+      Point<2>            x;
+      Vec                 normal;
+      bool                is_pressure;
+      std::vector<Weight> weights;
+    };
+    mutable std::vector<LoadPoint> load_points;
 
     struct MonitorEvaluation
     {
@@ -253,6 +280,8 @@ namespace fsi::structure
     double                 last_quasi_static_dt = -1.;
     mutable SolidEnergies  energy;
     mutable bool           strain_energy_current = false;
+    mutable bool           kinetic_current       = false;
+    dealii::Vector<double> Ma;   ///< M a at the current time
     double                 energy_at_start = 0.;
     StepStatistics         stats;
   };

@@ -47,9 +47,8 @@ namespace fsi::structure
   Solid::compute_internal_force(const Vector<double> &u_eval, Vector<double> &f_out,
                                 SparseMatrix<double> *tangent, double *strain_energy) const
   {
-    const bool  mixed = material->is_mixed();
-    FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
-    const unsigned int dpc = fe->n_dofs_per_cell();
+    const bool         mixed = material->is_mixed();
+    const unsigned int dpc   = fe->n_dofs_per_cell();
     const unsigned int nq  = quadrature.size();
     const unsigned int nl  = mixed ? n_local_modes(prm.fe_degree) : 0;
 
@@ -64,8 +63,9 @@ namespace fsi::structure
       if (mixed)
         local_modes(prm.fe_degree, quadrature.point(q), Nl[q]);
 
+    AssertThrow(nl <= 6, ExcMessage("element pressure space too large"));
     FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), Minv(nl, nl), Mloc(nl, nl), KJJ(nl, nl),
-      T1(dpc, nl), T2(dpc, nl);
+      T1(dpc, nl);
     Vector<double>       r(dpc), bJ(nl), bp(nl), cJ(nl), cp(nl);
     std::vector<Tensor2> F(nq);
     std::vector<Tensor<1, 2>> grad(dpc);
@@ -78,24 +78,30 @@ namespace fsi::structure
     double energy_sum = 0.;
     const bool need_tangent = tangent != nullptr;
 
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    const unsigned int n_cells = triangulation.n_active_cells();
+    std::vector<double> u_local(dpc);
+    for (unsigned int c = 0; c < n_cells; ++c)
       {
-        fe_values.reinit(cell);
-        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dpc; ++i)
+          {
+            dofs[i]    = cell_dofs[c * dpc + i];
+            u_local[i] = u_eval(dofs[i]);
+          }
+        const Tensor<1, 2> *const cg = &cell_grads[c * nq * dpc];
         for (unsigned int q = 0; q < nq; ++q)
           {
             F[q] = unit_symmetric_tensor<2>();
             for (unsigned int i = 0; i < dpc; ++i)
               {
-                const Tensor<1, 2> &g = fe_values.shape_grad(i, q);
-                for (unsigned int d = 0; d < 2; ++d)
-                  F[q][comp[i]][d] += u_eval(dofs[i]) * g[d];
+                const Tensor<1, 2> &g = cg[q * dpc + i];
+                F[q][comp[i]][0] += u_local[i] * g[0];
+                F[q][comp[i]][1] += u_local[i] * g[1];
               }
             Jq[q]  = determinant(F[q]);
-            JxW[q] = fe_values.JxW(q);
+            JxW[q] = cell_JxW[c * nq + q];
             if (!(Jq[q] > 0.))
               throw InvertedElement("inverted element (J = " + Utilities::to_string(Jq[q]) +
-                                    ") in cell " + std::to_string(cell->active_cell_index()));
+                                    ") in cell " + std::to_string(c));
           }
 
         // Three-field form: project J and U'(J~) onto P_{k-1}; doc/theory/solid.md eqs. (10)-(12).
@@ -120,7 +126,7 @@ namespace fsi::structure
                   Jt[q] += cJ(a_) * Nl[q][a_];
                 if (!(Jt[q] > 0.))
                   throw InvertedElement("non-positive element dilatation in cell " +
-                                        std::to_string(cell->active_cell_index()));
+                                        std::to_string(c));
                 double U, dU;
                 material->volumetric(Jt[q], U, dU, d2U[q]);
                 energy_sum += U * JxW[q];
@@ -163,7 +169,7 @@ namespace fsi::structure
                             pt[q] * Jq[q] * (G[k][l] * G[i][j] - G[i][l] * G[k][j]);
               }
             for (unsigned int i = 0; i < dpc; ++i)
-              grad[i] = fe_values.shape_grad(i, q);
+              grad[i] = cg[q * dpc + i];
             for (unsigned int i = 0; i < dpc; ++i)
               {
                 const unsigned int ci = comp[i];
@@ -194,20 +200,43 @@ namespace fsi::structure
         if (need_tangent && mixed)
           {
             // Static condensation: K += Kup M^-1 KJJ M^-1 Kup^T (doc/theory/solid.md eq. (13)).
-            FullMatrix<double> MKM(nl, nl), tmp(nl, nl);
-            Minv.mmult(tmp, KJJ);
-            tmp.mmult(MKM, Minv);
-            Kup.mmult(T1, MKM);
-            T1.mTmult(K, Kup, /*adding=*/true);
+            // Small dense products by hand: BLAS calls cost more than they save here.
+            double MKM[6][6], tmp[6][6];
+            for (unsigned int a_ = 0; a_ < nl; ++a_)
+              for (unsigned int b = 0; b < nl; ++b)
+                {
+                  tmp[a_][b] = 0.;
+                  for (unsigned int c = 0; c < nl; ++c)
+                    tmp[a_][b] += Minv(a_, c) * KJJ(c, b);
+                }
+            for (unsigned int a_ = 0; a_ < nl; ++a_)
+              for (unsigned int b = 0; b < nl; ++b)
+                {
+                  MKM[a_][b] = 0.;
+                  for (unsigned int c = 0; c < nl; ++c)
+                    MKM[a_][b] += tmp[a_][c] * Minv(c, b);
+                }
+            for (unsigned int i = 0; i < dpc; ++i)
+              for (unsigned int b = 0; b < nl; ++b)
+                {
+                  T1(i, b) = 0.;
+                  for (unsigned int c = 0; c < nl; ++c)
+                    T1(i, b) += Kup(i, c) * MKM[c][b];
+                }
+            for (unsigned int i = 0; i < dpc; ++i)
+              for (unsigned int j = 0; j < dpc; ++j)
+                {
+                  double sum = 0.;
+                  for (unsigned int b = 0; b < nl; ++b)
+                    sum += T1(i, b) * Kup(j, b);
+                  K(i, j) += sum;
+                }
           }
 
         for (unsigned int i = 0; i < dpc; ++i)
-          {
-            f_out(dofs[i]) += r(i);
-            if (need_tangent)
-              for (unsigned int j = 0; j < dpc; ++j)
-                tangent->add(dofs[i], dofs[j], K(i, j));
-          }
+          f_out(dofs[i]) += r(i);
+        if (need_tangent)
+          tangent->add(dofs, K);
       }
     if (strain_energy)
       *strain_energy = energy_sum;
@@ -218,45 +247,59 @@ namespace fsi::structure
   void
   Solid::assemble_dead_loads(const double t, Vector<double> &f) const
   {
-    // Gravity (time independent) plus tractions and pressures at time t, on the reference faces.
+    // Gravity (time independent) plus tractions and pressures at time t on
+    // the reference faces; the face quadrature data are built on first use.
     f = f_dead_unit;
     const auto &b = prm.boundary;
     if (b.traction_parts.empty() && b.pressure_parts.empty())
       return;
-    FEFaceValues<2> fv(*fe, face_quadrature,
-                       update_values | update_quadrature_points | update_normal_vectors |
-                         update_JxW_values);
-    const unsigned int dpc = fe->n_dofs_per_cell();
-    std::vector<types::global_dof_index> dofs(dpc);
-    traction_function->set_time(t);
-    pressure_function->set_time(t);
-    const auto add_part = [&](const std::string &name, const bool is_pressure) {
-      for (const auto &fr : faces_of.at(name))
-        {
-          const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
-                                                                 &dof_handler);
-          fv.reinit(cell, fr.face);
-          cell->get_dof_indices(dofs);
-          for (const unsigned int q : fv.quadrature_point_indices())
+    if (load_points.empty())
+      {
+        FEFaceValues<2> fv(*fe, face_quadrature,
+                           update_values | update_quadrature_points | update_normal_vectors |
+                             update_JxW_values);
+        const unsigned int dpc = fe->n_dofs_per_cell();
+        std::vector<types::global_dof_index> dofs(dpc);
+        const auto add_part = [&](const std::string &name, const bool is_pressure) {
+          for (const auto &fr : faces_of.at(name))
             {
-              Tensor<1, 2> tr;
-              if (is_pressure)
-                tr = -pressure_function->value(fv.quadrature_point(q)) * fv.normal_vector(q);
-              else
-                for (unsigned int d = 0; d < 2; ++d)
-                  tr[d] = traction_function->value(fv.quadrature_point(q), d);
-              for (unsigned int i = 0; i < dpc; ++i)
+              const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
+                                                                     &dof_handler);
+              fv.reinit(cell, fr.face);
+              cell->get_dof_indices(dofs);
+              for (const unsigned int q : fv.quadrature_point_indices())
                 {
-                  const unsigned int c = fe->system_to_component_index(i).first;
-                  f(dofs[i]) += tr[c] * fv.shape_value(i, q) * fv.JxW(q);
+                  LoadPoint lp;
+                  lp.x           = fv.quadrature_point(q);
+                  lp.normal      = fv.normal_vector(q);
+                  lp.is_pressure = is_pressure;
+                  for (unsigned int i = 0; i < dpc; ++i)
+                    if (fv.shape_value(i, q) != 0.)
+                      lp.weights.push_back({static_cast<unsigned int>(dofs[i]),
+                                            fe->system_to_component_index(i).first,
+                                            fv.shape_value(i, q) * fv.JxW(q)});
+                  load_points.push_back(lp);
                 }
             }
-        }
-    };
-    for (const auto &name : b.traction_parts)
-      add_part(name, false);
-    for (const auto &name : b.pressure_parts)
-      add_part(name, true);
+        };
+        for (const auto &name : b.traction_parts)
+          add_part(name, false);
+        for (const auto &name : b.pressure_parts)
+          add_part(name, true);
+      }
+    traction_function->set_time(t);
+    pressure_function->set_time(t);
+    for (const auto &lp : load_points)
+      {
+        Tensor<1, 2> tr;
+        if (lp.is_pressure)
+          tr = -pressure_function->value(lp.x) * lp.normal;
+        else
+          for (unsigned int d = 0; d < 2; ++d)
+            tr[d] = traction_function->value(lp.x, d);
+        for (const auto &w : lp.weights)
+          f(w.dof) += tr[w.component] * w.weight;
+      }
   }
 
 

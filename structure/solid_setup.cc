@@ -193,7 +193,28 @@ namespace fsi::structure
     fe = std::make_unique<FESystem<2>>(FE_Q<2>(prm.fe_degree), 2);
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(*fe);
-    DoFRenumbering::Cuthill_McKee(dof_handler);
+    // Number the dofs along the body's long axis (principal axis of the
+    // vertices): slender bodies then get the narrowest band for the band
+    // Cholesky solver (Cuthill-McKee gives twice the bandwidth on 4 x 40).
+    {
+      double mx = 0., my = 0.;
+      const auto &vs = triangulation.get_vertices();
+      for (const auto &p : vs)
+        {
+          mx += p[0] / vs.size();
+          my += p[1] / vs.size();
+        }
+      double cxx = 0., cxy = 0., cyy = 0.;
+      for (const auto &p : vs)
+        {
+          cxx += (p[0] - mx) * (p[0] - mx);
+          cxy += (p[0] - mx) * (p[1] - my);
+          cyy += (p[1] - my) * (p[1] - my);
+        }
+      const double angle = 0.5 * std::atan2(2. * cxy, cxx - cyy);
+      const Tensor<1, 2> axis({std::cos(angle), std::sin(angle)});
+      DoFRenumbering::downstream(dof_handler, axis, /*dof_wise_renumbering=*/true);
+    }
 
     support_points.resize(dof_handler.n_dofs());
     DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
@@ -209,6 +230,29 @@ namespace fsi::structure
         }
     }
 
+    {
+      FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
+      const unsigned int dpc = fe->n_dofs_per_cell(), nq = quadrature.size();
+      const unsigned int nc  = triangulation.n_active_cells();
+      cell_dofs.resize(nc * dpc);
+      cell_JxW.resize(nc * nq);
+      cell_grads.resize(nc * nq * dpc);
+      std::vector<types::global_dof_index> dofs(dpc);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          const unsigned int c = cell->active_cell_index();
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dofs);
+          std::copy(dofs.begin(), dofs.end(), cell_dofs.begin() + c * dpc);
+          for (unsigned int q = 0; q < nq; ++q)
+            {
+              cell_JxW[c * nq + q] = fe_values.JxW(q);
+              for (unsigned int i = 0; i < dpc; ++i)
+                cell_grads[(c * nq + q) * dpc + i] = fe_values.shape_grad(i, q);
+            }
+        }
+    }
+
     DynamicSparsityPattern dsp(dof_handler.n_dofs());
     DoFTools::make_sparsity_pattern(dof_handler, dsp);
     sparsity.copy_from(dsp);
@@ -217,7 +261,7 @@ namespace fsi::structure
     system.reinit(sparsity);
 
     const unsigned int n = dof_handler.n_dofs();
-    for (auto *vec : {&u, &v, &a, &f_int, &f_ext, &reaction, &f_interface, &f_dead_unit})
+    for (auto *vec : {&u, &v, &a, &Ma, &f_int, &f_ext, &reaction, &f_interface, &f_dead_unit})
       vec->reinit(n);
 
     const auto &mp = prm.material;
@@ -307,6 +351,7 @@ namespace fsi::structure
     Vector<double> Mv(n);
     mass.vmult(Mv, v);
     energy.kinetic  = 0.5 * (v * Mv);
+    kinetic_current = true;
     energy_at_start = energy.total();
     energy.w_ext = energy.w_imposed = 0.;
   }

@@ -79,7 +79,7 @@ namespace fsi::structure
   void
   Solid::factorize(const SparseMatrix<double> &matrix)
   {
-    solver.initialize(matrix);
+    solver.factorize(matrix);
   }
 
 
@@ -111,7 +111,6 @@ namespace fsi::structure
     a += a_d;
     factorized_dt = -1.;   // the factorization now holds M, not an effective matrix
     // reaction at t0
-    Vector<double> Ma(n);
     mass.vmult(Ma, a);
     reaction = 0.;
     for (const unsigned int i : constrained)
@@ -129,6 +128,13 @@ namespace fsi::structure
         compute_internal_force(u, tmp, nullptr, &energy.elastic);
         strain_energy_current = true;
       }
+    if (!kinetic_current)
+      {
+        Vector<double> Mv(dof_handler.n_dofs());
+        mass.vmult(Mv, v);
+        energy.kinetic  = 0.5 * (v * Mv);
+        kinetic_current = true;
+      }
     return energy;
   }
 
@@ -138,6 +144,8 @@ namespace fsi::structure
   Solid::advance(const double dt)
   {
     AssertThrow(dt > 0., ExcMessage("time step must be positive"));
+    if (prm.time_integration.quasi_static)
+      tangent_is_current = false;
     if (prm.time_integration.quasi_static)
       advance_quasi_static_with_cutting(dt, 0);
     else
@@ -165,11 +173,13 @@ namespace fsi::structure
     u_hat.add(dt, v_old, dt * dt * (0.5 - beta), a_old);
     const double c_a = 1. / (beta * dt * dt);
 
-    // Predictor: constant acceleration; imposed dofs get the acceleration that
-    // makes the Newmark velocity equal V(t^{n+1}).
+    // Predictor: u^{n+1} = u^n on free dofs. (Extrapolating with a^n pushes
+    // a nearly incompressible solid far from J = 1 when dt is large against
+    // the dilatational wave time, and Newton then diverges.) Imposed dofs get
+    // the acceleration that makes the Newmark velocity equal V(t^{n+1}).
     std::vector<double> vd;
     imposed_velocity(t1, vd);
-    Vector<double> a_pred(a_old);
+    Vector<double> a_pred(n);
     for (const unsigned int i : constrained)
       a_pred[i] = -(v_old[i] + dt * (1. - gamma) * a_old[i]) / (gamma * dt);   // V = 0
     for (unsigned int k = 0; k < imposed.size(); ++k)
@@ -177,13 +187,13 @@ namespace fsi::structure
         const unsigned int i = imposed[k];
         a_pred[i] = (vd[k] - v_old[i] - dt * (1. - gamma) * a_old[i]) / (gamma * dt);
       }
-    u = u_hat;
-    u.add(beta * dt * dt, a_pred);
+    u = u_old;
+    for (const unsigned int i : constrained)
+      u[i] = u_hat[i] + beta * dt * dt * a_pred[i];
 
     // Constant part of the residual.
-    Vector<double> r_const(n), Ma_old(n), tmp(n);
-    mass.vmult(Ma_old, a_old);
-    r_const.add(am, Ma_old, af, f_int_old);
+    Vector<double> r_const(n), tmp(n);
+    r_const.add(am, Ma, af, f_int_old);   // Ma = M a^n, kept from the last step
     r_const.add(-(1. - af), f_ext_new, -af, f_ext_old);
 
     const double c_tangent = (1. - am) * c_a;
@@ -219,6 +229,10 @@ namespace fsi::structure
         mass.vmult(Macc, acc);
         if (linear)
           stiffness.vmult(f_int, u);
+        else if (it == 0 && imposed.empty() && tangent_is_current)
+          // The predictor is u^n on every dof: f_int and the tangent of the
+          // last converged evaluation are those of this iterate.
+          strain_energy = energy.elastic;
         else
           try
             {
@@ -241,7 +255,8 @@ namespace fsi::structure
         r0 = std::max({r0, rnorm, force_scale(f_int, f_ext_new)});
         const bool converged =
           (linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
-          rnorm <= prm.nonlinear_solver.relative_tolerance * r0;
+          rnorm <= prm.nonlinear_solver.relative_tolerance * r0 ||
+          (it > 1 && du.linfty_norm() <= prm.nonlinear_solver.displacement_tolerance);
         if (converged)
           break;
         if (it >= prm.nonlinear_solver.max_iterations)
@@ -256,6 +271,7 @@ namespace fsi::structure
             v = v_old;
             a = a_old;
             f_int = f_int_old;
+            tangent_is_current = false;
             throw NewtonFailure(msg.str());
           }
         if (!linear)
@@ -276,9 +292,11 @@ namespace fsi::structure
       }
     stats.newton_iterations = it;
     stats.residual          = rnorm;
+    tangent_is_current      = !linear;
 
     // Newmark updates, eq. (2).
-    a = acc;
+    a  = acc;
+    Ma = Macc;
     v = v_old;
     v.add(dt * (1. - gamma), a_old, dt * gamma, a);
     energy.elastic        = strain_energy;
@@ -354,7 +372,8 @@ namespace fsi::structure
         rnorm = residual.l2_norm();
         r0    = std::max({r0, rnorm, force_scale(f_int, f_ext_new)});
         if ((linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
-            rnorm <= prm.nonlinear_solver.relative_tolerance * r0)
+            rnorm <= prm.nonlinear_solver.relative_tolerance * r0 ||
+            (it > 1 && du.linfty_norm() <= prm.nonlinear_solver.displacement_tolerance))
           break;
         if (it >= prm.nonlinear_solver.max_iterations)
           {
@@ -384,6 +403,7 @@ namespace fsi::structure
     last_quasi_static_dt = dt;
     v                       = 0.;
     a                       = 0.;
+    Ma                      = 0.;
     energy.elastic          = strain_energy;
     strain_energy_current   = true;
     current_time            = t1;
@@ -401,8 +421,7 @@ namespace fsi::structure
     du -= u_old;
 
     // Reactions at t^{n+1} on constrained dofs: M a + f_int - f_ext.
-    Vector<double> Ma(n), reaction_new(n);
-    mass.vmult(Ma, a);
+    Vector<double> reaction_new(n);
     for (const unsigned int i : constrained)
       reaction_new[i] = Ma[i] + f_int[i] - f_ext_new[i];
 
@@ -417,10 +436,8 @@ namespace fsi::structure
       w_imp += du[i] * (reaction[i] + reaction_new[i]);
     energy.w_imposed += 0.5 * w_imp;
 
-    reaction = reaction_new;
-    f_ext    = f_ext_new;
-    Vector<double> Mv(n);
-    mass.vmult(Mv, v);
-    energy.kinetic = 0.5 * (v * Mv);
+    reaction        = reaction_new;
+    f_ext           = f_ext_new;
+    kinetic_current = false;   // 1/2 v^T M v on demand, in energies()
   }
 } // namespace fsi::structure

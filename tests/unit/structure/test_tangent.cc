@@ -78,8 +78,19 @@ TEST(SolidTangent, EqualsFiniteDifferenceOfInternalForce)
       diff -= Kdu;
       // central difference: O(h^2) truncation plus round-off ~1e-16 |f| / h
       EXPECT_LT(diff.l2_norm(), 1e-6 * Kdu.l2_norm()) << model << " Q" << degree;
-      // f_int . du is the directional derivative of the strain energy
-      EXPECT_NEAR((Wp - Wm) / (2 * h), f0 * du, 1e-6 * std::abs(f0 * du)) << model;
+      // f_int . du is the directional derivative of the strain energy. The
+      // energy difference uses a step 10x larger than the force difference:
+      // W itself is large (kappa/mu = 5000, ~1e7 J/m here), so its round-off
+      // W eps / h dominates (measured: the error grows 10x from h = 1e-6 to 1e-7).
+      {
+        const double h2 = 1e-5;
+        dealii::Vector<double> up2(u), um2(u), tmp(n);
+        up2.add(h2, du);
+        um2.add(-h2, du);
+        solid.compute_internal_force(up2, tmp, nullptr, &Wp);
+        solid.compute_internal_force(um2, tmp, nullptr, &Wm);
+        EXPECT_NEAR((Wp - Wm) / (2 * h2), f0 * du, 1e-6 * std::abs(f0 * du)) << model;
+      }
       // the condensed tangent of a hyperelastic law is symmetric
       double asym = 0., norm = 0.;
       for (unsigned int i = 0; i < n; ++i)
