@@ -82,3 +82,14 @@ fsi_add_case_test(NAME validation.structure.large_deflection_elastica
   PRM prm/structure/large_deflection_cantilever.prm
   LABELS validation structure
   CHECKS "elastica --prefix tip --k 2 --L 1 --rtol 0.01")
+
+# The Antoci gate under the hydrostatic pressure of the 0.14 m column, quasi-
+# static: Newton converges through the ramp, the gate bends downstream (+x),
+# and the work of the (conservative, dead) pressure equals the stored strain
+# energy up to the trapezoidal quadrature of the 10-step load path (measured
+# 4e-4 relative; the tip displacement is reported in doc/validation/structure.md).
+fsi_add_case_test(NAME validation.structure.antoci_gate_static
+  PRM prm/structure/antoci_gate_static.prm
+  LABELS validation structure
+  CHECKS "ratio --numerator E_S_dissipated --denominator E_S --below 1e-3"
+         "bound --column tip_ux --stat last --above 0.0")
