@@ -3,6 +3,9 @@
 // pressure (eqs. 16-17), eq. (1) averaging and the wall crossing check.
 #include "fluid/errors.h"
 #include "fluid/panel_boundary.h"
+#include "fluid/solver.h"
+
+#include "cases.h"
 
 #include <gtest/gtest.h>
 
@@ -160,4 +163,29 @@ TEST(PanelBoundary, RejectsAZeroLengthPanel)
 {
   PanelBoundary pb;
   EXPECT_THROW(pb.add_group({{{0., 0.}, {0., 0.}, {}, {}}}), InputError);
+}
+
+TEST(SolverInterface, PanelGroupsGetIdsAfterTheWallsAndBadCallsThrow)
+{
+  Parameters p = test::dam_break("Riemann");
+  Solver     s(p);
+  s.initialize();
+  EXPECT_EQ(s.n_panel_groups(), 1u); // the tank polyline
+  const unsigned int g = s.add_panel_group({{{0.3, 0.2}, {0.3, 0.1}, {}, {}}});
+  EXPECT_EQ(g, 1u);
+  EXPECT_EQ(s.panel_loads(g).size(), 1u);
+  EXPECT_EQ(s.panel_kinematics(0).size(), 3u);
+  // Wrong group, wrong panel count, zero length, no time step.
+  EXPECT_THROW(s.set_panel_kinematics(5, {}), RuntimeError);
+  EXPECT_THROW(s.set_panel_kinematics(g, {}), RuntimeError);
+  EXPECT_THROW(s.set_panel_kinematics(g, {{{0.3, 0.2}, {0.3, 0.2}, {}, {}}}), RuntimeError);
+  EXPECT_THROW(s.panel_loads(7), RuntimeError);
+  EXPECT_THROW(s.step(0.), RuntimeError);
+  EXPECT_THROW(s.step(-1e-4), RuntimeError);
+  // A panel that moves with 1 m/s keeps moving when not reset.
+  s.set_panel_kinematics(g, {{{0.3, 0.2}, {0.3, 0.1}, {1., 0.}, {1., 0.}}});
+  const Real dt = s.stable_time_step();
+  s.step(dt);
+  EXPECT_NEAR(s.panel_kinematics(g)[0].x_begin.x, 0.3 + dt, 1e-15);
+  EXPECT_NEAR(s.time(), dt, 1e-18);
 }
