@@ -99,13 +99,13 @@ namespace fsi::app
           {
             solid->advance(dt);
           }
-        catch (const structure::NewtonFailure &)
+        catch (const structure::NewtonFailure &e)
           {
+            // The solid is back at the last converged state: write it, then stop.
             history.add_row(history_row());
             write_fields();
             history.write_hdf5();
-            log << "stopped at step " << step + 1 << ": Newton-Raphson failure\n";
-            throw;
+            throw structure::NewtonFailure("step " + std::to_string(step + 1) + ": " + e.what());
           }
         ++step;
         newton_total += solid->last_step().newton_iterations;

@@ -12,6 +12,7 @@
  */
 #include "app/driver.h"
 #include "app/input_errors.h"
+#include "app/log_stream.h"
 #include "app/run_parameters.h"
 
 #include <deal.II/base/exceptions.h>
@@ -231,12 +232,12 @@ namespace
 
     app::RunParameters parameters;
     std::unique_ptr<app::Driver> driver;
-    std::ostringstream setup_log;
+    app::LogStream     log;   // buffered until the output directory exists
     try
       {
         const std::string input_dir = fs::path(args.case_file).parent_path().string();
         parameters.parse_parameters(prm, input_dir);
-        driver = std::make_unique<app::Driver>(parameters, setup_log);
+        driver = std::make_unique<app::Driver>(parameters, log);
       }
     catch (const app::EntryError &e)
       {
@@ -260,9 +261,8 @@ namespace
       std::ofstream used(parameters.output.directory + "/used_parameters.prm");
       prm.print_parameters(used, dealii::ParameterHandler::PRM);
     }
-    std::ofstream log(parameters.output.directory + "/log.txt");
-    log << "case: " << args.case_file << "\n" << setup_log.str();
-    std::cout << setup_log.str();
+    log.attach(parameters.output.directory + "/log.txt");
+    log << "case: " << args.case_file << "\n";
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

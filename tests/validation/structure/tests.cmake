@@ -93,3 +93,36 @@ fsi_add_case_test(NAME validation.structure.antoci_gate_static
   LABELS validation structure
   CHECKS "ratio --numerator E_S_dissipated --denominator E_S --below 1e-3"
          "bound --column tip_ux --stat last --above 0.0")
+
+# Gravity: hanging bar, exact quadratic solution reproduced by Q2.
+fsi_add_case_test(NAME validation.structure.hanging_bar_gravity
+  PRM tests/validation/structure/hanging_bar.prm
+  LABELS validation structure
+  CHECKS "value --column tip_uy --expected=-4.905e-3 --rtol 1e-8"
+         "bound --column tip_ux --stat maxabs --below 1e-12")
+
+# A gmsh mesh with named physical lines gives the rectangle's answer.
+fsi_add_case_test(NAME validation.structure.gmsh_mesh
+  PRM tests/validation/structure/gmsh_plate.prm
+  LABELS validation structure
+  CHECKS "value --column tip_uy --expected=-3.4337593702e-04 --rtol 1e-9")
+
+# Constants fitted to a tabulated uniaxial curve are reported (and used).
+add_test(NAME validation.structure.rubber_curve_fit
+  COMMAND fsi ${CMAKE_SOURCE_DIR}/tests/validation/structure/rubber_curve_fit.prm
+          --output ${CMAKE_BINARY_DIR}/tests/output/rubber_curve_fit --set "Output/Progress interval=0")
+set_tests_properties(validation.structure.rubber_curve_fit PROPERTIES LABELS "validation;structure"
+  PASS_REGULAR_EXPRESSION "C10 = 800000 Pa, C01 = 250000 Pa.*rms error [0-9.e+-]+ Pa \\(")
+
+# The driver: parameter listing and interruption.
+add_test(NAME app.print_parameters_json COMMAND fsi --print-parameters json)
+set_tests_properties(app.print_parameters_json PROPERTIES LABELS "unit;app"
+  PASS_REGULAR_EXPRESSION "\"Alpha s\"")
+add_test(NAME app.print_parameters_description COMMAND fsi --print-parameters description)
+set_tests_properties(app.print_parameters_description PROPERTIES LABELS "unit;app"
+  PASS_REGULAR_EXPRESSION "Spectral radius at infinity")
+add_test(NAME app.interrupt_keeps_output
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_interrupt.py $<TARGET_FILE:fsi>
+          ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
+          ${CMAKE_BINARY_DIR}/tests/output/interrupt)
+set_tests_properties(app.interrupt_keeps_output PROPERTIES LABELS "unit;app")

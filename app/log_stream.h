@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file log_stream.h
+ * @brief The run's log: buffered until the output directory exists, then
+ *        written to log.txt and echoed to the terminal.
+ */
+#pragma once
+
+#include <fstream>
+#include <iostream>
+#include <streambuf>
+#include <string>
+
+namespace fsi::app
+{
+  class LogBuffer : public std::streambuf
+  {
+  public:
+    /** From now on, write to @p file (after what was buffered) and echo to stdout. */
+    void attach(const std::string &file)
+    {
+      out.open(file);
+      out << pending;
+      std::cout << pending;
+      pending.clear();
+      attached = true;
+    }
+
+  protected:
+    int_type overflow(int_type c) override
+    {
+      if (c == traits_type::eof())
+        return traits_type::not_eof(c);
+      const char ch = traits_type::to_char_type(c);
+      if (attached)
+        {
+          out.put(ch);
+          std::cout.put(ch);
+          if (ch == '\n')
+            out.flush();
+        }
+      else
+        pending.push_back(ch);
+      return c;
+    }
+
+  private:
+    std::ofstream out;
+    std::string   pending;
+    bool          attached = false;
+  };
+
+
+
+  class LogStream : public std::ostream
+  {
+  public:
+    LogStream()
+      : std::ostream(&buffer)
+    {}
+    void attach(const std::string &file) { buffer.attach(file); }
+
+  private:
+    LogBuffer buffer;
+  };
+} // namespace fsi::app
