@@ -300,12 +300,17 @@ namespace fsi::sph
       neighbors.build(cells, all_x, all_R, n);
     n_pairs += neighbors.n_pairs();
 
+    // All radii equal (no resolution zones): R_ij = R_i without a division.
+    const bool uniform = (radius_min == radius_max);
     if (scheme == Scheme::delta_sph)
-      interaction_sweep<Scheme::delta_sph, false>(first_stage);
+      uniform ? interaction_sweep<Scheme::delta_sph, false, true>(first_stage) :
+                interaction_sweep<Scheme::delta_sph, false, false>(first_stage);
     else if (reconstruction == Reconstruction::muscl)
-      interaction_sweep<Scheme::riemann, true>(first_stage);
+      uniform ? interaction_sweep<Scheme::riemann, true, true>(first_stage) :
+                interaction_sweep<Scheme::riemann, true, false>(first_stage);
     else
-      interaction_sweep<Scheme::riemann, false>(first_stage);
+      uniform ? interaction_sweep<Scheme::riemann, false, true>(first_stage) :
+                interaction_sweep<Scheme::riemann, false, false>(first_stage);
   }
 
 

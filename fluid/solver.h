@@ -182,7 +182,7 @@ namespace fsi::sph
     evaluate_stage(Real tau, bool first_stage);
 
     /** The interaction sweep of one stage, for one scheme. */
-    template <Scheme scheme, bool muscl>
+    template <Scheme scheme, bool muscl, bool uniform>
     void
     interaction_sweep(bool first_stage);
 

@@ -153,7 +153,7 @@ namespace fsi::sph
 
 
 
-  template <Scheme scheme, bool muscl>
+  template <Scheme scheme, bool muscl, bool uniform>
   void
   Solver::interaction_sweep(const bool first_stage)
   {
@@ -185,9 +185,12 @@ namespace fsi::sph
       const Real r2  = norm_square(xij);
       const Real r   = std::sqrt(r2);
       const Real Rj  = RR[j];
-      // 1/R_ij with R_ij = (R_i + R_j)/2, symmetric in i and j.
-      const Real inv_Rij = (Rj == si.R) ? si.inv_R : 2. / (si.R + Rj);
-      t.G                = WendlandC2Kernel::gradient_factor_from_distance(r, inv_Rij) * xij;
+      // 1/R_ij with R_ij = (R_i + R_j)/2, symmetric in i and j (without a
+      // division when all particles have the same radius).
+      Real inv_Rij = si.inv_R;
+      if constexpr (!uniform)
+        inv_Rij = (Rj == si.R) ? si.inv_R : 2. / (si.R + Rj);
+      t.G = WendlandC2Kernel::gradient_factor_from_distance(r, inv_Rij) * xij;
       const Vec2 vj      = V[j];
       const Real pj = P[j], wj = W[j];
       const Real dvG = dot(vj - si.v, t.G);
@@ -350,7 +353,10 @@ namespace fsi::sph
       boundary_force_stage1 = boundary;
   }
 
-  template void Solver::interaction_sweep<Scheme::delta_sph, false>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, false>(bool);
+  template void Solver::interaction_sweep<Scheme::delta_sph, false, false>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true, false>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, false, false>(bool);
+  template void Solver::interaction_sweep<Scheme::delta_sph, false, true>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true, true>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, false, true>(bool);
 } // namespace fsi::sph
