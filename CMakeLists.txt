@@ -9,7 +9,6 @@ endif()
 project(fsi LANGUAGES CXX)
 
 option(FSI_FLUID_ONLY "Build only the deal.II-free SPH library, its tests and benchmarks" OFF)
-option(FSI_WITH_FLUID "Build the SPH fluid module" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,9 +24,7 @@ include(cmake/fsi_warnings.cmake)
 
 enable_testing()
 
-if(FSI_WITH_FLUID AND EXISTS ${CMAKE_SOURCE_DIR}/fluid/CMakeLists.txt)
-  add_subdirectory(fluid)
-endif()
+add_subdirectory(fluid)
 
 if(NOT FSI_FLUID_ONLY)
   find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})

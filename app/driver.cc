@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 /**
  * @file driver.cc
- * @brief Structure-only time loop (the coupled loop joins it with the fluid).
+ * @brief Structure-only and fluid-only time loops (the coupled loop joins them).
  */
 #include "app/driver.h"
 
 #include "app/history.h"
+#include "app/particle_output.h"
 #include "app/progress.h"
+#include "fluid/errors.h"
 
 #include <cmath>
 #include <iomanip>
@@ -18,21 +20,45 @@ namespace fsi::app
   Driver::Driver(const RunParameters &parameters, std::ostream &log)
     : prm(parameters)
     , log(log)
-    , solid(std::make_unique<structure::Solid>(parameters.structure, log))
-  {}
+  {
+    if (prm.simulation.has_structure())
+      solid = std::make_unique<structure::Solid>(parameters.structure, log);
+    if (prm.simulation.has_fluid())
+      fluid = std::make_unique<sph::Solver>(parameters.fluid);
+  }
+
+
+
+  double
+  Driver::time() const
+  {
+    return fluid ? fluid->time() : solid->time();
+  }
 
 
 
   std::vector<std::string>
   Driver::history_columns() const
   {
-    std::vector<std::string> c = {"time",      "E_S_kin",        "E_S_el",       "E_S",
-                                  "W_ext",     "W_imposed",      "E_S_dissipated",
-                                  "von_mises_max"};
-    for (const auto &m : prm.structure.monitor_points)
+    std::vector<std::string> c = {"time"};
+    if (solid)
       {
-        c.push_back(m.name + "_ux");
-        c.push_back(m.name + "_uy");
+        for (const char *n : {"E_S_kin", "E_S_el", "E_S", "W_ext", "W_imposed", "E_S_dissipated",
+                              "von_mises_max"})
+          c.push_back(n);
+        for (const auto &m : prm.structure.monitor_points)
+          {
+            c.push_back(m.name + "_ux");
+            c.push_back(m.name + "_uy");
+          }
+      }
+    if (fluid)
+      {
+        for (const char *n : {"E_P", "E_K", "E_C", "E_V", "E_TOT", "E_M", "E_body_fluid",
+                              "closure", "v_max", "front_x", "n_particles"})
+          c.push_back(n);
+        for (const auto &p : prm.fluid.probes)
+          c.push_back(p.name + "_p");
       }
     return c;
   }
@@ -42,15 +68,28 @@ namespace fsi::app
   std::vector<double>
   Driver::history_row() const
   {
-    const auto &e = solid->energies();
-    std::vector<double> r = {solid->time(), e.kinetic,   e.elastic,
-                             e.total(),     e.w_ext,     e.w_imposed,
-                             e.dissipated(solid->initial_total_energy()),
-                             solid->compute_von_mises_max()};
-    for (const auto &[name, d] : solid->compute_monitor_displacements())
+    std::vector<double> r = {time()};
+    if (solid)
       {
-        r.push_back(d[0]);
-        r.push_back(d[1]);
+        const auto &e = solid->energies();
+        for (const double x : {e.kinetic, e.elastic, e.total(), e.w_ext, e.w_imposed,
+                               e.dissipated(solid->initial_total_energy()),
+                               solid->compute_von_mises_max()})
+          r.push_back(x);
+        for (const auto &[name, d] : solid->compute_monitor_displacements())
+          {
+            r.push_back(d[0]);
+            r.push_back(d[1]);
+          }
+      }
+    if (fluid)
+      {
+        const auto d = fluid->diagnostics();
+        for (const double x : {d.E_P, d.E_K, d.E_C, d.E_V, d.E_TOT, d.E_M, d.E_body_fluid,
+                               d.closure, d.v_max, d.front_x, double(d.n_particles)})
+          r.push_back(x);
+        for (const auto &[name, p] : fluid->probe_values())
+          r.push_back(p);
       }
     return r;
   }
@@ -62,7 +101,22 @@ namespace fsi::app
   {
     if (!prm.output.write_fields)
       return;
-    solid->write_output(prm.output.directory, n_field_outputs++, solid_pvd);
+    if (solid)
+      solid->write_output(prm.output.directory, n_field_outputs, solid_pvd);
+    if (fluid)
+      write_particles(*fluid, prm.output.directory, n_field_outputs, fluid_pvd);
+    ++n_field_outputs;
+  }
+
+
+
+  void
+  Driver::advance(const double dt)
+  {
+    if (solid)
+      solid->advance(dt);
+    if (fluid)
+      fluid->step(dt);
   }
 
 
@@ -71,7 +125,14 @@ namespace fsi::app
   Driver::run()
   {
     const double t_end = prm.simulation.end_time;
-    solid->setup(0.);
+    if (solid)
+      solid->setup(0.);
+    if (fluid)
+      {
+        fluid->initialize();
+        log << "Fluid: " << fluid->particles().n_owned() << " particles, scheme "
+            << prm.fluid.scheme << ", dt = " << fluid->stable_time_step() << " s\n";
+      }
     History  history(prm.output.directory, history_columns());
     Progress progress(prm.output.progress_interval, 0., t_end);
 
@@ -82,9 +143,10 @@ namespace fsi::app
     unsigned int step         = 0;
     unsigned int newton_total = 0;
     int          status       = 0;
-    const double dt0          = prm.simulation.time_step;
+    // The fluid's stable step is imposed (paper, section 2.3).
+    const double dt0 = fluid ? fluid->stable_time_step() : prm.simulation.time_step;
 
-    while (solid->time() < t_end - 1e-6 * dt0)
+    while (time() < t_end - 1e-6 * dt0)
       {
         if (interrupt_requested)
           {
@@ -92,12 +154,12 @@ namespace fsi::app
             break;
           }
         // Land exactly on the end time (the loop skips a sliver below 1e-6 dt).
-        double dt = dt0;
-        if (solid->time() + dt > t_end - 1e-6 * dt0)
-          dt = t_end - solid->time();
+        double dt = fluid ? fluid->stable_time_step() : dt0;
+        if (time() + dt > t_end - 1e-6 * dt0)
+          dt = t_end - time();
         try
           {
-            solid->advance(dt);
+            advance(dt);
           }
         catch (const structure::NewtonFailure &e)
           {
@@ -105,12 +167,20 @@ namespace fsi::app
             history.add_row(history_row());
             write_fields();
             history.write_hdf5();
-            throw structure::NewtonFailure("step " + std::to_string(step + 1) + ": " + e.what());
+            throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
+          }
+        catch (const sph::RuntimeError &e)
+          {
+            history.add_row(history_row());
+            write_fields();
+            history.write_hdf5();
+            throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
           }
         ++step;
-        newton_total += solid->last_step().newton_iterations;
-        const double t   = solid->time();
-        const double tol = 1e-9 * dt;
+        if (solid)
+          newton_total += solid->last_step().newton_iterations;
+        const double t    = time();
+        const double tol  = 1e-9 * dt;
         const bool   last = t >= t_end - 1e-6 * dt0;
         if (t >= next_history - tol || last)
           {
@@ -132,9 +202,11 @@ namespace fsi::app
         write_fields();
       }
     history.write_hdf5();
-    progress.finish(step, solid->time());
-    log << "steps: " << step << ", Newton iterations: " << newton_total
-        << ", wall time: " << progress.elapsed() << " s\n";
+    progress.finish(step, time());
+    log << "steps: " << step;
+    if (solid)
+      log << ", Newton iterations: " << newton_total;
+    log << ", wall time: " << progress.elapsed() << " s\n";
     return status;
   }
 } // namespace fsi::app

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "app/run_parameters.h"
+#include "fluid/solver.h"
 #include "structure/solid.h"
 
 #include <fstream>
@@ -16,28 +17,43 @@ namespace fsi::app
   /** Set by SIGINT/SIGTERM: the loop stops after the current step and writes what it has. */
   extern volatile bool interrupt_requested;
 
+  /** A solver failure during the run (Newton, a particle through a wall): exit status 1. */
+  class RunFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+
+
   class Driver
   {
   public:
-    /** Builds the solvers from @p parameters (may throw input errors; writes nothing). */
+    /**
+     * Builds the solvers named by Simulation/Solvers (may throw input
+     * errors; writes nothing).
+     */
     Driver(const RunParameters &parameters, std::ostream &log);
 
     /**
      * Runs to the end time, writing into the (already created) output
-     * directory. Returns 0, or 130 if interrupted. Throws
-     * structure::NewtonFailure after writing the last consistent state.
+     * directory. Returns 0, or 130 if interrupted. Throws RunFailure after
+     * writing the last consistent state.
      */
     int run();
 
   private:
+    double                   time() const;
     std::vector<std::string> history_columns() const;
     std::vector<double>      history_row() const;
     void                     write_fields();
+    void                     advance(const double dt);
 
     const RunParameters                prm;
     std::ostream                      &log;
     std::unique_ptr<structure::Solid> solid;
-    std::vector<std::pair<double, std::string>> solid_pvd;
+    std::unique_ptr<sph::Solver>      fluid;
+    std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                      n_field_outputs = 0;
   };
 } // namespace fsi::app

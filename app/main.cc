@@ -14,6 +14,7 @@
 #include "app/input_errors.h"
 #include "app/log_stream.h"
 #include "app/run_parameters.h"
+#include "fluid/errors.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -248,6 +249,11 @@ namespace
         const std::string path = "Structure/" + e.entry;
         throw app::InputError(where.where(path) + path + ": " + e.what());
       }
+    catch (const sph::InputError &e)
+      {
+        const std::string path = "Fluid/" + e.entry();
+        throw app::InputError(where.where(path) + path + ": " + e.message());
+      }
     check_output_directory(parameters.output.directory, where);
 
     if (args.check_only)
@@ -274,7 +280,7 @@ namespace
                     << parameters.output.directory << "'\n";
         return status;
       }
-    catch (const structure::NewtonFailure &e)
+    catch (const app::RunFailure &e)
       {
         log << "error: " << e.what() << "\n";
         std::cerr << "fsi: error: " << e.what() << "; the last converged state is in '"

@@ -5,6 +5,8 @@
  */
 #include "app/run_parameters.h"
 
+#include "app/fluid_prm_binding.h"
+
 #include <deal.II/base/utilities.h>
 
 namespace fsi::app
@@ -19,6 +21,9 @@ namespace fsi::app
     prm.declare_entry("End time", "1", Patterns::Double(0.), "Simulated end time [s].");
     prm.declare_entry("Time step", "1e-4", Patterns::Double(0.),
                       "Time step [s] of structure-only runs (a fluid imposes its own).");
+    prm.declare_entry("Solvers", "structure", Patterns::Selection("structure|fluid"),
+                      "What runs: the structure alone (section Structure) or the fluid alone "
+                      "(section Fluid).");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -37,6 +42,8 @@ namespace fsi::app
     prm.enter_subsection("Structure");
     structure::Parameters::declare_parameters(prm);
     prm.leave_subsection();
+
+    declare_fluid_parameters(prm);
   }
 
 
@@ -47,6 +54,7 @@ namespace fsi::app
     prm.enter_subsection("Simulation");
     simulation.end_time  = prm.get_double("End time");
     simulation.time_step = prm.get_double("Time step");
+    simulation.solvers   = prm.get("Solvers");
     prm.leave_subsection();
     if (!(simulation.end_time > 0.))
       throw EntryError("Simulation/End time", "must be positive");
@@ -63,16 +71,21 @@ namespace fsi::app
     if (output.directory.empty())
       throw EntryError("Output/Directory", "must not be empty");
 
-    prm.enter_subsection("Structure");
-    try
+    if (simulation.has_structure())
       {
-        structure.parse_parameters(prm, input_dir);
-      }
-    catch (const structure::InputError &e)
-      {
+        prm.enter_subsection("Structure");
+        try
+          {
+            structure.parse_parameters(prm, input_dir);
+          }
+        catch (const structure::InputError &e)
+          {
+            prm.leave_subsection();
+            throw EntryError("Structure/" + e.entry, e.what());
+          }
         prm.leave_subsection();
-        throw EntryError("Structure/" + e.entry, e.what());
       }
-    prm.leave_subsection();
+    if (simulation.has_fluid())
+      fluid = parse_fluid_parameters(prm);
   }
 } // namespace fsi::app

@@ -5,6 +5,7 @@
  */
 #pragma once
 
+#include "fluid/parameters.h"
 #include "structure/parameters.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -16,8 +17,11 @@ namespace fsi::app
   /** "Simulation": the time span and, for structure-only runs, the step. */
   struct SimulationParameters
   {
-    double end_time;    ///< [s]
-    double time_step;   ///< [s], used when no fluid imposes its step
+    double      end_time;    ///< [s]
+    double      time_step;   ///< [s], used when no fluid imposes its step
+    std::string solvers;     ///< "structure" or "fluid"
+    bool has_structure() const { return solvers == "structure"; }
+    bool has_fluid() const { return solvers == "fluid"; }
   };
 
   /** "Output". */
@@ -35,6 +39,7 @@ namespace fsi::app
     SimulationParameters        simulation;
     OutputParameters            output;
     structure::Parameters       structure;
+    sph::Parameters             fluid;   ///< read only when Simulation/Solvers uses the fluid
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     /** Throws structure::InputError (entry relative to "Structure") or std::invalid_argument. */

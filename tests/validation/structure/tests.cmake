@@ -126,3 +126,14 @@ add_test(NAME app.interrupt_keeps_output
           ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
           ${CMAKE_BINARY_DIR}/tests/output/interrupt)
 set_tests_properties(app.interrupt_keeps_output PROPERTIES LABELS "unit;app")
+
+# The VTU/PVD series opens as VTK XML with the documented fields (runs after
+# the cantilever case, whose output it reads).
+add_test(NAME app.vtu_series_well_formed
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_vtu.py
+          ${CMAKE_BINARY_DIR}/tests/output/validation.structure.cantilever_vibration solid.pvd
+          displacement velocity von_mises pressure)
+set_tests_properties(app.vtu_series_well_formed PROPERTIES LABELS "unit;app"
+  FIXTURES_REQUIRED cantilever_output)
+set_tests_properties(validation.structure.cantilever_vibration PROPERTIES
+  FIXTURES_SETUP cantilever_output)

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file fluid_prm_binding.cc
+ * @brief Declaration and parsing of the "Fluid" section.
+ */
+#include "app/fluid_prm_binding.h"
+
+#include "app/run_parameters.h"
+#include "fluid/errors.h"
+#include "structure/parameters.h"
+
+#include <deal.II/base/patterns.h>
+
+#include <sstream>
+
+namespace fsi::app
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+  using structure::split_list;
+
+  namespace
+  {
+    std::string
+    to_string(const double x)
+    {
+      return Patterns::Tools::Convert<double>::to_string(x);
+    }
+
+
+
+    std::vector<double>
+    numbers(const std::string &s, const std::string &entry, const unsigned int n)
+    {
+      const auto items = split_list(s, ',');
+      if (items.size() != n)
+        throw EntryError("Fluid/" + entry, "expected " + std::to_string(n) +
+                                             " comma-separated numbers, got '" + s + "'");
+      std::vector<double> out;
+      for (const auto &i : items)
+        try
+          {
+            std::size_t used = 0;
+            out.push_back(std::stod(i, &used));
+            if (used != i.size())
+              throw std::invalid_argument(i);
+          }
+        catch (const std::exception &)
+          {
+            throw EntryError("Fluid/" + entry, "'" + i + "' is not a number");
+          }
+      return out;
+    }
+
+
+
+    sph::Rectangle
+    rectangle(const std::string &s, const std::string &entry)
+    {
+      const auto v = numbers(s, entry, 4);
+      return {{v[0], v[1]}, {v[2], v[3]}};
+    }
+  } // namespace
+
+
+
+  void
+  declare_fluid_parameters(ParameterHandler &prm)
+  {
+    const sph::Parameters d;   // the defaults live in fluid/parameters.h
+    prm.enter_subsection("Fluid");
+    prm.declare_entry("Scheme", d.scheme, Patterns::Selection("Riemann|delta-SPH"),
+                      "Riemann: Riemann-SPH in Leduc's mass-conserving form (paper eqs. 30-34); "
+                      "delta-SPH: eqs. 11-14.");
+    prm.declare_entry("Reconstruction", d.reconstruction,
+                      Patterns::Selection("first order|MUSCL"),
+                      "Riemann-SPH states at the interface: first order or MUSCL.");
+    prm.declare_entry("Limiter", d.limiter, Patterns::Selection("minmod|van Leer"),
+                      "Slope limiter of the MUSCL reconstruction.");
+    prm.declare_entry("Reference density", to_string(d.reference_density), Patterns::Double(0.),
+                      "rho_0 of the Tait equation of state (8) [kg/m^3].");
+    prm.declare_entry("Speed of sound", to_string(d.speed_of_sound), Patterns::Double(),
+                      "C_0 of eq. (8) [m/s].");
+    prm.declare_entry("Gravity", to_string(d.gravity.x) + ", " + to_string(d.gravity.y),
+                      Patterns::List(Patterns::Double(), 2, 2), "Body acceleration [m/s^2].");
+    prm.declare_entry("Particle spacing", to_string(d.particle_spacing), Patterns::Double(),
+                      "Reference particle spacing Delta x of the case, outside every resolution "
+                      "zone [m].");
+    prm.declare_entry("Kernel radius ratio", to_string(d.kernel_radius_ratio), Patterns::Double(),
+                      "R / Delta x of the Wendland C2 kernel, at least 2 (paper: 3 in Table 1, 4 "
+                      "in Table 2).");
+    prm.declare_entry("CFL number", to_string(d.cfl), Patterns::Double(),
+                      "dt = CFL min R_i / C_0, eq. (9); in (0, 1].");
+    prm.declare_entry("Body force CFL number", to_string(d.body_force_cfl), Patterns::Double(),
+                      "dt <= this * sqrt(min R_i / |g|); in (0, 1].");
+    prm.declare_entry("Fixed time step", to_string(d.fixed_time_step), Patterns::Double(),
+                      "If > 0, the fluid (and the coupled run) uses this step [s].");
+    prm.declare_entry("Artificial viscosity alpha", to_string(d.alpha_delta), Patterns::Double(),
+                      "alpha_delta of eq. (14) (delta-SPH).");
+    prm.declare_entry("Density diffusion delta", to_string(d.delta_delta), Patterns::Double(),
+                      "delta_delta of eq. (14) (delta-SPH).");
+    prm.declare_entry("Wall viscosity alpha", to_string(d.wall_alpha), Patterns::Double(),
+                      "alpha for fluid-ghost pairs (delta-SPH); negative: the same as "
+                      "'Artificial viscosity alpha' (the paper).");
+    prm.declare_entry("Reorder interval", std::to_string(d.reorder_interval), Patterns::Integer(),
+                      "Particles are cell-sorted every this many steps.");
+    prm.declare_entry("Walls", "", Patterns::Anything(),
+                      "Rigid walls: polylines 'x0, y0; x1, y1; ...' separated by '|', the fluid "
+                      "on the left of each segment (a tank counter-clockwise) [m].");
+    prm.declare_entry("Fluid blocks", "", Patterns::Anything(),
+                      "Initial fluid at rest in hydrostatic equilibrium: rectangles 'x0, y0, x1, "
+                      "y1' separated by ';' [m].");
+    prm.declare_entry("Resolution zones", "", Patterns::Anything(),
+                      "Rectangles with their own spacing: 'x0, y0, x1, y1: dx' separated by ';' "
+                      "[m].");
+    prm.declare_entry("Probes", "", Patterns::Anything(),
+                      "Pressure probes (history columns NAME_p): 'NAME: x, y' separated by ';' "
+                      "[m].");
+    prm.leave_subsection();
+  }
+
+
+
+  sph::Parameters
+  parse_fluid_parameters(ParameterHandler &prm)
+  {
+    sph::Parameters p;
+    prm.enter_subsection("Fluid");
+    p.scheme            = prm.get("Scheme");
+    p.reconstruction    = prm.get("Reconstruction");
+    p.limiter           = prm.get("Limiter");
+    p.reference_density = prm.get_double("Reference density");
+    p.speed_of_sound    = prm.get_double("Speed of sound");
+    const std::string g = prm.get("Gravity");
+    p.particle_spacing    = prm.get_double("Particle spacing");
+    p.kernel_radius_ratio = prm.get_double("Kernel radius ratio");
+    p.cfl                 = prm.get_double("CFL number");
+    p.body_force_cfl      = prm.get_double("Body force CFL number");
+    p.fixed_time_step     = prm.get_double("Fixed time step");
+    p.alpha_delta         = prm.get_double("Artificial viscosity alpha");
+    p.delta_delta         = prm.get_double("Density diffusion delta");
+    p.wall_alpha          = prm.get_double("Wall viscosity alpha");
+    const long reorder    = prm.get_integer("Reorder interval");
+    const std::string walls = prm.get("Walls"), blocks = prm.get("Fluid blocks"),
+                      zones = prm.get("Resolution zones"), probes = prm.get("Probes");
+    prm.leave_subsection();
+
+    const auto gv = numbers(g, "Gravity", 2);
+    p.gravity     = {gv[0], gv[1]};
+    if (reorder < 1)
+      throw EntryError("Fluid/Reorder interval", "must be at least 1");
+    p.reorder_interval = static_cast<unsigned int>(reorder);
+    for (const auto &line : split_list(walls, '|'))
+      {
+        sph::WallPolyline w;
+        for (const auto &pt : split_list(line, ';'))
+          {
+            const auto v = numbers(pt, "Walls", 2);
+            w.points.push_back({v[0], v[1]});
+          }
+        p.walls.push_back(w);
+      }
+    for (const auto &b : split_list(blocks, ';'))
+      p.fluid_blocks.push_back({rectangle(b, "Fluid blocks"), {0., 0.}});
+    for (const auto &z : split_list(zones, ';'))
+      {
+        const auto colon = z.find(':');
+        if (colon == std::string::npos)
+          throw EntryError("Fluid/Resolution zones", "expected 'x0, y0, x1, y1: dx', got '" + z + "'");
+        sph::ResolutionZone zone;
+        zone.region  = rectangle(z.substr(0, colon), "Resolution zones");
+        zone.spacing = numbers(z.substr(colon + 1), "Resolution zones", 1)[0];
+        p.resolution_zones.push_back(zone);
+      }
+    for (const auto &pr : split_list(probes, ';'))
+      {
+        const auto colon = pr.find(':');
+        if (colon == std::string::npos)
+          throw EntryError("Fluid/Probes", "expected 'NAME: x, y', got '" + pr + "'");
+        const auto v = numbers(pr.substr(colon + 1), "Probes", 2);
+        sph::Probe probe;
+        probe.name     = split_list(pr.substr(0, colon), ',').empty() ?
+                           std::string() :
+                           split_list(pr.substr(0, colon), ',')[0];
+        probe.position = {v[0], v[1]};
+        p.probes.push_back(probe);
+      }
+    try
+      {
+        p.validate();
+      }
+    catch (const sph::InputError &e)
+      {
+        throw EntryError("Fluid/" + e.entry(), e.message());
+      }
+    return p;
+  }
+} // namespace fsi::app

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file particle_output.cc
+ * @brief Particles as VTK vertices with point data.
+ */
+#include "app/particle_output.h"
+
+#include <deal.II/base/data_out_base.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <tuple>
+
+namespace fsi::app
+{
+  void
+  write_particles(const sph::Solver &fluid, const std::string &directory, const unsigned int index,
+                  std::vector<std::pair<double, std::string>> &records)
+  {
+    using namespace dealii;
+    const auto        &ps = fluid.particles();
+    const unsigned int n  = ps.n_owned();
+    const std::vector<std::string> names = {"velocity", "velocity", "pressure", "density",
+                                            "volume",   "mass"};
+    std::vector<DataOutBase::Patch<0, 2>> patches(n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        auto &patch          = patches[i];
+        patch.vertices[0]    = Point<2>(ps.position[i].x, ps.position[i].y);
+        patch.patch_index    = i;
+        patch.data.reinit(names.size(), 1);
+        patch.data(0, 0) = ps.velocity[i].x;
+        patch.data(1, 0) = ps.velocity[i].y;
+        patch.data(2, 0) = ps.pressure[i];
+        patch.data(3, 0) = ps.density[i];
+        patch.data(4, 0) = ps.volume[i];
+        patch.data(5, 0) = ps.mass[i];
+      }
+    const std::vector<
+      std::tuple<unsigned int, unsigned int, std::string,
+                 DataComponentInterpretation::DataComponentInterpretation>>
+      vectors = {{0, 1, "velocity", DataComponentInterpretation::component_is_part_of_vector}};
+    DataOutBase::VtkFlags flags;
+    flags.time = fluid.time();
+    char name[64];
+    std::snprintf(name, sizeof(name), "particles_%05u.vtu", index);
+    std::ofstream out(directory + "/" + name);
+    if (!out)
+      throw std::runtime_error("cannot write '" + directory + "/" + name + "'");
+    DataOutBase::write_vtu(patches, names, vectors, flags, out);
+    records.emplace_back(fluid.time(), name);
+    std::ofstream pvd(directory + "/particles.pvd");
+    DataOutBase::write_pvd_record(pvd, records);
+  }
+} // namespace fsi::app

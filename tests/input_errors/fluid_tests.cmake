@@ -1,0 +1,21 @@
+# Malformed fluid inputs: exit 2, one line naming file, line and entry; output untouched.
+fsi_add_input_error_test(NAME input_error.fluid.negative_speed_of_sound PRM input_errors/fluid_negative_speed_of_sound.prm
+  REGEX "fluid_negative_speed_of_sound\\.prm:11: Fluid/Speed of sound:")
+fsi_add_input_error_test(NAME input_error.fluid.small_kernel_ratio PRM input_errors/fluid_small_kernel_ratio.prm
+  REGEX "fluid_small_kernel_ratio\\.prm:13: Fluid/Kernel radius ratio:")
+fsi_add_input_error_test(NAME input_error.fluid.cfl_above_one PRM input_errors/fluid_cfl_above_one.prm
+  REGEX "fluid_cfl_above_one\\.prm:14: Fluid/CFL number:")
+fsi_add_input_error_test(NAME input_error.fluid.block_outside_walls PRM input_errors/fluid_block_outside_walls.prm
+  REGEX "fluid_block_outside_walls\\.prm:16: Fluid/Fluid blocks:")
+fsi_add_input_error_test(NAME input_error.fluid.overlapping_zones PRM input_errors/fluid_overlapping_zones.prm
+  REGEX "fluid_overlapping_zones\\.prm:17: Fluid/Resolution zones:")
+fsi_add_input_error_test(NAME input_error.fluid.unknown_scheme PRM input_errors/fluid_unknown_scheme.prm
+  REGEX "fluid_unknown_scheme\\.prm:10: entry 'Scheme': the value 'SPH-ALE' does not match")
+fsi_add_input_error_test(NAME input_error.fluid.negative_spacing PRM input_errors/fluid_negative_spacing.prm
+  REGEX "fluid_negative_spacing\\.prm:12: Fluid/Particle spacing:")
+fsi_add_input_error_test(NAME input_error.fluid.bad_wall_point PRM input_errors/fluid_bad_wall_point.prm
+  REGEX "fluid_bad_wall_point\\.prm:15: Fluid/Walls: expected 2 comma-separated numbers")
+fsi_add_input_error_test(NAME input_error.fluid.no_fluid PRM input_errors/fluid_no_fluid.prm
+  REGEX "fluid_no_fluid\\.prm: Fluid/Fluid blocks: at least one fluid block")
+fsi_add_input_error_test(NAME input_error.fluid.probe_outside PRM input_errors/fluid_probe_outside.prm
+  REGEX "fluid_probe_outside\\.prm:17: Fluid/Probes:")

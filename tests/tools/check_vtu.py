@@ -1,0 +1,37 @@
+#!/usr/bin/python3
+"""The PVD/VTU series of a run is well-formed XML that ParaView can read:
+the .pvd lists increasing times and existing files; each .vtu is a VTK
+UnstructuredGrid with points, cells and the named point/cell arrays.
+
+    check_vtu.py OUTPUT_DIR SERIES.pvd ARRAY [ARRAY...]
+"""
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+
+def main():
+    out, pvd, arrays = sys.argv[1], sys.argv[2], sys.argv[3:]
+    root = ET.parse(os.path.join(out, pvd)).getroot()
+    assert root.tag == "VTKFile" and root.get("type") == "Collection", "not a VTK collection"
+    sets = root.find("Collection").findall("DataSet")
+    times = [float(d.get("timestep")) for d in sets]
+    ok = len(sets) >= 2 and all(b > a for a, b in zip(times, times[1:]))
+    print(f"{pvd}: {len(sets)} data sets, times {times[0]} .. {times[-1]}, increasing: {ok}")
+    for d in sets:
+        f = os.path.join(out, d.get("file"))
+        v = ET.parse(f).getroot()
+        grid = v.find("UnstructuredGrid")
+        piece = grid.find("Piece")
+        names = {a.get("Name") for a in piece.iter("DataArray")}
+        n_pts, n_cells = int(piece.get("NumberOfPoints")), int(piece.get("NumberOfCells"))
+        missing = [a for a in arrays if a not in names]
+        if v.get("type") != "UnstructuredGrid" or n_pts == 0 or n_cells == 0 or missing:
+            print(f"{f}: type {v.get('type')}, {n_pts} points, {n_cells} cells, missing {missing}")
+            ok = False
+    print("PASSED" if ok else "FAILED")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
