@@ -13,6 +13,9 @@ add_library(fsi_fluid STATIC
 target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsi_fluid PUBLIC OpenMP::OpenMP_CXX)
 target_compile_features(fsi_fluid PUBLIC cxx_std_17)
-# -fno-math-errno lets sqrt inline (results are unchanged: no errno users).
-target_compile_options(fsi_fluid PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno)
+# -fno-math-errno lets sqrt inline, -fno-trapping-math lets the vectorizer
+# evaluate both sides of a select; IEEE results are unchanged (no errno or FP
+# trap users). Measured about 5 % faster on the peer case.
+target_compile_options(fsi_fluid PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno
+                                         -fno-trapping-math)
 fsi_set_warnings(fsi_fluid)
