@@ -108,7 +108,8 @@ main(int argc, char **argv)
   if (only_threads > 0)
     thread_counts = {only_threads};
   for (const int threads : thread_counts)
-    run("peer", dam_break("Riemann", 1., 2., 4., 3., 0.01, 2.83, 88.6), threads, peer_steps);
+    if (peer_steps > 0)
+      run("peer", dam_break("Riemann", 1., 2., 4., 3., 0.01, 2.83, 88.6), threads, peer_steps);
   if (peer_only)
     return 0;
 
@@ -119,7 +120,7 @@ main(int argc, char **argv)
       for (const char *scheme : {"Riemann", "delta-SPH"})
         for (const int threads : thread_counts)
           {
-            if (quick && (dx < sizes[0] || threads == 1))
+            if (quick && dx < sizes[0]) // --quick: the 50 k sizes only
               continue;
             run("dam_break", dam_break(scheme, 1., 2., 4., 3., dx, ratio, 88.6), threads, steps);
           }
