@@ -39,6 +39,7 @@ function(fsi_add_input_error_test)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/validation/structure/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/validation/fluid/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/input_errors/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/input_errors/fluid_tests.cmake)
 

@@ -102,6 +102,32 @@ def cmd_elastica(a):
     return ex <= a.rtol and ey <= a.rtol and math.degrees(th) > 30.0
 
 
+def read_reference(path):
+    """A reference CSV: '#' comment lines, one header row, two columns."""
+    rows = [l for l in open(path) if l.strip() and not l.startswith("#")]
+    return np.loadtxt(rows[1:], delimiter=",", ndmin=2)
+
+
+def cmd_front(a):
+    """Surge front: mean relative error of Z = front_x / L against the
+    experiment at its T = t sqrt(2 g / L) in [t_min, t_max]."""
+    h = read_history(a.history)
+    ref = read_reference(a.reference)
+    T = h["time"] * math.sqrt(2.0 * a.g / a.L)
+    Z = h["front_x"] / a.L
+    sel = (ref[:, 0] >= a.T_min) & (ref[:, 0] <= a.T_max)
+    if not np.any(sel) or T[-1] < ref[sel, 0].max():
+        print(f"the run ends at T = {T[-1]:.3f}, before the last reference point")
+        return False
+    Zi = np.interp(ref[sel, 0], T, Z)
+    err = np.mean(np.abs(Zi - ref[sel, 1]) / ref[sel, 1])
+    for Tr, Zr, Zs in zip(ref[sel, 0], ref[sel, 1], Zi):
+        print(f"  T = {Tr:.3f}: experiment Z = {Zr:.3f}, SPH Z = {Zs:.3f}")
+    print(f"mean relative error of Z over T in [{a.T_min}, {a.T_max}]: {100 * err:.2f} % "
+          f"(allowed {100 * a.rtol:.1f} %)")
+    return err <= a.rtol
+
+
 def cmd_frequency(a):
     h = read_history(a.history)
     f_fe, n = zero_crossing_frequency(h["time"], h[a.column])
@@ -194,11 +220,19 @@ def main():
     el.add_argument("--k", type=float, required=True, help="P L^2 / (E I)")
     el.add_argument("--L", type=float, required=True)
     el.add_argument("--rtol", type=float, required=True)
+    fr = sub.add_parser("front")
+    fr.add_argument("history")
+    fr.add_argument("--reference", required=True)
+    fr.add_argument("--L", type=float, required=True)
+    fr.add_argument("--g", type=float, default=9.81)
+    fr.add_argument("--T-min", dest="T_min", type=float, default=0.4)
+    fr.add_argument("--T-max", dest="T_max", type=float, default=3.0)
+    fr.add_argument("--rtol", type=float, required=True)
     a = p.parse_args()
     try:
         ok = {"frequency": cmd_frequency, "constant": cmd_constant, "bound": cmd_bound,
               "ratio": cmd_ratio, "value": cmd_value,
-              "elastica": cmd_elastica}[a.cmd](a)
+              "elastica": cmd_elastica, "front": cmd_front}[a.cmd](a)
     except (OSError, KeyError, ValueError) as e:
         print(f"check_history: error: {e}", file=sys.stderr)
         sys.exit(2)
