@@ -370,6 +370,31 @@ namespace fsi::sph
 
 
 
+  Solver::State
+  Solver::save_state() const
+  {
+    return {fluid, panels, ledger, current_time, n_steps, n_pairs, boundary_force_stage1, loads};
+  }
+
+
+
+  void
+  Solver::restore_state(const State &state)
+  {
+    if (state.loads.size() != loads.size() || state.panels.n_panels() != panels.n_panels())
+      throw RuntimeError("restore_state: the state has other panel groups than the solver");
+    fluid                 = state.particles;
+    panels                = state.panels;
+    ledger                = state.ledger;
+    current_time          = state.time;
+    n_steps               = state.n_steps;
+    n_pairs               = state.n_pairs;
+    boundary_force_stage1 = state.boundary_force;
+    loads                 = state.loads;
+  }
+
+
+
   Real
   Solver::probe_pressure(const Vec2 &point) const
   {

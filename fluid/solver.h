@@ -176,6 +176,30 @@ namespace fsi::sph
       return prm;
     }
 
+    /** Everything that step() changes: particles, panels, energy ledger,
+     * time, counters and loads (for implicit coupling sub-iterations and
+     * checkpoints in memory). */
+    struct State
+    {
+      ParticleSet                         particles;
+      PanelBoundary                       panels;
+      EnergyLedger                        ledger;
+      Real                                time = 0.;
+      unsigned long long                  n_steps = 0;
+      unsigned long long                  n_pairs = 0;
+      Vec2                                boundary_force;
+      std::vector<std::vector<PanelLoad>> loads;
+    };
+
+    /** A copy of the current state. */
+    State
+    save_state() const;
+
+    /** Return to a state saved by save_state() of this solver (same panel
+     * groups). */
+    void
+    restore_state(const State &state);
+
   private:
     /** Evaluate the rates of the state (xs, vs, rhos) at time offset tau. */
     void

@@ -78,3 +78,31 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalResults)
     }
   omp_set_num_threads(saved);
 }
+
+TEST(Determinism, RestoredStateRepeatsTheStepsBitForBit)
+{
+  // save_state()/restore_state() for implicit coupling: steps taken again
+  // from a restored state give the same particles and energies.
+  Parameters p = test::dam_break("Riemann");
+  Solver     s(p);
+  s.initialize();
+  for (int k = 0; k < 5; ++k)
+    s.step(s.stable_time_step());
+  const Solver::State saved = s.save_state();
+  const Real          dt    = s.stable_time_step();
+  for (int k = 0; k < 12; ++k) // crosses a reorder (interval 10)
+    s.step(dt);
+  const Diagnostics       a  = s.diagnostics();
+  const std::vector<Vec2> xa = s.particles().position;
+  s.restore_state(saved);
+  EXPECT_EQ(s.time(), saved.time);
+  for (int k = 0; k < 12; ++k)
+    s.step(dt);
+  const Diagnostics b = s.diagnostics();
+  EXPECT_EQ(a.E_K, b.E_K);
+  EXPECT_EQ(a.E_V, b.E_V);
+  EXPECT_EQ(a.closure, b.closure);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(xa, s.particles().position);
+  EXPECT_GT(a.v_max, 0.05);
+}
