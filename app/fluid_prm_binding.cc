@@ -179,9 +179,7 @@ namespace fsi::app
           throw EntryError("Fluid/Probes", "expected 'NAME: x, y', got '" + pr + "'");
         const auto v = numbers(pr.substr(colon + 1), "Probes", 2);
         sph::Probe probe;
-        probe.name     = split_list(pr.substr(0, colon), ',').empty() ?
-                           std::string() :
-                           split_list(pr.substr(0, colon), ',')[0];
+        probe.name     = structure::trim(pr.substr(0, colon));
         probe.position = {v[0], v[1]};
         p.probes.push_back(probe);
       }

@@ -24,21 +24,6 @@ using namespace fsi::structure;
 
 namespace
 {
-  Parameters
-  parameters(const std::string &body)
-  {
-    dealii::ParameterHandler prm;
-    prm.enter_subsection("Structure");
-    Parameters::declare_parameters(prm);
-    prm.leave_subsection();
-    prm.parse_input_from_string("subsection Structure\n" + body + "\nend\n");
-    Parameters p;
-    prm.enter_subsection("Structure");
-    p.parse_parameters(prm, "");
-    prm.leave_subsection();
-    return p;
-  }
-
   const std::string plate = R"(
 set Initial velocity = 0; 0.5*(cosh(3.125173*x) - cos(3.125173*x) - 0.734096*(sinh(3.125173*x) - sin(3.125173*x)))
 subsection Mesh
@@ -96,7 +81,7 @@ end
   run(const std::string &name, const std::string &body, const double dt, const unsigned int steps)
   {
     std::ostringstream log;
-    Solid              solid(parameters(body), log);
+    Solid              solid(Parameters::from_string(body), log);
     solid.setup();
     solid.advance(dt);   // first step: assembly and factorization
     unsigned int newton = 0;

@@ -95,6 +95,33 @@ namespace fsi::structure
 
 
 
+  std::string
+  trim(const std::string &s)
+  {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  }
+
+
+
+  Parameters
+  Parameters::from_string(const std::string &structure_body)
+  {
+    dealii::ParameterHandler prm;
+    prm.enter_subsection("Structure");
+    declare_parameters(prm);
+    prm.leave_subsection();
+    prm.parse_input_from_string("subsection Structure\n" + structure_body + "\nend\n");
+    Parameters p;
+    prm.enter_subsection("Structure");
+    p.parse_parameters(prm, "");
+    prm.leave_subsection();
+    return p;
+  }
+
+
+
   std::vector<std::string>
   split_list(const std::string &s, const char sep)
   {
@@ -103,10 +130,9 @@ namespace fsi::structure
     std::string              item;
     while (std::getline(ss, item, sep))
       {
-        const auto b = item.find_first_not_of(" \t");
-        const auto e = item.find_last_not_of(" \t");
-        if (b != std::string::npos)
-          out.push_back(item.substr(b, e - b + 1));
+        const std::string t = trim(item);
+        if (!t.empty())
+          out.push_back(t);
       }
     return out;
   }
@@ -542,9 +568,7 @@ namespace fsi::structure
         if (colon == std::string::npos)
           throw InputError("Monitor points/Points", "expected 'NAME: x, y', got '" + item + "'");
         MonitorPoint p;
-        p.name = split_list(item.substr(0, colon), ',').empty() ?
-                   std::string() :
-                   split_list(item.substr(0, colon), ',')[0];
+        p.name = trim(item.substr(0, colon));
         if (p.name.empty() || p.name.find_first_of(" ,") != std::string::npos)
           throw InputError("Monitor points/Points",
                            "a point name must be one word, got '" + item.substr(0, colon) + "'");

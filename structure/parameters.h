@@ -194,6 +194,12 @@ namespace fsi::structure
      * Throws InputError for inconsistent input.
      */
     void parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+
+    /**
+     * Parameters from the body of a "Structure" section given as text (for
+     * tests and benchmarks); unset entries keep their defaults.
+     */
+    static Parameters from_string(const std::string &structure_body);
   };
 
 
@@ -201,4 +207,8 @@ namespace fsi::structure
   /** Splits "a, b ,c" at @p sep and trims blanks; empty items are dropped. */
   std::vector<std::string>
   split_list(const std::string &s, const char sep = ',');
+
+  /** @p s without leading and trailing blanks. */
+  std::string
+  trim(const std::string &s);
 } // namespace fsi::structure

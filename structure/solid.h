@@ -207,7 +207,7 @@ namespace fsi::structure
     void advance_dynamic(const double dt);
     void advance_quasi_static(const double dt);
     void advance_quasi_static_with_cutting(const double dt, const unsigned int depth);
-    void finish_step(const double dt, const dealii::Vector<double> &u_old,
+    void finish_step(const dealii::Vector<double> &u_old,
                      const dealii::Vector<double> &f_ext_new);
 
     const Parameters          prm;

@@ -302,7 +302,7 @@ namespace fsi::structure
     energy.elastic        = strain_energy;
     strain_energy_current = !linear;
     current_time          = t1;
-    finish_step(dt, u_old, f_ext_new);
+    finish_step(u_old, f_ext_new);
   }
 
 
@@ -407,15 +407,14 @@ namespace fsi::structure
     energy.elastic          = strain_energy;
     strain_energy_current   = true;
     current_time            = t1;
-    finish_step(dt, u_old, f_ext_new);
+    finish_step(u_old, f_ext_new);
   }
 
 
 
   void
-  Solid::finish_step(const double dt, const Vector<double> &u_old, const Vector<double> &f_ext_new)
+  Solid::finish_step(const Vector<double> &u_old, const Vector<double> &f_ext_new)
   {
-    (void)dt;
     const unsigned int n = dof_handler.n_dofs();
     Vector<double>     du(u);
     du -= u_old;

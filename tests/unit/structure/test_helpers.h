@@ -20,16 +20,7 @@ namespace fsi::structure::testing
   inline Parameters
   make_parameters(const std::string &structure_body)
   {
-    dealii::ParameterHandler prm;
-    prm.enter_subsection("Structure");
-    Parameters::declare_parameters(prm);
-    prm.leave_subsection();
-    prm.parse_input_from_string("subsection Structure\n" + structure_body + "\nend\n");
-    Parameters p;
-    prm.enter_subsection("Structure");
-    p.parse_parameters(prm, "");
-    prm.leave_subsection();
-    return p;
+    return Parameters::from_string(structure_body);
   }
 
   /** |a - b| <= rtol |b| (or <= rtol when b == 0). */
