@@ -40,6 +40,8 @@ def main():
     p.add_argument("--expected", type=float)
     p.add_argument("--rtol", type=float)
     p.add_argument("--check-level", type=int, default=0)
+    p.add_argument("--positive-decreasing", action="store_true",
+                   help="fail unless the value is positive and decreases from level to level")
     p.add_argument("--coarse-vs-finest", type=float,
                    help="fail if level 0 differs from the finest level by more than this")
     a = p.parse_args()
@@ -59,7 +61,8 @@ def main():
         print(f"level {k} ({level}): {a.column} = {values[-1]:.10e}")
     ok = True
     d = [abs(values[k + 1] - values[k]) for k in range(len(values) - 1)]
-    rates = [math.log2(d[k] / d[k + 1]) if d[k + 1] > 0 else float("inf") for k in range(len(d) - 1)]
+    rates = [math.log2(d[k] / d[k + 1]) if d[k + 1] > 0 and d[k] > 0 else float("nan")
+             for k in range(len(d) - 1)]
     for k, r in enumerate(rates):
         print(f"observed order from levels {k}-{k + 2}: {r:.3f}")
     if len(values) >= 3:
@@ -68,6 +71,10 @@ def main():
         print(f"Richardson extrapolation (order {pr:.3f}): {extrap:.10e}")
         for k, v in enumerate(values):
             print(f"  level {k}: relative error vs extrapolation {abs(v - extrap) / abs(extrap):.3e}")
+    if a.positive_decreasing:
+        dec = all(v > 0 for v in values) and all(b < a_ for a_, b in zip(values, values[1:]))
+        print(f"positive and decreasing under refinement: {dec}")
+        ok = ok and dec
     if a.coarse_vs_finest is not None:
         err = abs(values[0] - values[-1]) / abs(values[-1])
         print(f"coarsest vs finest level: {100 * err:.3f} % (allowed {100 * a.coarse_vs_finest:.2f} %)")

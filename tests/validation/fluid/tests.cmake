@@ -25,3 +25,37 @@ foreach(scheme Riemann delta-SPH)
            "front --reference ${CMAKE_SOURCE_DIR}/tests/data/dambreak_2d/martin_moyce1952_surge_front_n2_2_a2.25in.csv --L 0.146 --rtol 0.10"
            "ratio --numerator closure --denominator E_M --below 1e-6")
 endforeach()
+
+# Reductions in a fixed order: history.csv is bit-identical for 1 and 2 threads
+# (0.1 s of the dam break, both schemes).
+foreach(scheme Riemann delta-SPH)
+  add_test(NAME validation.fluid.thread_determinism_${scheme}
+    COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_thread_determinism.py
+            $<TARGET_FILE:fsi> ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
+            ${CMAKE_BINARY_DIR}/tests/output/thread_determinism_${scheme}
+            --set "Fluid/Scheme=${scheme}" --set "Simulation/End time=0.02"
+            --set "Fluid/Particle spacing=0.004")
+  set_tests_properties(validation.fluid.thread_determinism_${scheme} PROPERTIES
+    LABELS "validation;fluid")
+endforeach()
+
+# The numerical dissipation E_V of the dam break (t = 0.2 s, T = 2.3) is
+# positive and decreases under refinement (dx = 8, 5.66, 4 mm), for both schemes.
+# delta-SPH on this dry bed needs 'Wall viscosity alpha' = 0.2 (beyond the
+# paper; doc/theory/sph.md section 9): with the paper's 0.01 a particle at the
+# front crosses the floor at t = 0.054 s.
+set(wall_alpha_Riemann "-1")
+set(wall_alpha_delta-SPH "0.2")
+foreach(scheme Riemann delta-SPH)
+  set(wa "Fluid/Wall viscosity alpha=${wall_alpha_${scheme}}")
+  add_test(NAME validation.fluid.dissipation_decreases_${scheme}
+    COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/convergence.py --fsi $<TARGET_FILE:fsi>
+            --prm ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
+            --out ${CMAKE_BINARY_DIR}/tests/output/dissipation_${scheme}
+            --column E_V --positive-decreasing
+            --level "Fluid/Scheme=${scheme}<sc>${wa}<sc>Simulation/End time=0.2<sc>Fluid/Particle spacing=0.008"
+            --level "Fluid/Scheme=${scheme}<sc>${wa}<sc>Simulation/End time=0.2<sc>Fluid/Particle spacing=0.005657"
+            --level "Fluid/Scheme=${scheme}<sc>${wa}<sc>Simulation/End time=0.2<sc>Fluid/Particle spacing=0.004")
+  set_tests_properties(validation.fluid.dissipation_decreases_${scheme} PROPERTIES
+    LABELS "validation;fluid")
+endforeach()
