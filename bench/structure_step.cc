@@ -8,7 +8,7 @@
  * matrix; the rubber (neo-Hookean, three-field) assembles and factorizes the
  * tangent in every Newton iteration.
  *
- *   structure_step [steps]   (default 2000)
+ *   structure_step [steps [case]]   (default 2000 steps, every case; case: a substring)
  */
 #include "structure/solid.h"
 
@@ -106,9 +106,14 @@ end
 int
 main(int argc, char **argv)
 {
-  const unsigned int steps = argc > 1 ? std::atoi(argv[1]) : 2000;
-  run("table1_plate_linear", plate, 1e-6, steps);
-  run("antoci_gate_linear", gate("linear elastic"), 5e-5, steps);
-  run("antoci_gate_neo_hookean", gate("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
+  const unsigned int steps  = argc > 1 ? std::atoi(argv[1]) : 2000;
+  const std::string  filter = argc > 2 ? argv[2] : "";
+  const auto wanted = [&](const std::string &name) { return name.find(filter) != std::string::npos; };
+  if (wanted("table1_plate_linear"))
+    run("table1_plate_linear", plate, 1e-6, steps);
+  if (wanted("antoci_gate_linear"))
+    run("antoci_gate_linear", gate("linear elastic"), 5e-5, steps);
+  if (wanted("antoci_gate_neo_hookean"))
+    run("antoci_gate_neo_hookean", gate("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
   return 0;
 }

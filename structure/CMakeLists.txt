@@ -10,6 +10,5 @@ add_library(fsi_structure
   solid_output.cc)
 target_include_directories(fsi_structure PUBLIC ${CMAKE_SOURCE_DIR})
 deal_ii_setup_target(fsi_structure)
-find_package(LAPACK REQUIRED)
-target_link_libraries(fsi_structure ${LAPACK_LIBRARIES})
+
 fsi_set_warnings(fsi_structure)

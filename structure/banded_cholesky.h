@@ -2,8 +2,8 @@
 /**
  * @file banded_cholesky.h
  * @brief Direct solver for the solid's symmetric positive definite effective
- *        matrices: banded Cholesky (LAPACK dpbtrf/dpbtrs) after Cuthill-McKee
- *        numbering, with UMFPACK as the fallback for indefinite matrices.
+ *        matrices: band Cholesky on a dof numbering along the body's long
+ *        axis, with UMFPACK as the fallback for indefinite matrices.
  *
  * The meshes of the paper (4 x 40 cells) have a half-bandwidth of a few tens,
  * where a band factorization costs a fraction of a general sparse LU and its
@@ -36,7 +36,7 @@ namespace fsi::structure
   private:
     bool                        banded = false;
     int                         n = 0, kd = 0;
-    std::vector<double>         band;   ///< LAPACK upper band storage, (kd+1) x n
+    std::vector<double>         band;   ///< L by rows: row i holds L(i, i-kd .. i)
     dealii::SparseDirectUMFPACK fallback;
   };
 } // namespace fsi::structure

@@ -69,6 +69,7 @@ namespace fsi::structure
     Vector<double>       r(dpc), bJ(nl), bp(nl), cJ(nl), cp(nl);
     std::vector<Tensor2> F(nq);
     std::vector<Tensor<1, 2>> grad(dpc);
+    std::vector<double>       gx(dpc), gy(dpc), Kl(dpc * dpc);
     MaterialResponse     resp;
     std::vector<double>  Jq(nq), JxW(nq), Jt(nq), pt(nq), d2U(nq);
 
@@ -145,6 +146,7 @@ namespace fsi::structure
         r = 0.;
         if (need_tangent)
           {
+            std::fill(Kl.begin(), Kl.end(), 0.);
             K   = 0.;
             Kup = 0.;
             KJJ = 0.;
@@ -169,7 +171,11 @@ namespace fsi::structure
                             pt[q] * Jq[q] * (G[k][l] * G[i][j] - G[i][l] * G[k][j]);
               }
             for (unsigned int i = 0; i < dpc; ++i)
-              grad[i] = cg[q * dpc + i];
+              {
+                grad[i] = cg[q * dpc + i];
+                gx[i]   = grad[i][0];
+                gy[i]   = grad[i][1];
+              }
             for (unsigned int i = 0; i < dpc; ++i)
               {
                 const unsigned int ci = comp[i];
@@ -182,8 +188,11 @@ namespace fsi::structure
                   for (unsigned int l = 0; l < 2; ++l)
                     w[k][l] = (grad[i][0] * resp.A[ci][0][k][l] + grad[i][1] * resp.A[ci][1][k][l]) *
                               JxW[q];
-                for (unsigned int j = 0; j < dpc; ++j)
-                  K(i, j) += w[comp[j]][0] * grad[j][0] + w[comp[j]][1] * grad[j][1];
+                // Upper triangle only: every law here is hyperelastic, so A has
+                // major symmetry and the element tangent is symmetric.
+                double *const Ki = &Kl[i * dpc];
+                for (unsigned int j = i; j < dpc; ++j)
+                  Ki[j] += w[comp[j]][0] * gx[j] + w[comp[j]][1] * gy[j];
                 if (mixed)
                   {
                     const double JG_grad = Jq[q] * (G[ci][0] * grad[i][0] + G[ci][1] * grad[i][1]);
@@ -197,6 +206,10 @@ namespace fsi::structure
                   KJJ(a_, b) += d2U[q] * Nl[q][a_] * Nl[q][b] * JxW[q];
           }
 
+        if (need_tangent)
+          for (unsigned int i = 0; i < dpc; ++i)
+            for (unsigned int j = 0; j < dpc; ++j)
+              K(i, j) = j >= i ? Kl[i * dpc + j] : Kl[j * dpc + i];
         if (need_tangent && mixed)
           {
             // Static condensation: K += Kup M^-1 KJJ M^-1 Kup^T (doc/theory/solid.md eq. (13)).
