@@ -51,3 +51,10 @@ foreach(f IN LISTS shipped_prm)
   add_test(NAME prm.check.${n} COMMAND fsi --check-parameters ${CMAKE_SOURCE_DIR}/prm/${f})
   set_tests_properties(prm.check.${n} PROPERTIES LABELS "prm;unit")
 endforeach()
+
+# The parameter reference in the repository matches the binary
+# (regenerate: build/bin/fsi --print-parameters prm > prm/templates/all_parameters.prm,
+#  build/bin/fsi --print-parameters description > doc/parameters/all_parameters.txt).
+add_test(NAME doc.parameters_up_to_date
+  COMMAND sh -c "$<TARGET_FILE:fsi> --print-parameters prm | diff -u ${CMAKE_SOURCE_DIR}/prm/templates/all_parameters.prm - && $<TARGET_FILE:fsi> --print-parameters description | diff -u ${CMAKE_SOURCE_DIR}/doc/parameters/all_parameters.txt -")
+set_tests_properties(doc.parameters_up_to_date PROPERTIES LABELS "lint;unit")
