@@ -197,9 +197,13 @@ namespace fsi::structure
     void apply_dirichlet_to_matrix(dealii::SparseMatrix<double> &m) const;
     /**
      * Internal force and tangent at u; if an element inverts, backtracks
-     * u -= du/2 (at most 8 times) and returns the number of halvings.
+     * u -= du/2 (at most 8 times) and returns the number of halvings. When it
+     * gives up it restores u = @p u_old, f_int = @p f_int_old and throws
+     * NewtonFailure.
      */
-    unsigned int evaluate_with_backtracking(dealii::Vector<double> &du, double &strain_energy);
+    unsigned int evaluate_with_backtracking(dealii::Vector<double> &du, double &strain_energy,
+                                            const dealii::Vector<double> &u_old,
+                                            const dealii::Vector<double> &f_int_old);
     /** Norm of the larger of the internal and external forces on free dofs. */
     double force_scale(const dealii::Vector<double> &f_internal,
                        const dealii::Vector<double> &f_external) const;

@@ -22,7 +22,8 @@ namespace fsi::structure
   using namespace dealii;
 
   unsigned int
-  Solid::evaluate_with_backtracking(Vector<double> &du, double &strain_energy)
+  Solid::evaluate_with_backtracking(Vector<double> &du, double &strain_energy,
+                                    const Vector<double> &u_old, const Vector<double> &f_int_old)
   {
     for (unsigned int halvings = 0;; ++halvings)
       {
@@ -34,9 +35,15 @@ namespace fsi::structure
         catch (const InvertedElement &e)
           {
             if (halvings == 8 || du.l2_norm() == 0.)
-              throw NewtonFailure(std::string(e.what()) + " at t = " +
-                                  Utilities::to_string(current_time) +
-                                  " s; reduce the time step or load increment");
+              {
+                // Give up: back to the start of the step (the tangent is stale).
+                u                  = u_old;
+                f_int              = f_int_old;
+                tangent_is_current = false;
+                throw NewtonFailure(std::string(e.what()) + " at t = " +
+                                    Utilities::to_string(current_time) +
+                                    " s; reduce the time step or load increment");
+              }
             du *= 0.5;
             u -= du;   // back to the midpoint of the last increment
           }
@@ -234,16 +241,7 @@ namespace fsi::structure
           // last converged evaluation are those of this iterate.
           strain_energy = energy.elastic;
         else
-          try
-            {
-              evaluate_with_backtracking(du, strain_energy);
-            }
-          catch (const NewtonFailure &)
-            {
-              u     = u_old;
-              f_int = f_int_old;
-              throw;
-            }
+          evaluate_with_backtracking(du, strain_energy, u_old, f_int_old);
         residual = r_const;
         residual.add(1. - am, Macc, 1. - af, f_int);
         for (const unsigned int i : constrained)
@@ -355,16 +353,7 @@ namespace fsi::structure
     unsigned int   it = 0;
     for (;; ++it)
       {
-        try
-          {
-            evaluate_with_backtracking(du, strain_energy);
-          }
-        catch (const NewtonFailure &)
-          {
-            u     = u_old;
-            f_int = f_int_old;
-            throw;
-          }
+        evaluate_with_backtracking(du, strain_energy, u_old, f_int_old);
         residual = f_int;
         residual -= f_ext_new;
         for (const unsigned int i : constrained)
