@@ -10,12 +10,23 @@
 #include "app/progress.h"
 #include "fluid/errors.h"
 
+#include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace fsi::app
 {
   volatile bool interrupt_requested = false;
+
+  namespace
+  {
+    double
+    seconds_since(const std::chrono::steady_clock::time_point t0)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } // namespace
 
   Driver::Driver(const RunParameters &parameters, std::ostream &log)
     : prm(parameters)
@@ -154,9 +165,44 @@ namespace fsi::app
         return;
       }
     if (solid)
-      solid->advance(dt);
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        solid->advance(dt);
+        solid_seconds += seconds_since(t0);
+      }
     if (fluid)
       fluid->step(dt);
+  }
+
+
+
+  void
+  Driver::report_times(const double wall) const
+  {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "time: ";
+    double accounted = output_seconds;
+    if (fluid)
+      {
+        const auto  &ph    = fluid->phase_times();
+        const double total = ph.stage_setup + ph.ghosts + ph.cells + ph.gradients +
+                             ph.interactions + ph.update;
+        accounted += total;
+        const auto pct = [&](const double x) { return total > 0. ? 100. * x / total : 0.; };
+        line << "fluid " << total << " s (interactions " << pct(ph.interactions)
+             << " %, gradients and lists " << pct(ph.gradients) << " %, ghosts "
+             << pct(ph.ghosts) << " %, cells " << pct(ph.cells) << " %, stage setup "
+             << pct(ph.stage_setup) << " %, update " << pct(ph.update) << " %), ";
+      }
+    if (solid)
+      {
+        const double s = coupler ? coupler->solid_seconds() : solid_seconds;
+        accounted += s;
+        line << "solid " << s << " s, ";
+      }
+    line << "output " << output_seconds << " s, other " << std::max(0., wall - accounted)
+         << " s\n";
+    log << line.str();
   }
 
 
@@ -231,6 +277,7 @@ namespace fsi::app
         const double t    = time();
         const double tol  = 1e-9 * dt;
         const bool   last = t >= t_end - 1e-6 * dt0;
+        const auto t_out = std::chrono::steady_clock::now();
         if (t >= next_history - tol || last)
           {
             history.add_row(history_row());
@@ -243,6 +290,7 @@ namespace fsi::app
             while (next_field <= t + tol)
               next_field += std::max(prm.output.field_interval, dt);
           }
+        output_seconds += seconds_since(t_out);
         progress.update(step, t);
       }
     if (status == 130)
@@ -256,6 +304,7 @@ namespace fsi::app
     if (solid)
       log << ", Newton iterations: " << newton_total;
     log << ", wall time: " << progress.elapsed() << " s\n";
+    report_times(progress.elapsed());
     return status;
   }
 } // namespace fsi::app

@@ -50,6 +50,8 @@ namespace fsi::app
     std::vector<double>      history_row() const;
     void                     write_fields();
     void                     advance(const double dt);
+    /** One line: where the wall time of the run went (fluid phases, solid, output). */
+    void                     report_times(const double wall) const;
 
     const RunParameters                prm;
     std::ostream                      &log;
@@ -59,5 +61,7 @@ namespace fsi::app
     double                            E_FS_at_start = 0.;
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                      n_field_outputs = 0;
+    double                            output_seconds = 0.;   ///< history rows and fields
+    double                            solid_seconds  = 0.;   ///< solid steps, uncoupled runs
   };
 } // namespace fsi::app

@@ -6,6 +6,7 @@
 #include "coupling/coupler.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <limits>
@@ -161,10 +162,23 @@ namespace fsi::coupling
           solid_step.wait();
         throw;
       }
-    if (solid_step.valid())
-      solid_step.get();   // rethrows a solid failure
-    else
-      solid.advance(dt);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto add_time = [&]() {
+      solid_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    try
+      {
+        if (solid_step.valid())
+          solid_step.get();   // rethrows a solid failure
+        else
+          solid.advance(dt);
+      }
+    catch (...)
+      {
+        add_time();
+        throw;
+      }
+    add_time();
   }
 
 

@@ -61,6 +61,13 @@ namespace fsi::coupling
      * fluid's diagnostics at the same time (the caller has them). */
     InterfaceEnergies energies(const sph::Diagnostics &fluid_now) const;
 
+    /** Wall time spent in the solid's steps so far [s] (with `Concurrent
+     * solid`, the time the fluid waited for it after its RK stages). */
+    double solid_seconds() const
+    {
+      return solid_time;
+    }
+
     /** The panels of wet part @p p at the start of the last step. */
     const std::vector<sph::PanelKinematics> &panels(const unsigned int p) const
     {
@@ -86,5 +93,6 @@ namespace fsi::coupling
     PanelMap          map;
     std::vector<Part> part;
     double            epsilon = 0.;
+    double            solid_time = 0.;
   };
 } // namespace fsi::coupling
