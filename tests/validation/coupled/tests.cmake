@@ -55,8 +55,11 @@ fsi_add_case_test(NAME validation.coupled.antoci_solid_budget_aa
   CHECKS "ratio --numerator E_S_dissipated --denominator E_S --below 1e-5"
          "ratio --numerator closure --denominator E_M --below 1e-6")
 
-# Long: the project's goal at dx = 1 mm and 0.5 mm (RMS / peak <= 5 % for ux,
-# <= 8 % for uy; Antoci's own SPH: 8.1 % and 8.7 %).
+# Long: dx = 1 mm and 0.5 mm with the measures of the CI test (the story, RMS /
+# peak no worse than Yang et al. 2012, closure); then, on the same output, the
+# project's goal (RMS / peak <= 5 % for ux, <= 8 % for uy; Antoci's own SPH:
+# 8.1 % and 8.7 %) as a test of its own, so that a miss of the goal is not
+# hidden behind a pass of the issue's measures, nor the other way round.
 foreach(level "1mm;0.001" "05mm;0.0005")
   list(GET level 0 tag)
   list(GET level 1 dx)
@@ -64,9 +67,22 @@ foreach(level "1mm;0.001" "05mm;0.0005")
     PRM prm/coupled/antoci_dam_break.prm
     LABELS long coupled
     SET "Fluid/Particle spacing=${dx}" "Output/Field output interval=0.05"
-    CHECKS "experiment --column tip_ux --reference ${antoci_exp_x} --rtol 0.05"
-           "experiment --column tip_uy --reference ${antoci_exp_y} --rtol 0.08"
+    CHECKS "peak --column tip_ux --min-value 0.025 --t-min 0.08 --t-max 0.25 --returns-by 0.1"
+           "experiment --column tip_ux --reference ${antoci_exp_x} --no-worse-than ${antoci_yang_x}"
+           "experiment --column tip_uy --reference ${antoci_exp_y} --no-worse-than ${antoci_yang_y}"
            "ratio --numerator closure --denominator E_M --below 1e-6")
+  set_tests_properties(long.coupled.antoci_dx${tag} PROPERTIES FIXTURES_SETUP antoci_dx${tag}_output)
+  set(history ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_dx${tag}/history.csv)
+  foreach(goal "ux;${antoci_exp_x};0.05" "uy;${antoci_exp_y};0.08")
+    list(GET goal 0 c)
+    list(GET goal 1 ref)
+    list(GET goal 2 rtol)
+    add_test(NAME long.coupled.antoci_dx${tag}_goal_${c}
+      COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py experiment ${history}
+              --column tip_${c} --reference ${ref} --rtol ${rtol})
+    set_tests_properties(long.coupled.antoci_dx${tag}_goal_${c} PROPERTIES
+      LABELS "long;coupled;goal" FIXTURES_REQUIRED antoci_dx${tag}_output)
+  endforeach()
 endforeach()
 
 # The paper's stability finding (Figs. 25-26 vs 36). HHT alpha_s = -0.1:
