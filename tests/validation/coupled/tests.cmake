@@ -121,3 +121,11 @@ add_test(NAME app.coupled_vtu_series_same_times
 set_tests_properties(app.coupled_vtu_series_same_times PROPERTIES LABELS "unit;app;coupled"
   FIXTURES_REQUIRED antoci_output)
 set_tests_properties(validation.coupled.antoci_dx2mm PROPERTIES FIXTURES_SETUP antoci_output)
+
+# log.txt ends with where the wall time went (fluid phases, solid, output):
+# the parts are there and add up to the wall time, 'other' below 5 %.
+add_test(NAME app.coupled_log_time_breakdown
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_log_times.py
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm --fluid --solid)
+set_tests_properties(app.coupled_log_time_breakdown PROPERTIES LABELS "unit;app;coupled"
+  FIXTURES_REQUIRED antoci_output)
