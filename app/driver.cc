@@ -86,7 +86,7 @@ namespace fsi::app
       }
     if (coupler)
       for (const char *n : {"E_fluid_body", "E_body_fluid_wet", "E_interface", "E_FS", "dE_FS",
-                            "E_outside", "epsilon", "Fx", "Fy", "E_interface_over_E_TOT",
+                            "E_outside", "epsilon", "Fx", "Fy", "Mz", "E_interface_over_E_TOT",
                             "E_interface_over_E_V"})
         c.push_back(n);
     return c;
@@ -132,7 +132,7 @@ namespace fsi::app
         const double E_FS = d.E_TOT + se.total();
         for (const double x :
              {ie.E_fluid_body, ie.E_body_fluid_wet, ie.E_interface, E_FS, E_FS - E_FS_at_start,
-              se.w_imposed, ie.epsilon, ie.force.x, ie.force.y,
+              se.w_imposed, ie.epsilon, ie.force.x, ie.force.y, ie.moment,
               d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.,
               d.E_V != 0. ? ie.E_interface / d.E_V : 0.})
           r.push_back(x);

@@ -195,6 +195,7 @@ namespace fsi::coupling
           e.E_body_fluid_wet += l.work;
         for (const auto &f : p.forces)
           e.force += f;
+        e.moment += PanelMap::moment(p.panels, p.forces);
       }
     e.E_interface = e.E_body_fluid - e.E_fluid_body;
     e.epsilon     = epsilon;

@@ -32,6 +32,9 @@ namespace fsi::coupling
     double epsilon = 0.;
     /** Fluid force on the structure, the loads of the last step [N/m]. */
     sph::Vec2 force;
+    /** Their moment about the origin [N m/m] (about a point P:
+     * moment - (P_x force.y - P_y force.x)). */
+    double moment = 0.;
   };
 
   /**

@@ -94,4 +94,16 @@ namespace fsi::coupling
       p += dot(forces[j], 0.5 * (panels[j].v_begin + panels[j].v_end));
     return p;
   }
+
+
+
+  double
+  PanelMap::moment(const std::vector<sph::PanelKinematics> &panels,
+                   const std::vector<sph::Vec2>            &forces)
+  {
+    double m = 0.;
+    for (std::size_t j = 0; j < panels.size(); ++j)
+      m += cross(0.5 * (panels[j].x_begin + panels[j].x_end), forces[j]);
+    return m;
+  }
 } // namespace fsi::coupling

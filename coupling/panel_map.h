@@ -47,6 +47,12 @@ namespace fsi::coupling
     static double
     power(const std::vector<sph::PanelKinematics> &panels, const std::vector<sph::Vec2> &forces);
 
+    /** sum_j (x_begin + x_end)/2 x F_j (z component): the moment about the
+     * origin of uniform panel forces [N m/m], the same as that of their end
+     * forces at the face ends (N^T at the panel mid point). */
+    static double
+    moment(const std::vector<sph::PanelKinematics> &panels, const std::vector<sph::Vec2> &forces);
+
   private:
     unsigned int k;
   };

@@ -75,7 +75,7 @@ TEST(PanelMap, SplitsEachFaceIntoPanelsWithTheFluidOnTheOtherSide)
 
 
 
-TEST(PanelMap, LoadsKeepTheTotalForceAndThePowerForAnyVelocities)
+TEST(PanelMap, LoadsKeepTheTotalForceThePowerAndTheMomentForAnyVelocities)
 {
   std::ostringstream log;
   structure::Solid   solid(structure::Parameters::from_string(gate), log);
@@ -107,6 +107,18 @@ TEST(PanelMap, LoadsKeepTheTotalForceAndThePowerForAnyVelocities)
       EXPECT_NEAR(sum_faces.y, sum_panels.y, 1e-13);
       const double p_panels = PanelMap::power(panels, F);
       EXPECT_NEAR(p_faces, p_panels, 1e-14 * (1. + std::abs(p_panels)));
+      // The moment the solid receives at the face ends is that of the panels.
+      double m_faces = 0.;
+      for (std::size_t f = 0; f < faces.size(); ++f)
+        for (unsigned int e = 0; e < 2; ++e)
+          m_faces += faces[f].x[e][0] * ends[f][e][1] - faces[f].x[e][1] * ends[f][e][0];
+      const double m_panels = PanelMap::moment(panels, F);
+      EXPECT_NEAR(m_faces, m_panels, 1e-14 * (1. + std::abs(m_panels)));
+      // And it is the moment: a force at a known panel alone gives x_mid x F.
+      std::vector<sph::Vec2> one(panels.size());
+      one[3] = sph::Vec2(2., -1.);
+      const sph::Vec2 mid = 0.5 * (panels[3].x_begin + panels[3].x_end);
+      EXPECT_DOUBLE_EQ(PanelMap::moment(panels, one), mid.x * -1. - mid.y * 2.);
     }
 }
 
