@@ -162,23 +162,20 @@ namespace fsi::coupling
           solid_step.wait();
         throw;
       }
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto add_time = [&]() {
-      solid_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    try
+    // The solid's time, also when it throws.
+    struct Stopwatch
+    {
+      double                               &total;
+      std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+      ~Stopwatch()
       {
-        if (solid_step.valid())
-          solid_step.get();   // rethrows a solid failure
-        else
-          solid.advance(dt);
+        total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
-    catch (...)
-      {
-        add_time();
-        throw;
-      }
-    add_time();
+    } stopwatch{solid_time};
+    if (solid_step.valid())
+      solid_step.get();   // rethrows a solid failure
+    else
+      solid.advance(dt);
   }
 
 
