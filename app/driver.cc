@@ -143,6 +143,31 @@ namespace fsi::app
 
 
   void
+  Driver::record(History &history)
+  {
+    history.add_row(history_row());
+    if (!interface_loads.is_open())
+      return;
+    const double t = time();
+    for (unsigned int p = 0; p < coupler->n_parts(); ++p)
+      {
+        const auto &panels = coupler->panels(p);
+        const auto &F      = coupler->loads(p);
+        const auto &I      = coupler->impulses(p);
+        for (std::size_t j = 0; j < panels.size(); ++j)
+          {
+            const sph::Vec2 mid = 0.5 * (panels[j].x_begin + panels[j].x_end);
+            interface_loads << t << ',' << coupler->part_name(p) << ',' << j << ',' << mid.x
+                            << ',' << mid.y << ',' << F[j].x << ',' << F[j].y << ',' << I[j].x
+                            << ',' << I[j].y << '\n';
+          }
+      }
+    interface_loads.flush();
+  }
+
+
+
+  void
   Driver::write_fields()
   {
     if (!prm.output.write_fields)
@@ -229,9 +254,17 @@ namespace fsi::app
             << (prm.coupling.concurrent_solid ? ", concurrent solid" : "") << "\n";
       }
     History  history(prm.output.directory, history_columns());
+    if (coupler && prm.output.interface_loads)
+      {
+        const std::string name = prm.output.directory + "/interface_loads.csv";
+        interface_loads.open(name);
+        if (!interface_loads)
+          throw RunFailure("cannot write '" + name + "'");
+        interface_loads << std::setprecision(10) << "time,part,panel,x,y,Fx,Fy,Ix,Iy\n";
+      }
     Progress progress(prm.output.progress_interval, 0., t_end);
 
-    history.add_row(history_row());
+    record(history);
     write_fields();
     double       next_field   = prm.output.field_interval;
     double       next_history = prm.output.history_interval;
@@ -259,14 +292,14 @@ namespace fsi::app
         catch (const structure::NewtonFailure &e)
           {
             // The solid is back at the last converged state: write it, then stop.
-            history.add_row(history_row());
+            record(history);
             write_fields();
             history.write_hdf5();
             throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
           }
         catch (const sph::RuntimeError &e)
           {
-            history.add_row(history_row());
+            record(history);
             write_fields();
             history.write_hdf5();
             throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
@@ -280,7 +313,7 @@ namespace fsi::app
         const auto t_out = std::chrono::steady_clock::now();
         if (t >= next_history - tol || last)
           {
-            history.add_row(history_row());
+            record(history);
             while (next_history <= t + tol)
               next_history += std::max(prm.output.history_interval, dt);
           }
@@ -295,7 +328,7 @@ namespace fsi::app
       }
     if (status == 130)
       {
-        history.add_row(history_row());
+        record(history);
         write_fields();
       }
     history.write_hdf5();

@@ -15,6 +15,8 @@
 
 namespace fsi::app
 {
+  class History;
+
   /** Set by SIGINT/SIGTERM: the loop stops after the current step and writes what it has. */
   extern volatile bool interrupt_requested;
 
@@ -49,6 +51,8 @@ namespace fsi::app
     std::vector<std::string> history_columns() const;
     std::vector<double>      history_row() const;
     void                     write_fields();
+    /** A row of history.csv, and of interface_loads.csv if asked for. */
+    void                     record(History &history);
     void                     advance(const double dt);
     /** One line: where the wall time of the run went (fluid phases, solid, output). */
     void                     report_times(const double wall) const;
@@ -61,6 +65,7 @@ namespace fsi::app
     double                            E_FS_at_start = 0.;
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                      n_field_outputs = 0;
+    std::ofstream                     interface_loads;   ///< open if Output/Interface loads
     double                            output_seconds = 0.;   ///< history rows and fields
     double                            solid_seconds  = 0.;   ///< solid steps, uncoupled runs
   };

@@ -36,6 +36,10 @@ namespace fsi::app
                       "Simulated time between rows of history.csv / history.h5 [s]; 0 = every "
                       "step.");
     prm.declare_entry("Write fields", "true", Patterns::Bool(), "Write the VTU/PVD series.");
+    prm.declare_entry("Interface loads", "false", Patterns::Bool(),
+                      "Coupled runs: also write interface_loads.csv, the fluid's load on each "
+                      "wet panel (and its impulse since t = 0, for time averages) at every "
+                      "history row.");
     prm.declare_entry("Progress interval", "2", Patterns::Double(0.),
                       "Wall time between progress lines on stderr [s]; 0 = none.");
     prm.leave_subsection();
@@ -68,6 +72,7 @@ namespace fsi::app
     output.field_interval    = prm.get_double("Field output interval");
     output.history_interval  = prm.get_double("History interval");
     output.write_fields      = prm.get_bool("Write fields");
+    output.interface_loads   = prm.get_bool("Interface loads");
     output.progress_interval = prm.get_double("Progress interval");
     prm.leave_subsection();
     if (output.directory.empty())

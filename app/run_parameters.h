@@ -33,6 +33,7 @@ namespace fsi::app
     double      field_interval;     ///< [s] between VTU files; 0: every step
     double      history_interval;   ///< [s] between history rows; 0: every step
     bool        write_fields;
+    bool        interface_loads;    ///< interface_loads.csv (coupled runs)
     double      progress_interval;  ///< [s] of wall time between progress lines
   };
 

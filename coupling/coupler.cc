@@ -62,6 +62,7 @@ namespace fsi::coupling
                 }
         p.panels = map.panels(faces);
         p.forces.assign(p.panels.size(), sph::Vec2());
+        p.impulse.assign(p.panels.size(), sph::Vec2());
         part.push_back(std::move(p));
       }
   }
@@ -130,8 +131,12 @@ namespace fsi::coupling
             f = (1. + epsilon) * f;   // eq. (45)
       }
 
-    for (const auto &p : part)
-      solid.set_interface_loads(p.name, map.face_end_forces(p.forces, p.n_faces));
+    for (auto &p : part)
+      {
+        for (std::size_t j = 0; j < p.forces.size(); ++j)
+          p.impulse[j] += dt * p.forces[j];
+        solid.set_interface_loads(p.name, map.face_end_forces(p.forces, p.n_faces));
+      }
   }
 
 

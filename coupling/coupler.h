@@ -71,10 +71,36 @@ namespace fsi::coupling
       return solid_time;
     }
 
+    /** The number of wet boundary parts (in the order of `Wet boundaries`). */
+    unsigned int n_parts() const
+    {
+      return static_cast<unsigned int>(part.size());
+    }
+
+    /** The name of wet part @p p. */
+    const std::string &part_name(const unsigned int p) const
+    {
+      return part[p].name;
+    }
+
     /** The panels of wet part @p p at the start of the last step. */
     const std::vector<sph::PanelKinematics> &panels(const unsigned int p) const
     {
       return part[p].panels;
+    }
+
+    /** The fluid's load on each panel of part @p p over the last step [N/m]
+     * (what the solid received, after the load method). */
+    const std::vector<sph::Vec2> &loads(const unsigned int p) const
+    {
+      return part[p].forces;
+    }
+
+    /** The impulse of those loads since t = 0, sum of F dt per panel [N s/m]:
+     * the mean load over [t1, t2] is (I(t2) - I(t1)) / (t2 - t1). */
+    const std::vector<sph::Vec2> &impulses(const unsigned int p) const
+    {
+      return part[p].impulse;
     }
 
   private:
@@ -88,6 +114,7 @@ namespace fsi::coupling
       std::size_t                       n_faces = 0;
       std::vector<sph::PanelKinematics> panels;      ///< at t^n
       std::vector<sph::Vec2>            forces;      ///< loads applied over the step
+      std::vector<sph::Vec2>            impulse;     ///< sum of forces dt since t = 0
     };
 
     const Parameters  prm;

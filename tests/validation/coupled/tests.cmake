@@ -19,10 +19,34 @@ fsi_add_case_test(NAME validation.coupled.antoci_dx2mm
   PRM prm/coupled/antoci_dam_break.prm
   LABELS validation coupled
   SET "Fluid/Particle spacing=0.002" "Output/Field output interval=0.05"
+      "Output/Interface loads=true"
   CHECKS "peak --column tip_ux --min-value 0.025 --t-min 0.08 --t-max 0.25 --returns-by 0.1"
          "experiment --column tip_ux --reference ${antoci_exp_x} --no-worse-than ${antoci_yang_x}"
          "experiment --column tip_uy --reference ${antoci_exp_y} --no-worse-than ${antoci_yang_y}"
          "ratio --numerator closure --denominator E_M --below 1e-6")
+
+# interface_loads.csv (Output/Interface loads): at every history row the panel
+# loads add up to the history's Fx, Fy and their moments to Mz (the CI case's
+# output, a row per 1 ms); on a short run with a row per step the impulse
+# columns grow by F dt, so that impulse differences give mean loads.
+add_test(NAME app.coupled_interface_loads_sum
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_interface_loads.py
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm)
+set_tests_properties(app.coupled_interface_loads_sum PROPERTIES LABELS "unit;app;coupled"
+  FIXTURES_REQUIRED antoci_output)
+fsi_add_case_test(NAME app.coupled_interface_loads_impulse
+  PRM prm/coupled/antoci_dam_break.prm
+  LABELS unit app coupled
+  SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.02" "Output/History interval=0"
+      "Output/Write fields=false" "Output/Interface loads=true"
+  CHECKS "ratio --numerator closure --denominator E_M --below 1e-6")
+add_test(NAME app.coupled_interface_loads_impulse_check
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_interface_loads.py
+          ${CMAKE_BINARY_DIR}/tests/output/app.coupled_interface_loads_impulse --every-step)
+set_tests_properties(app.coupled_interface_loads_impulse_check PROPERTIES LABELS "unit;app;coupled"
+  FIXTURES_REQUIRED antoci_interface_loads_impulse)
+set_tests_properties(app.coupled_interface_loads_impulse PROPERTIES
+  FIXTURES_SETUP antoci_interface_loads_impulse)
 
 # The paper's section 5.1.2: the energy-conservative loads (B) leave less
 # interface energy than the force-conservative ones (A). Measured at 2 mm:
