@@ -91,6 +91,7 @@ foreach(level "1mm;0.001" "05mm;0.0005")
     PRM prm/coupled/antoci_dam_break.prm
     LABELS long coupled
     SET "Fluid/Particle spacing=${dx}" "Output/Field output interval=0.05"
+        "Output/Interface loads=true"
     CHECKS "peak --column tip_ux --min-value 0.025 --t-min 0.08 --t-max 0.25 --returns-by 0.1"
            "experiment --column tip_ux --reference ${antoci_exp_x} --no-worse-than ${antoci_yang_x}"
            "experiment --column tip_uy --reference ${antoci_exp_y} --no-worse-than ${antoci_yang_y}"
