@@ -295,6 +295,7 @@ namespace fsi::app
             record(history);
             write_fields();
             history.write_hdf5();
+            report_times(progress.elapsed());
             throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
           }
         catch (const sph::RuntimeError &e)
@@ -302,6 +303,7 @@ namespace fsi::app
             record(history);
             write_fields();
             history.write_hdf5();
+            report_times(progress.elapsed());
             throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
           }
         ++step;

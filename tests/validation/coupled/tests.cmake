@@ -124,7 +124,8 @@ add_test(NAME validation.coupled.antoci_hht_stability
           --set "Structure/Time integration/Alpha s=-0.1"
           --a-set "Coupling/Load method=averaged pressure"
           --b-set "Coupling/Load method=force conservative")
-set_tests_properties(validation.coupled.antoci_hht_stability PROPERTIES LABELS "validation;coupled")
+set_tests_properties(validation.coupled.antoci_hht_stability PROPERTIES LABELS "validation;coupled"
+  FIXTURES_SETUP antoci_hht_output)
 
 # Long: E_interface decreases under refinement with averaged-pressure loads
 # (Newmark alpha_s = -0.3): measured max |E_interface / E_TOT| 80.6 % at
@@ -146,6 +147,15 @@ add_test(NAME app.coupled_vtu_series_same_times
 set_tests_properties(app.coupled_vtu_series_same_times PROPERTIES LABELS "unit;app;coupled"
   FIXTURES_REQUIRED antoci_output)
 set_tests_properties(validation.coupled.antoci_dx2mm PROPERTIES FIXTURES_SETUP antoci_output)
+
+# A run that stops on a solver failure (the averaged-pressure HHT run above
+# stops at t = 0.017 s) still says where its time went, right before the error.
+add_test(NAME app.coupled_log_time_on_failure
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_log_times.py
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_stability/A
+          --fluid --solid --failed)
+set_tests_properties(app.coupled_log_time_on_failure PROPERTIES LABELS "unit;app;coupled"
+  FIXTURES_REQUIRED antoci_hht_output)
 
 # log.txt ends with where the wall time went (fluid phases, solid, output):
 # the parts are there and add up to the wall time, 'other' below 5 %.
