@@ -239,14 +239,37 @@ namespace fsi::sph
       {
         GhostSet              &gs = block_ghosts[blk];
         thread_local std::vector<Candidate> cand;
+        thread_local std::vector<std::uint32_t> near;
         gs.clear();
-        const std::size_t      i_end = std::min(n, (blk + 1) * particle_block_size);
-        for (std::size_t i = blk * particle_block_size; i < i_end; ++i)
+        const std::size_t      i_begin = blk * particle_block_size;
+        const std::size_t      i_end   = std::min(n, (blk + 1) * particle_block_size);
+        // The panels that can reach a particle of this block: those whose
+        // box, grown by the block's largest reach, meets the block's box
+        // (particles are stored in spatial order, so blocks are compact).
+        // The same panels in the same order as a test of every panel.
+        Vec2 lo = x[i_begin], hi = x[i_begin];
+        Real reach = 0.;
+        for (std::size_t i = i_begin; i < i_end; ++i)
+          {
+            lo.x  = std::min(lo.x, x[i].x), lo.y = std::min(lo.y, x[i].y);
+            hi.x  = std::max(hi.x, x[i].x), hi.y = std::max(hi.y, x[i].y);
+            reach = std::max(reach, std::max(0.5 * (R[i] + options.cutoff_extra), R[i]));
+          }
+        near.clear();
+        for (std::size_t k = 0; k < n_panels_total; ++k)
+          {
+            const PanelGeometry &pg = geometry[k];
+            if (std::min(pg.a.x, pg.b.x) - reach <= hi.x && std::max(pg.a.x, pg.b.x) + reach >= lo.x
+                && std::min(pg.a.y, pg.b.y) - reach <= hi.y
+                && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
+              near.push_back(static_cast<std::uint32_t>(k));
+          }
+        for (std::size_t i = i_begin; i < i_end; ++i)
           {
             const Vec2 xi     = x[i];
             const Real cutoff = 0.5 * (R[i] + options.cutoff_extra);
             cand.clear();
-            for (std::size_t k = 0; k < n_panels_total; ++k)
+            for (const std::uint32_t k : near)
               {
                 const PanelGeometry &pg  = geometry[k];
                 const Vec2           rel = xi - pg.a;
