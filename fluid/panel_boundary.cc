@@ -251,8 +251,10 @@ namespace fsi::sph
         Real reach = 0.;
         for (std::size_t i = i_begin; i < i_end; ++i)
           {
-            lo.x  = std::min(lo.x, x[i].x), lo.y = std::min(lo.y, x[i].y);
-            hi.x  = std::max(hi.x, x[i].x), hi.y = std::max(hi.y, x[i].y);
+            lo.x  = std::min(lo.x, x[i].x);
+            lo.y  = std::min(lo.y, x[i].y);
+            hi.x  = std::max(hi.x, x[i].x);
+            hi.y  = std::max(hi.y, x[i].y);
             reach = std::max(reach, std::max(0.5 * (R[i] + options.cutoff_extra), R[i]));
           }
         near.clear();
