@@ -16,11 +16,8 @@ import os
 import sys
 from collections import defaultdict
 
-
-def read_history(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return [{k: float(v) for k, v in r.items()} for r in rows]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_history import read_history  # noqa: E402
 
 
 def main():
@@ -28,7 +25,8 @@ def main():
     p.add_argument("output")
     p.add_argument("--every-step", action="store_true")
     a = p.parse_args()
-    history = read_history(os.path.join(a.output, "history.csv"))
+    columns = read_history(os.path.join(a.output, "history.csv"))
+    history = [{k: float(v[i]) for k, v in columns.items()} for i in range(len(columns["time"]))]
     panels = defaultdict(list)   # time -> rows, in file order
     times = []
     with open(os.path.join(a.output, "interface_loads.csv")) as f:
