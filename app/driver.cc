@@ -269,7 +269,7 @@ namespace fsi::app
     double       next_field   = prm.output.field_interval;
     double       next_history = prm.output.history_interval;
     unsigned int step         = 0;
-    unsigned int newton_total = 0;
+    unsigned int newton_total = 0, factorizations = 0;
     int          status       = 0;
     // The fluid's stable step is imposed (paper, section 2.3).
     const double dt0 = fluid ? fluid->stable_time_step() : prm.simulation.time_step;
@@ -308,7 +308,10 @@ namespace fsi::app
           }
         ++step;
         if (solid)
-          newton_total += solid->last_step().newton_iterations;
+          {
+            newton_total += solid->last_step().newton_iterations;
+            factorizations += solid->last_step().factorizations;
+          }
         const double t    = time();
         const double tol  = 1e-9 * dt;
         const bool   last = t >= t_end - 1e-6 * dt0;
@@ -337,7 +340,7 @@ namespace fsi::app
     progress.finish(step, time());
     log << "steps: " << step;
     if (solid)
-      log << ", Newton iterations: " << newton_total;
+      log << ", Newton iterations: " << newton_total << ", factorizations: " << factorizations;
     log << ", wall time: " << progress.elapsed() << " s\n";
     report_times(progress.elapsed());
     return status;

@@ -6,7 +6,8 @@
  * Prints one line per case with key=value fields: dofs, steps, ms_per_step,
  * newton_per_step, ms_per_newton. Linear cases reuse the factorized effective
  * matrix; the rubber (neo-Hookean, three-field) assembles and factorizes the
- * tangent in every Newton iteration.
+ * tangent in every Newton iteration, or (_modified: Nonlinear solver/Tangent =
+ * when slow) keeps the factorized tangent while it converges.
  *
  *   structure_step [steps [case]]   (default 2000 steps, every case; case: a substring)
  */
@@ -48,9 +49,12 @@ end
 )";
 
   std::string
-  gate(const std::string &model)
+  gate(const std::string &model, const std::string &tangent = "every iteration")
   {
     return R"(
+subsection Nonlinear solver
+  set Tangent = )" + tangent + R"(
+end
 subsection Mesh
   set Length = 0.079
   set Thickness = 0.005
@@ -84,19 +88,20 @@ end
     Solid              solid(Parameters::from_string(body), log);
     solid.setup();
     solid.advance(dt);   // first step: assembly and factorization
-    unsigned int newton = 0;
+    unsigned int newton = 0, factorizations = 0;
     const auto   start  = std::chrono::steady_clock::now();
     for (unsigned int k = 0; k < steps; ++k)
       {
         solid.advance(dt);
         newton += solid.last_step().newton_iterations;
+        factorizations += solid.last_step().factorizations;
       }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("case=%s dofs=%u cells=%u dt=%g steps=%u ms_per_step=%.4f newton_per_step=%.2f "
-                "ms_per_newton=%.4f bandwidth=%u\n",
+                "ms_per_newton=%.4f factorizations_per_step=%.3f bandwidth=%u\n",
                 name.c_str(), solid.n_dofs(), solid.n_cells(), dt, steps, 1e3 * s / steps,
                 double(newton) / steps, newton > 0 ? 1e3 * s / newton : 0.,
-                solid.factorization_bandwidth());
+                double(factorizations) / steps, solid.factorization_bandwidth());
     std::fflush(stdout);
   }
 } // namespace
@@ -115,5 +120,8 @@ main(int argc, char **argv)
     run("antoci_gate_linear", gate("linear elastic"), 5e-5, steps);
   if (wanted("antoci_gate_neo_hookean"))
     run("antoci_gate_neo_hookean", gate("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
+  if (wanted("antoci_gate_neo_hookean_modified"))
+    run("antoci_gate_neo_hookean_modified", gate("neo-Hookean", "when slow"), 5e-5,
+        std::max(1u, steps / 10));
   return 0;
 }

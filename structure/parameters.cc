@@ -453,6 +453,14 @@ namespace fsi::structure
                         "Also converged when the last Newton correction is below this in the "
                         "max norm [m]: the residual of a nearly incompressible law stagnates at "
                         "round-off of kappa-sized terms.");
+      prm.declare_entry("Tangent", "every iteration",
+                        Patterns::Selection("every iteration|when slow"),
+                        "Dynamic steps of the nonlinear laws. every iteration: full "
+                        "Newton-Raphson, the tangent assembled and factorized at each iteration. "
+                        "when slow: modified Newton, the factorized effective tangent kept across "
+                        "iterations and steps of the same dt and rebuilt at the current iterate "
+                        "only when an iteration reduces the residual by less than a factor 10; "
+                        "the other iterations evaluate the residual alone. Same tolerances.");
     }
     prm.leave_subsection();
   }
@@ -467,6 +475,7 @@ namespace fsi::structure
     relative_tolerance = prm.get_double("Relative residual tolerance");
     absolute_tolerance = prm.get_double("Absolute residual tolerance");
     displacement_tolerance = prm.get_double("Displacement tolerance");
+    modified_newton        = prm.get("Tangent") == "when slow";
     prm.leave_subsection();
   }
 

@@ -142,6 +142,7 @@ namespace fsi::structure
     double       relative_tolerance;   ///< on the residual norm, relative to the step's first
     double       absolute_tolerance;   ///< [N/m] on the residual norm
     double       displacement_tolerance;   ///< [m] on the max norm of the last Newton correction
+    bool         modified_newton;          ///< keep the factorized tangent while it converges
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);

@@ -90,6 +90,7 @@ namespace fsi::structure
     unsigned int newton_iterations = 0;
     double       residual          = 0.;   ///< final residual norm [N/m]
     bool         refactorized      = false;
+    unsigned int factorizations    = 0;   ///< of the effective matrix, in this step
   };
 
 
@@ -200,14 +201,16 @@ namespace fsi::structure
     void factorize(const dealii::SparseMatrix<double> &matrix);
     void apply_dirichlet_to_matrix(dealii::SparseMatrix<double> &m) const;
     /**
-     * Internal force and tangent at u; if an element inverts, backtracks
+     * Internal force (and, if @p with_tangent, the tangent into stiffness)
+     * at u; if an element inverts, backtracks
      * u -= du/2 (at most 8 times) and returns the number of halvings. When it
      * gives up it restores u = @p u_old, f_int = @p f_int_old and throws
      * NewtonFailure.
      */
     unsigned int evaluate_with_backtracking(dealii::Vector<double> &du, double &strain_energy,
                                             const dealii::Vector<double> &u_old,
-                                            const dealii::Vector<double> &f_int_old);
+                                            const dealii::Vector<double> &f_int_old,
+                                            bool with_tangent);
     /** Norm of the larger of the internal and external forces on free dofs. */
     double force_scale(const dealii::Vector<double> &f_internal,
                        const dealii::Vector<double> &f_external) const;
@@ -242,7 +245,14 @@ namespace fsi::structure
     BandedCholesky               solver;
     double                       factorized_dt = -1.;   ///< dt of the factorized effective matrix
     bool                         linear_stiffness_ready = false;
-    bool tangent_is_current = false;   ///< f_int, stiffness, energy.elastic are those at u
+    bool tangent_is_current = false;   ///< stiffness is the tangent at u
+    bool force_is_current   = false;   ///< f_int and energy.elastic are those at u
+    /** dt of the effective tangent in the factorization (modified Newton),
+     * -1 when it holds another matrix. */
+    double tangent_factorized_dt = -1.;
+    /** Modified Newton rebuilds the tangent when an iteration reduces the
+     * residual by less than this factor. */
+    static constexpr double modified_newton_contraction = 0.1;
 
     std::vector<unsigned int> constrained;          ///< Dirichlet dofs
     std::vector<bool>         is_constrained;

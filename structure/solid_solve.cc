@@ -23,13 +23,14 @@ namespace fsi::structure
 
   unsigned int
   Solid::evaluate_with_backtracking(Vector<double> &du, double &strain_energy,
-                                    const Vector<double> &u_old, const Vector<double> &f_int_old)
+                                    const Vector<double> &u_old, const Vector<double> &f_int_old,
+                                    const bool with_tangent)
   {
     for (unsigned int halvings = 0;; ++halvings)
       {
         try
           {
-            compute_internal_force(u, f_int, &stiffness, &strain_energy);
+            compute_internal_force(u, f_int, with_tangent ? &stiffness : nullptr, &strain_energy);
             return halvings;
           }
         catch (const InvertedElement &e)
@@ -40,6 +41,7 @@ namespace fsi::structure
                 u                  = u_old;
                 f_int              = f_int_old;
                 tangent_is_current = false;
+                force_is_current   = false;
                 throw NewtonFailure(std::string(e.what()) + " at t = " +
                                     Utilities::to_string(current_time) +
                                     " s; reduce the time step or load increment");
@@ -87,6 +89,7 @@ namespace fsi::structure
   Solid::factorize(const SparseMatrix<double> &matrix)
   {
     solver.factorize(matrix);
+    tangent_factorized_dt = -1.;   // the caller says when it is an effective tangent
   }
 
 
@@ -152,7 +155,7 @@ namespace fsi::structure
   {
     AssertThrow(dt > 0., ExcMessage("time step must be positive"));
     if (prm.time_integration.quasi_static)
-      tangent_is_current = false;
+      tangent_is_current = force_is_current = false;
     if (prm.time_integration.quasi_static)
       advance_quasi_static_with_cutting(dt, 0);
     else
@@ -223,10 +226,17 @@ namespace fsi::structure
     else
       stats.refactorized = false;
 
+    // Modified Newton keeps the factorized effective tangent (of this dt)
+    // across iterations and steps and rebuilds it at the current iterate
+    // only when an iteration reduces the residual by less than
+    // modified_newton_contraction; the iterates then evaluate the residual
+    // alone.
+    const bool modified = !linear && prm.nonlinear_solver.modified_newton;
     Vector<double> residual(n), du(n), acc(n), Macc(n);
-    double         r0 = 0., rnorm = 0.;
-    unsigned int   it = 0;
+    double         r0 = 0., rnorm = 0., r_last = 0.;
+    unsigned int   it = 0, factorizations = 0;
     double         strain_energy = 0.;
+    bool           stiffness_at_u = false;   // stiffness is the tangent at the iterate u
     for (;; ++it)
       {
         // residual at the current iterate
@@ -236,12 +246,19 @@ namespace fsi::structure
         mass.vmult(Macc, acc);
         if (linear)
           stiffness.vmult(f_int, u);
-        else if (it == 0 && imposed.empty() && tangent_is_current)
-          // The predictor is u^n on every dof: f_int and the tangent of the
-          // last converged evaluation are those of this iterate.
-          strain_energy = energy.elastic;
+        else if (it == 0 && imposed.empty() && force_is_current)
+          {
+            // The predictor is u^n on every dof: f_int (and the tangent, if
+            // it was assembled) of the last converged evaluation are those of
+            // this iterate.
+            strain_energy  = energy.elastic;
+            stiffness_at_u = tangent_is_current;
+          }
         else
-          evaluate_with_backtracking(du, strain_energy, u_old, f_int_old);
+          {
+            evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, !modified);
+            stiffness_at_u = !modified;
+          }
         residual = r_const;
         residual.add(1. - am, Macc, 1. - af, f_int);
         for (const unsigned int i : constrained)
@@ -270,17 +287,27 @@ namespace fsi::structure
             a = a_old;
             f_int = f_int_old;
             tangent_is_current = false;
+            force_is_current   = false;
             throw NewtonFailure(msg.str());
           }
-        if (!linear)
+        const bool rebuild = !modified || tangent_factorized_dt != dt ||
+                             (it > 0 && rnorm > modified_newton_contraction * r_last);
+        if (!linear && rebuild)
           {
+            if (!stiffness_at_u)
+              compute_internal_force(u, f_int, &stiffness, nullptr);
+            stiffness_at_u = true;
             system.copy_from(mass);
             system *= c_tangent;
             system.add(1. - af, stiffness);
             apply_dirichlet_to_matrix(system);
             factorize(system);
             factorized_dt = -1.;
+            if (modified)
+              tangent_factorized_dt = dt;
+            ++factorizations;
           }
+        r_last = rnorm;
         du = residual;
         du *= -1.;
         solver.solve(du);
@@ -290,7 +317,11 @@ namespace fsi::structure
       }
     stats.newton_iterations = it;
     stats.residual          = rnorm;
-    tangent_is_current      = !linear;
+    if (!linear)
+      stats.refactorized = factorizations > 0;
+    stats.factorizations = linear ? (stats.refactorized ? 1 : 0) : factorizations;
+    tangent_is_current = !linear && stiffness_at_u;
+    force_is_current   = !linear;
 
     // Newmark updates, eq. (2).
     a  = acc;
@@ -353,7 +384,7 @@ namespace fsi::structure
     unsigned int   it = 0;
     for (;; ++it)
       {
-        evaluate_with_backtracking(du, strain_energy, u_old, f_int_old);
+        evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, true);
         residual = f_int;
         residual -= f_ext_new;
         for (const unsigned int i : constrained)
