@@ -11,6 +11,7 @@
  *
  *   structure_step [steps [case]]   (default 2000 steps, every case; case: a substring)
  */
+#include "bench/antoci_gate_case.h"
 #include "structure/solid.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -48,39 +49,6 @@ subsection Boundary conditions
 end
 )";
 
-  std::string
-  gate(const std::string &model, const std::string &tangent = "every iteration")
-  {
-    return R"(
-subsection Nonlinear solver
-  set Tangent = )" + tangent + R"(
-end
-subsection Mesh
-  set Length = 0.079
-  set Thickness = 0.005
-  set Subdivisions along length = 40
-  set Subdivisions across thickness = 4
-  set Origin = 0.1, 0.079
-  set Rotation angle = -90
-end
-subsection Material
-  set Model = )" + model + R"(
-  set Density = 1100
-  set Young's modulus = 12e6
-  set Poisson's ratio = 0.4999
-end
-subsection Time integration
-  set Scheme = Newmark
-  set Alpha s = -0.3
-end
-subsection Boundary conditions
-  set Clamped = left
-  set Pressure boundaries = bottom
-  set Pressure = 1000*9.81*(0.14 - y)
-end
-)";
-  }
-
   void
   run(const std::string &name, const std::string &body, const double dt, const unsigned int steps)
   {
@@ -117,11 +85,11 @@ main(int argc, char **argv)
   if (wanted("table1_plate_linear"))
     run("table1_plate_linear", plate, 1e-6, steps);
   if (wanted("antoci_gate_linear"))
-    run("antoci_gate_linear", gate("linear elastic"), 5e-5, steps);
+    run("antoci_gate_linear", fsi::bench::antoci_gate_case("linear elastic"), 5e-5, steps);
   if (wanted("antoci_gate_neo_hookean"))
-    run("antoci_gate_neo_hookean", gate("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
+    run("antoci_gate_neo_hookean", fsi::bench::antoci_gate_case("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
   if (wanted("antoci_gate_neo_hookean_modified"))
-    run("antoci_gate_neo_hookean_modified", gate("neo-Hookean", "when slow"), 5e-5,
+    run("antoci_gate_neo_hookean_modified", fsi::bench::antoci_gate_case("neo-Hookean", "when slow"), 5e-5,
         std::max(1u, steps / 10));
   return 0;
 }

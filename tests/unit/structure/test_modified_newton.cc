@@ -5,11 +5,13 @@
  *        Newton on the rubber gate: the same steps to the solver tolerance,
  *        with fewer factorizations.
  *
- * The Antoci gate (neo-Hookean, three-field, nu = 0.4999, Q2 40 x 4) under
- * the hydrostatic pressure of the 0.14 m column applied at t = 0, Newmark
- * alpha_s = -0.3, dt = 5e-5 s (the coupled case's fluid step): a dynamic
- * bending in which the tangent changes with every step.
+ * The Antoci gate of bench/structure_step (neo-Hookean, three-field, nu =
+ * 0.4999, Q2 40 x 4) under the hydrostatic pressure of the 0.14 m column
+ * applied at t = 0, Newmark alpha_s = -0.3, dt = 5e-5 s (the coupled case's
+ * fluid step): a dynamic bending in which the tangent changes with every
+ * step.
  */
+#include "bench/antoci_gate_case.h"
 #include "structure/solid.h"
 #include "test_helpers.h"
 
@@ -25,40 +27,6 @@ using fsi::structure::testing::make_parameters;
 
 namespace
 {
-  std::string
-  gate(const std::string &tangent)
-  {
-    return R"(
-set Finite element degree = 2
-subsection Nonlinear solver
-  set Tangent = )" + tangent + R"(
-end
-subsection Mesh
-  set Length = 0.079
-  set Thickness = 0.005
-  set Subdivisions along length = 40
-  set Subdivisions across thickness = 4
-  set Origin = 0.1, 0.079
-  set Rotation angle = -90
-end
-subsection Material
-  set Model = neo-Hookean
-  set Density = 1100
-  set Young's modulus = 12e6
-  set Poisson's ratio = 0.4999
-end
-subsection Time integration
-  set Scheme = Newmark
-  set Alpha s = -0.3
-end
-subsection Boundary conditions
-  set Clamped = left
-  set Pressure boundaries = bottom
-  set Pressure = 1000*9.81*(0.14 - y)
-end
-)";
-  }
-
   struct GateRun
   {
     dealii::Vector<double> u, v;
@@ -71,7 +39,7 @@ end
   run(const std::string &tangent, const unsigned int steps)
   {
     std::ostringstream log;
-    Solid              solid(make_parameters(gate(tangent)), log);
+    Solid              solid(make_parameters(fsi::bench::antoci_gate_case("neo-Hookean", tangent)), log);
     solid.setup();
     GateRun r;
     for (unsigned int k = 0; k < steps; ++k)
