@@ -112,7 +112,8 @@ endforeach()
 
 # The paper's stability finding (Figs. 25-26 vs 36). HHT alpha_s = -0.1:
 # with averaged-pressure loads (A) E_interface grows until the gate fails
-# (measured: 10.4 % of E_TOT and a Newton failure at t = 0.017 s); with
+# (measured: 6.7 % of E_TOT, against 0.019 % for B at that time, and a
+# Newton failure at t = 0.0161 s; 10.4 % and 0.017 s with full Newton); with
 # force-conservative loads (B) it stays bounded (8.0 %) to t = 0.4 s.
 # tests/tools/compare_interface.py requires A to stop or to reach twice B's
 # max |E_interface / E_TOT|, and B to run to the end. dx = 2 mm.
@@ -149,7 +150,7 @@ set_tests_properties(app.coupled_vtu_series_same_times PROPERTIES LABELS "unit;a
 set_tests_properties(validation.coupled.antoci_dx2mm PROPERTIES FIXTURES_SETUP antoci_output)
 
 # A run that stops on a solver failure (the averaged-pressure HHT run above
-# stops at t = 0.017 s) still says where its time went, right before the error.
+# stops at t = 0.0161 s) still says where its time went, right before the error.
 add_test(NAME app.coupled_log_time_on_failure
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_log_times.py
           ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_stability/A
