@@ -243,13 +243,13 @@ namespace fsi::structure
     dealii::SparseMatrix<double> stiffness;   ///< linear law: K; else the last tangent
     dealii::SparseMatrix<double> system;      ///< effective matrix with Dirichlet rows
     BandedCholesky               solver;
-    double                       factorized_dt = -1.;   ///< dt of the factorized effective matrix
+    /** dt of the effective matrix in the factorization (K once per dt for the
+     * linear law, the kept tangent of modified Newton), -1 when it holds
+     * another matrix (factorize() resets it). */
+    double                       factorized_dt = -1.;
     bool                         linear_stiffness_ready = false;
     bool tangent_is_current = false;   ///< stiffness is the tangent at u
     bool force_is_current   = false;   ///< f_int and energy.elastic are those at u
-    /** dt of the effective tangent in the factorization (modified Newton),
-     * -1 when it holds another matrix. */
-    double tangent_factorized_dt = -1.;
     /** Modified Newton rebuilds the tangent when an iteration reduces the
      * residual by less than this factor. */
     static constexpr double modified_newton_contraction = 0.1;

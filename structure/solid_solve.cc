@@ -89,7 +89,7 @@ namespace fsi::structure
   Solid::factorize(const SparseMatrix<double> &matrix)
   {
     solver.factorize(matrix);
-    tangent_factorized_dt = -1.;   // the caller says when it is an effective tangent
+    factorized_dt = -1.;   // the caller says when it holds an effective matrix of a dt
   }
 
 
@@ -115,11 +115,10 @@ namespace fsi::structure
       rhs[i] = 0.;
     system.copy_from(mass);
     apply_dirichlet_to_matrix(system);
-    factorize(system);
+    factorize(system);   // M, not an effective matrix
     a = rhs;
     solver.solve(a);
     a += a_d;
-    factorized_dt = -1.;   // the factorization now holds M, not an effective matrix
     // reaction at t0
     mass.vmult(Ma, a);
     reaction = 0.;
@@ -207,6 +206,7 @@ namespace fsi::structure
     r_const.add(-(1. - af), f_ext_new, -af, f_ext_old);
 
     const double c_tangent = (1. - am) * c_a;
+    unsigned int factorizations = 0;
     if (linear && factorized_dt != dt)
       {
         // K is constant: assemble it once, and the effective matrix once per dt.
@@ -221,10 +221,8 @@ namespace fsi::structure
         apply_dirichlet_to_matrix(system);
         factorize(system);
         factorized_dt = dt;
-        stats.refactorized = true;
+        factorizations = 1;
       }
-    else
-      stats.refactorized = false;
 
     // Modified Newton keeps the factorized effective tangent (of this dt)
     // across iterations and steps and rebuilds it at the current iterate
@@ -234,7 +232,7 @@ namespace fsi::structure
     const bool modified = !linear && prm.nonlinear_solver.modified_newton;
     Vector<double> residual(n), du(n), acc(n), Macc(n);
     double         r0 = 0., rnorm = 0., r_last = 0.;
-    unsigned int   it = 0, factorizations = 0;
+    unsigned int   it = 0;
     double         strain_energy = 0.;
     bool           stiffness_at_u = false;   // stiffness is the tangent at the iterate u
     for (;; ++it)
@@ -290,7 +288,7 @@ namespace fsi::structure
             force_is_current   = false;
             throw NewtonFailure(msg.str());
           }
-        const bool rebuild = !modified || tangent_factorized_dt != dt ||
+        const bool rebuild = !modified || factorized_dt != dt ||
                              (it > 0 && rnorm > modified_newton_contraction * r_last);
         if (!linear && rebuild)
           {
@@ -302,9 +300,8 @@ namespace fsi::structure
             system.add(1. - af, stiffness);
             apply_dirichlet_to_matrix(system);
             factorize(system);
-            factorized_dt = -1.;
             if (modified)
-              tangent_factorized_dt = dt;
+              factorized_dt = dt;
             ++factorizations;
           }
         r_last = rnorm;
@@ -317,9 +314,8 @@ namespace fsi::structure
       }
     stats.newton_iterations = it;
     stats.residual          = rnorm;
-    if (!linear)
-      stats.refactorized = factorizations > 0;
-    stats.factorizations = linear ? (stats.refactorized ? 1 : 0) : factorizations;
+    stats.refactorized      = factorizations > 0;
+    stats.factorizations    = factorizations;
     tangent_is_current = !linear && stiffness_at_u;
     force_is_current   = !linear;
 
@@ -408,7 +404,6 @@ namespace fsi::structure
         system.copy_from(stiffness);
         apply_dirichlet_to_matrix(system);
         factorize(system);
-        factorized_dt = -1.;
         du = residual;
         du *= -1.;
         solver.solve(du);
@@ -418,6 +413,8 @@ namespace fsi::structure
       }
     stats.newton_iterations = it;
     stats.residual          = rnorm;
+    stats.refactorized      = it > 0;   // one factorization per iteration
+    stats.factorizations    = it;
     last_quasi_static_increment = u;
     last_quasi_static_increment -= u_old;
     last_quasi_static_dt = dt;

@@ -17,7 +17,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -55,13 +54,13 @@ namespace
     return r;
   }
 
+  /** max_i |a_i - b_i| */
   double
   max_difference(const dealii::Vector<double> &a, const dealii::Vector<double> &b)
   {
-    double d = 0.;
-    for (unsigned int i = 0; i < a.size(); ++i)
-      d = std::max(d, std::abs(a[i] - b[i]));
-    return d;
+    dealii::Vector<double> d(a);
+    d -= b;
+    return d.linfty_norm();
   }
 } // namespace
 
@@ -74,23 +73,19 @@ TEST(ModifiedNewton, SameStepsAsFullNewtonWithFewerFactorizations)
   const GateRun full = run("every iteration", 400);
   const GateRun mod  = run("when slow", 400);
 
+  const double du = max_difference(mod.u, full.u), u_scale = full.u.linfty_norm();
+  const double dv = max_difference(mod.v, full.v), v_scale = full.v.linfty_norm();
   std::cout << "full Newton: " << full.iterations << " iterations, " << full.factorizations
             << " factorizations; modified: " << mod.iterations << " iterations, "
-            << mod.factorizations << " factorizations; max |du| = "
-            << max_difference(mod.u, full.u) << " m of max |u| = " << full.u.linfty_norm()
-            << " m, max |dv| = " << max_difference(mod.v, full.v) << " m/s of "
-            << full.v.linfty_norm() << " m/s\n";
+            << mod.factorizations << " factorizations; max |du| = " << du << " m of max |u| = "
+            << u_scale << " m, max |dv| = " << dv << " m/s of " << v_scale << " m/s\n";
   // Full Newton factorizes at every iteration.
   EXPECT_EQ(full.factorizations, full.iterations);
   // The runs agree to the Newton tolerance (relative residual 1e-8), far
   // below the motion itself (measured: 7e-10 of max |u|, 8e-9 of max |v|).
-  const double u_scale = full.u.linfty_norm();
-  const double v_scale = full.v.linfty_norm();
   EXPECT_GT(u_scale, 1e-3);
-  EXPECT_LE(max_difference(mod.u, full.u), 1e-7 * u_scale)
-    << "max |u| = " << u_scale << " m";
-  EXPECT_LE(max_difference(mod.v, full.v), 1e-7 * v_scale)
-    << "max |v| = " << v_scale << " m/s";
+  EXPECT_LE(du, 1e-7 * u_scale);
+  EXPECT_LE(dv, 1e-7 * v_scale);
   EXPECT_TRUE(fsi::structure::testing::relative_near(mod.elastic, full.elastic, 1e-7));
   EXPECT_TRUE(fsi::structure::testing::relative_near(mod.kinetic, full.kinetic, 1e-7));
   // At most half the factorizations (measured: 478 against 1173, with 1893
