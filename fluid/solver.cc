@@ -415,9 +415,12 @@ namespace fsi::sph
     if (scheme == Scheme::delta_sph)
       uniform ? interaction_sweep<Scheme::delta_sph, false, true>(first_stage) :
                 interaction_sweep<Scheme::delta_sph, false, false>(first_stage);
+    else if (reconstruction == Reconstruction::muscl && limiter == Limiter::minmod)
+      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(first_stage) :
+                interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(first_stage);
     else if (reconstruction == Reconstruction::muscl)
-      uniform ? interaction_sweep<Scheme::riemann, true, true>(first_stage) :
-                interaction_sweep<Scheme::riemann, true, false>(first_stage);
+      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(first_stage) :
+                interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(first_stage);
     else
       uniform ? interaction_sweep<Scheme::riemann, false, true>(first_stage) :
                 interaction_sweep<Scheme::riemann, false, false>(first_stage);

@@ -236,8 +236,10 @@ namespace fsi::sph
     void
     evaluate_stage(Real tau, bool first_stage);
 
-    /** The interaction sweep of one stage, for one scheme. */
-    template <Scheme scheme, bool muscl, bool uniform>
+    /** The interaction sweep of one stage, for one scheme (the limiter a
+     * compile-time choice: a run-time one inside the vectorized pair loop
+     * evaluated both limiters and selected). */
+    template <Scheme scheme, bool muscl, bool uniform, Limiter lim = Limiter::minmod>
     void
     interaction_sweep(bool first_stage);
 

@@ -223,7 +223,7 @@ namespace fsi::sph
 
 
 
-  template <Scheme scheme, bool muscl, bool uniform>
+  template <Scheme scheme, bool muscl, bool uniform, Limiter lim>
   void
   Solver::interaction_sweep(const bool first_stage)
   {
@@ -236,7 +236,6 @@ namespace fsi::sph
     const Real        alpha    = prm.alpha_delta;
     const Real        alpha_w  = prm.wall_alpha < 0. ? prm.alpha_delta : prm.wall_alpha;
     const Real        delta    = prm.delta_delta;
-    const Limiter     lim      = limiter;
     // Acoustic impedance of the linearized Riemann solver: the reference
     // state rho_0 C_0 (doc/theory/sph.md eq. R1).
     const Real        Z          = rho0 * c0;
@@ -424,9 +423,11 @@ namespace fsi::sph
   }
 
   template void Solver::interaction_sweep<Scheme::delta_sph, false, false>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true, false>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(bool);
   template void Solver::interaction_sweep<Scheme::riemann, false, false>(bool);
   template void Solver::interaction_sweep<Scheme::delta_sph, false, true>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true, true>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(bool);
+  template void Solver::interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(bool);
   template void Solver::interaction_sweep<Scheme::riemann, false, true>(bool);
 } // namespace fsi::sph
