@@ -117,9 +117,11 @@ namespace fsi::sph
 #pragma omp simd reduction(+ : axx, axy, ayx, ayy, s0x, s0y, s1x, s1y, s2x, s2y)
             for (std::ptrdiff_t k = 0; k < nl; ++k)
               {
-                const ParticleIndex j       = jl[k];
-                const Vec2          xij     = xi - X[j];
-                Real                inv_Rij = inv_Ri; // 1/R_ij
+                const ParticleIndex j = jl[k];
+                // Component by component: `xi - X[j]` (a Vec2 copy of X[j])
+                // kept GCC 12 from vectorizing this loop.
+                const Vec2 xij{xi.x - X[j].x, xi.y - X[j].y};
+                Real       inv_Rij = inv_Ri; // 1/R_ij
                 if constexpr (!uniform)
                   {
                     const Real Rj = RR[j];
