@@ -14,16 +14,20 @@ using namespace fsi::sph;
 
 namespace
 {
-  void
+  /** Runs the dam break to T = 2.5, checks eq. (28) and the energies, and
+   * returns the final diagnostics. */
+  Diagnostics
   check_dam_break_closure(const std::string &scheme,
                           const std::string &reconstruction,
                           const int          wet_bed_layers,
                           const Real         min_front_over_L,
-                          const Real         wall_alpha = -1.)
+                          const Real         wall_alpha = -1.,
+                          const std::string &limiter    = "minmod")
   {
     Parameters p     = test::dam_break(scheme, 0.146, 15, wet_bed_layers);
     p.reconstruction = reconstruction;
     p.wall_alpha     = wall_alpha;
+    p.limiter        = limiter;
     Solver s(p);
     s.initialize();
     const Real  T_end = 2.5; // T = t sqrt(2 g / L)
@@ -53,12 +57,25 @@ namespace
     // The integrated E_K follows the particles' 1/2 m v^2 (time integration
     // error of RK4 only; 1 % is loose, a missing term would be O(1)).
     EXPECT_NEAR(d.E_K, d.E_K_state, 0.01 * d.E_K_state);
+    return d;
   }
 } // namespace
 
 TEST(EnergyLedger, ClosesOnDamBreakRiemannMuscl)
 {
   check_dam_break_closure("Riemann", "MUSCL", 0, 3.);
+}
+
+TEST(EnergyLedger, ClosesOnDamBreakRiemannMusclVanLeerAndTheLimiterReachesTheSweep)
+{
+  // The limiter is a template parameter of the interaction sweep, chosen
+  // from the parameter: van Leer closes eq. (28) too, and its run is not the
+  // minmod run (van Leer limits less, so it dissipates less).
+  const Diagnostics v = check_dam_break_closure("Riemann", "MUSCL", 0, 3., -1., "van Leer");
+  const Diagnostics m = check_dam_break_closure("Riemann", "MUSCL", 0, 3.);
+  std::printf("E_V: van Leer %.6f, minmod %.6f J/m\n", v.E_V, m.E_V);
+  EXPECT_GT(std::abs(v.E_V - m.E_V), 1e-3 * m.E_V);
+  EXPECT_LT(v.E_V, m.E_V);
 }
 
 TEST(EnergyLedger, ClosesOnDamBreakRiemannFirstOrder)
