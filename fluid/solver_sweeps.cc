@@ -210,6 +210,7 @@ namespace fsi::sph
     {
       Vec2 G;     ///< grad_i W_ij
       Real fterm; ///< -(P_i + P_j) + Pi_ij, eqs. (13), (33), (38)
+      Real omega; ///< omega_j (read once for the pair)
       Real visc;  ///< Pi_ij (14) or Pi'_ij (36)
       Real drho;  ///< contribution to drho_i/dt, eqs. (12), (34)
       Real ev;    ///< contribution to dE_V/dt / omega_i, eqs. (25)+(27), (39)
@@ -220,6 +221,8 @@ namespace fsi::sph
     {
       Vec2 x, v;
       Real R, inv_R, rho, p;
+      Vec2 grad;   ///< grad rho_i (delta-SPH) or grad P_i (MUSCL)
+      Mat2 grad_v; ///< grad v_i (MUSCL)
     };
   } // namespace
 
@@ -248,8 +251,10 @@ namespace fsi::sph
     const Real *P = all_p.data(), *RHO = all_rho.data(), *W = all_omega.data(), *RR = all_R.data();
 
     // The pair terms, written once for the fluid and the ghost loops.
-    // Branch-free (selects only), so that the fluid loop vectorizes.
-    const auto pair = [&](const std::size_t i, const Side &si, const ParticleIndex j,
+    // Branch-free (selects only), so that the fluid loop vectorizes. The
+    // captures are by value: by reference, the vectorized loop gathered the
+    // array pointers themselves from the closure at every vector of pairs.
+    const auto pair = [=](const Side &si, const ParticleIndex j,
                           const Real alpha_pair) -> PairTerms {
       PairTerms  t;
       const Vec2 xij = si.x - X[j];
@@ -264,6 +269,7 @@ namespace fsi::sph
       t.G = WendlandC2Kernel::gradient_factor_from_distance(r, inv_Rij) * xij;
       const Vec2 vj      = V[j];
       const Real pj = P[j], wj = W[j];
+      t.omega       = wj;
       const Real dvG = dot(vj - si.v, t.G);
       if constexpr (scheme == Scheme::delta_sph)
         {
@@ -272,7 +278,7 @@ namespace fsi::sph
           const Real h   = 0.5 / inv_Rij;
           const Real eta = 1. / (r2 + 0.01 * h * h);
           t.visc = alpha_pair * h * c0 * rho0 * dot(xij, si.v - vj) * eta;
-          const Real bracket = (RHO[j] - si.rho) + 0.5 * dot(GR[i] + GR[j], xij);
+          const Real bracket = (RHO[j] - si.rho) + 0.5 * dot(si.grad + GR[j], xij);
           const Real psiG    = -2. * delta * h * c0 * bracket * eta * dot(xij, t.G);
           t.fterm = -(si.p + pj) + t.visc;
           t.drho  = (-si.rho * dvG + psiG) * wj;                         // eq. (12)
@@ -291,9 +297,9 @@ namespace fsi::sph
               // MUSCL: limited linear extrapolation to the mid point.
               const Vec2 xji = -xij;
               const Real dp  = pj - si.p, du = uj - ui;
-              pl = si.p + 0.5 * limit_slope(dot(GP[i], xji), dp, lim);
+              pl = si.p + 0.5 * limit_slope(dot(si.grad, xji), dp, lim);
               pr = pj - 0.5 * limit_slope(dot(GP[j], xji), dp, lim);
-              ul = ui + 0.5 * limit_slope(dot(e, GV[i] * xji), du, lim);
+              ul = ui + 0.5 * limit_slope(dot(e, si.grad_v * xji), du, lim);
               ur = uj - 0.5 * limit_slope(dot(e, GV[j] * xji), du, lim);
             }
           const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z, half_inv_Z);
@@ -324,7 +330,16 @@ namespace fsi::sph
         const std::size_t i_end  = std::min(n, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
-            const Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i]};
+            // Loaded once here: read inside the pair loop they were gathered
+            // at every vector of pairs.
+            Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i], Vec2(), Mat2()};
+            if constexpr (scheme == Scheme::delta_sph)
+              si.grad = GR[i];
+            else if constexpr (muscl)
+              {
+                si.grad   = GP[i];
+                si.grad_v = GV[i];
+              }
             const Real wi = W[i];
             // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
             Real fx = 0., fy = 0., drho_i = 0., ev = 0.; // ev: dE_V/dt / omega_i
@@ -337,8 +352,8 @@ namespace fsi::sph
             for (std::ptrdiff_t k = 0; k < nf; ++k)
               {
                 const ParticleIndex j  = jb[k];
-                const PairTerms     t  = pair(i, si, j, alpha);
-                const Real          fw = t.fterm * W[j];
+                const PairTerms     t  = pair(si, j, alpha);
+                const Real          fw = t.fterm * t.omega;
                 fx += fw * t.G.x;
                 fy += fw * t.G.y;
                 drho_i += t.drho;
@@ -350,7 +365,7 @@ namespace fsi::sph
             for (const ParticleIndex *jp = js; jp != neighbors.end(i); ++jp)
               {
                 const ParticleIndex j  = *jp;
-                const PairTerms     t  = pair(i, si, j, alpha_w);
+                const PairTerms     t  = pair(si, j, alpha_w);
                 const Real          wj = W[j];
                 fx += t.fterm * wj * t.G.x;
                 fy += t.fterm * wj * t.G.y;
