@@ -54,6 +54,7 @@ namespace fsi::sph
         // slower on two threads than on one).
         thread_local std::vector<ParticleIndex> list;
         list.clear();
+        thread_local std::vector<std::size_t> wide;
         const std::size_t i_end = std::min(n, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
@@ -112,12 +113,18 @@ namespace fsi::sph
             const Real inv_Ri = IR[i], rhoi = RHO[i], pi = P[i];
             Real       axx = 0., axy = 0., ayx = 0., ayy = 0.;
             Real       s0x = 0., s0y = 0., s1x = 0., s1y = 0., s2x = 0., s2y = 0.;
-            const ParticleIndex *jl = list.data() + first;
+            // The indices widened to 64 bits, as in the interaction sweep
+            // (8 pairs per vector instead of 16).
             const std::ptrdiff_t nl = list.size() - first;
+            if (wide.size() < static_cast<std::size_t>(nl))
+              wide.resize(nl);
+            std::size_t *const jl = wide.data();
+            for (std::ptrdiff_t k = 0; k < nl; ++k)
+              jl[k] = list[first + k];
 #pragma omp simd reduction(+ : axx, axy, ayx, ayy, s0x, s0y, s1x, s1y, s2x, s2y)
             for (std::ptrdiff_t k = 0; k < nl; ++k)
               {
-                const ParticleIndex j = jl[k];
+                const std::size_t j = jl[k];
                 // Component by component: `xi - X[j]` (a Vec2 copy of X[j])
                 // kept GCC 12 from vectorizing this loop.
                 const Vec2 xij{xi.x - X[j].x, xi.y - X[j].y};
@@ -254,7 +261,7 @@ namespace fsi::sph
     // Branch-free (selects only), so that the fluid loop vectorizes. The
     // captures are by value: by reference, the vectorized loop gathered the
     // array pointers themselves from the closure at every vector of pairs.
-    const auto pair = [=](const Side &si, const ParticleIndex j,
+    const auto pair = [=](const Side &si, const std::size_t j,
                           const Real alpha_pair) -> PairTerms {
       PairTerms  t;
       const Vec2 xij = si.x - X[j];
@@ -323,6 +330,11 @@ namespace fsi::sph
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
+        // The fluid neighbours' indices, widened to 64 bits for the pair
+        // loop: over 32-bit indices GCC 12 runs it 16 pairs at a time (two
+        // vectors per double, more spills, a longer scalar remainder), over
+        // 64-bit ones 8 at a time.
+        thread_local std::vector<std::size_t> wide;
         EnergyRates       rates;
         Vec2              boundary;
         Vec2             *bforce = block_force.data() + b * np;
@@ -348,10 +360,15 @@ namespace fsi::sph
             // Fluid neighbours.
             const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
             const std::ptrdiff_t nf = js - jb;
+            if (wide.size() < static_cast<std::size_t>(nf))
+              wide.resize(nf);
+            std::size_t *const jw = wide.data();
+            for (std::ptrdiff_t k = 0; k < nf; ++k)
+              jw[k] = jb[k];
 #pragma omp simd reduction(+ : fx, fy, drho_i, ev)
             for (std::ptrdiff_t k = 0; k < nf; ++k)
               {
-                const ParticleIndex j  = jb[k];
+                const std::size_t j  = jw[k];
                 const PairTerms     t  = pair(si, j, alpha);
                 const Real          fw = t.fterm * t.omega;
                 fx += fw * t.G.x;
