@@ -17,6 +17,22 @@
 
 namespace fsi::sph
 {
+  namespace
+  {
+    /** @p n rounded up to whole vectors of the pair loops (8 doubles: one
+     * AVX-512 vector). The pair loops run over whole vectors, the last one
+     * filled up with particle i itself: a self pair adds exact zeros
+     * (x_ii = 0 gives grad W = 0), and no scalar remainder runs. */
+    constexpr std::ptrdiff_t
+    whole_vectors(const std::ptrdiff_t n)
+    {
+      constexpr std::ptrdiff_t lanes = 8;
+      return (n + lanes - 1) / lanes * lanes;
+    }
+  } // namespace
+
+
+
   template <bool gradients, bool density_gradient, bool uniform>
   void
   Solver::neighbor_sweep()
@@ -115,12 +131,14 @@ namespace fsi::sph
             Real       s0x = 0., s0y = 0., s1x = 0., s1y = 0., s2x = 0., s2y = 0.;
             // The indices widened to 64 bits, as in the interaction sweep
             // (8 pairs per vector instead of 16).
-            const std::ptrdiff_t nl = list.size() - first;
+            const std::ptrdiff_t n_list = list.size() - first;
+            const std::ptrdiff_t nl     = whole_vectors(n_list);
             if (wide.size() < static_cast<std::size_t>(nl))
               wide.resize(nl);
             std::size_t *const jl = wide.data();
-            for (std::ptrdiff_t k = 0; k < nl; ++k)
+            for (std::ptrdiff_t k = 0; k < n_list; ++k)
               jl[k] = list[first + k];
+            std::fill(jl + n_list, jl + nl, i);
 #pragma omp simd reduction(+ : axx, axy, ayx, ayy, s0x, s0y, s1x, s1y, s2x, s2y)
             for (std::ptrdiff_t k = 0; k < nl; ++k)
               {
@@ -359,12 +377,14 @@ namespace fsi::sph
 
             // Fluid neighbours.
             const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
-            const std::ptrdiff_t nf = js - jb;
+            const std::ptrdiff_t n_fluid = js - jb;
+            const std::ptrdiff_t nf      = whole_vectors(n_fluid);
             if (wide.size() < static_cast<std::size_t>(nf))
               wide.resize(nf);
             std::size_t *const jw = wide.data();
-            for (std::ptrdiff_t k = 0; k < nf; ++k)
+            for (std::ptrdiff_t k = 0; k < n_fluid; ++k)
               jw[k] = jb[k];
+            std::fill(jw + n_fluid, jw + nf, i);
 #pragma omp simd reduction(+ : fx, fy, drho_i, ev)
             for (std::ptrdiff_t k = 0; k < nf; ++k)
               {
