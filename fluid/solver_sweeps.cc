@@ -29,6 +29,24 @@ namespace fsi::sph
       constexpr std::ptrdiff_t lanes = 8;
       return (n + lanes - 1) / lanes * lanes;
     }
+
+
+    /** The neighbour indices jb[0, n) as 64-bit integers in @p buffer, filled
+     * up to whole_vectors(n) with @p self; returns that count. Over the
+     * lists' 32-bit indices GCC 12 vectorizes the pair loops 16 pairs at a
+     * time (two vectors per double, more spills, a longer scalar remainder),
+     * over 64-bit ones 8 at a time. */
+    std::ptrdiff_t
+    widen(const ParticleIndex *jb, const std::ptrdiff_t n, const std::size_t self,
+          std::vector<std::size_t> &buffer)
+    {
+      const std::ptrdiff_t padded = whole_vectors(n);
+      if (buffer.size() < static_cast<std::size_t>(padded))
+        buffer.resize(padded);
+      std::copy(jb, jb + n, buffer.begin());
+      std::fill(buffer.begin() + n, buffer.begin() + padded, self);
+      return padded;
+    }
   } // namespace
 
 
@@ -70,7 +88,7 @@ namespace fsi::sph
         // slower on two threads than on one).
         thread_local std::vector<ParticleIndex> list;
         list.clear();
-        thread_local std::vector<std::size_t> wide;
+        thread_local std::vector<std::size_t> wide; // see widen()
         const std::size_t i_end = std::min(n, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
@@ -129,16 +147,10 @@ namespace fsi::sph
             const Real inv_Ri = IR[i], rhoi = RHO[i], pi = P[i];
             Real       axx = 0., axy = 0., ayx = 0., ayy = 0.;
             Real       s0x = 0., s0y = 0., s1x = 0., s1y = 0., s2x = 0., s2y = 0.;
-            // The indices widened to 64 bits, as in the interaction sweep
-            // (8 pairs per vector instead of 16).
-            const std::ptrdiff_t n_list = list.size() - first;
-            const std::ptrdiff_t nl     = whole_vectors(n_list);
-            if (wide.size() < static_cast<std::size_t>(nl))
-              wide.resize(nl);
-            std::size_t *const jl = wide.data();
-            for (std::ptrdiff_t k = 0; k < n_list; ++k)
-              jl[k] = list[first + k];
-            std::fill(jl + n_list, jl + nl, i);
+            const std::ptrdiff_t nl =
+              widen(list.data() + first, static_cast<std::ptrdiff_t>(list.size() - first), i,
+                    wide);
+            const std::size_t *const jl = wide.data();
 #pragma omp simd reduction(+ : axx, axy, ayx, ayy, s0x, s0y, s1x, s1y, s2x, s2y)
             for (std::ptrdiff_t k = 0; k < nl; ++k)
               {
@@ -348,11 +360,7 @@ namespace fsi::sph
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
-        // The fluid neighbours' indices, widened to 64 bits for the pair
-        // loop: over 32-bit indices GCC 12 runs it 16 pairs at a time (two
-        // vectors per double, more spills, a longer scalar remainder), over
-        // 64-bit ones 8 at a time.
-        thread_local std::vector<std::size_t> wide;
+        thread_local std::vector<std::size_t> wide; // see widen()
         EnergyRates       rates;
         Vec2              boundary;
         Vec2             *bforce = block_force.data() + b * np;
@@ -377,14 +385,8 @@ namespace fsi::sph
 
             // Fluid neighbours.
             const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
-            const std::ptrdiff_t n_fluid = js - jb;
-            const std::ptrdiff_t nf      = whole_vectors(n_fluid);
-            if (wide.size() < static_cast<std::size_t>(nf))
-              wide.resize(nf);
-            std::size_t *const jw = wide.data();
-            for (std::ptrdiff_t k = 0; k < n_fluid; ++k)
-              jw[k] = jb[k];
-            std::fill(jw + n_fluid, jw + nf, i);
+            const std::ptrdiff_t     nf = widen(jb, js - jb, i, wide);
+            const std::size_t *const jw = wide.data();
 #pragma omp simd reduction(+ : fx, fy, drho_i, ev)
             for (std::ptrdiff_t k = 0; k < nf; ++k)
               {
