@@ -405,7 +405,7 @@ namespace fsi::sph
               {
                 const ParticleIndex j  = *jp;
                 const PairTerms     t  = pair(si, j, alpha_w);
-                const Real          wj = W[j];
+                const Real          wj = t.omega;
                 fx += t.fterm * wj * t.G.x;
                 fy += t.fterm * wj * t.G.y;
                 drho_i += t.drho;
