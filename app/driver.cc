@@ -250,8 +250,19 @@ namespace fsi::app
         for (const auto &w : prm.coupling.wet_boundaries)
           log << " '" << w << "'";
         log << ", " << prm.coupling.panels_per_face << " panel(s) per face, load method '"
-            << prm.coupling.load_method_name << "'"
-            << (prm.coupling.concurrent_solid ? ", concurrent solid" : "") << "\n";
+            << prm.coupling.load_method_name << "', solid step ";
+        switch (coupler->solid_thread())
+          {
+            case coupling::Coupler::SolidThread::own:
+              log << "concurrent (own thread)\n";
+              break;
+            case coupling::Coupler::SolidThread::fluid_team:
+              log << "concurrent (on a fluid thread)\n";
+              break;
+            case coupling::Coupler::SolidThread::none:
+              log << "after the fluid's\n";
+              break;
+          }
       }
     History  history(prm.output.directory, history_columns());
     if (coupler && prm.output.interface_loads)

@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 namespace fsi::coupling
 {
@@ -141,6 +143,19 @@ namespace fsi::coupling
 
 
 
+  Coupler::SolidThread
+  Coupler::solid_thread() const
+  {
+    const unsigned int fluid_threads = fluid.n_threads();
+    if (!prm.concurrent_solid)
+      return SolidThread::none;
+    if (std::thread::hardware_concurrency() > fluid_threads)
+      return SolidThread::own;
+    return fluid_threads > 1 ? SolidThread::fluid_team : SolidThread::none;
+  }
+
+
+
   void
   Coupler::advance(const double dt)
   {
@@ -151,22 +166,6 @@ namespace fsi::coupling
         fluid.set_panel_kinematics(p.group, p.panels);
       }
 
-    std::future<void> solid_step;
-    const auto        after_first_stage = [&]() {
-      exchange_loads(dt);
-      if (prm.concurrent_solid)
-        solid_step = std::async(std::launch::async, [this, dt]() { solid.advance(dt); });
-    };
-    try
-      {
-        fluid.step(dt, after_first_stage);
-      }
-    catch (...)
-      {
-        if (solid_step.valid())
-          solid_step.wait();
-        throw;
-      }
     // The solid's time, also when it throws.
     struct Stopwatch
     {
@@ -176,7 +175,40 @@ namespace fsi::coupling
       {
         total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
-    } stopwatch{solid_time};
+    };
+
+    // Concurrent solid (the parallel CPS procedure): on a thread of its own
+    // when the fluid's team leaves a core free; when every core runs a
+    // thread of the fluid's team, by one of them during stage 2 (the others
+    // start on the fluid's work, and it joins them afterwards), so that no
+    // third thread competes with the fluid's two.
+    const SolidThread mode   = solid_thread();
+    const bool        in_team = mode == SolidThread::fluid_team;
+    std::function<void()> alongside;
+    if (in_team)
+      alongside = [this, dt]() {
+        Stopwatch stopwatch{solid_time};
+        solid.advance(dt);
+      };
+    std::future<void> solid_step;
+    const auto        after_first_stage = [&]() {
+      exchange_loads(dt);
+      if (mode == SolidThread::own)
+        solid_step = std::async(std::launch::async, [this, dt]() { solid.advance(dt); });
+    };
+    try
+      {
+        fluid.step(dt, after_first_stage, alongside);
+      }
+    catch (...)
+      {
+        if (solid_step.valid())
+          solid_step.wait();
+        throw;
+      }
+    if (in_team)
+      return;
+    Stopwatch stopwatch{solid_time};
     if (solid_step.valid())
       solid_step.get();   // rethrows a solid failure
     else

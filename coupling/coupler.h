@@ -42,8 +42,8 @@ namespace fsi::coupling
    * the solid's wet faces at t^n become the fluid's panels (positions and
    * velocities, N); the fluid takes its RK4 step with them, the panels moving
    * with their t^n velocities; its first-stage loads (the state at t^n) go to
-   * the solid through N^T, which advances to t^{n+1} holding them, on its own
-   * thread while the fluid does stages 2-4 if `Concurrent solid`.
+   * the solid through N^T, which advances to t^{n+1} holding them, while the
+   * fluid does stages 2-4 if `Concurrent solid` (solid_thread()).
    */
   class Coupler
   {
@@ -64,8 +64,22 @@ namespace fsi::coupling
      * fluid's diagnostics at the same time (the caller has them). */
     InterfaceEnergies energies(const sph::Diagnostics &fluid_now) const;
 
-    /** Wall time spent in the solid's steps so far [s] (with `Concurrent
-     * solid`, the time the fluid waited for it after its RK stages). */
+    /** Where the solid's step runs (`Concurrent solid`). */
+    enum class SolidThread
+    {
+      none,       ///< after the fluid's step
+      own,        ///< on a thread of its own during fluid stages 2-4 (a core to spare)
+      fluid_team  ///< on one of the fluid's threads during stage 2 (no core to spare)
+    };
+
+    /** The choice advance() makes from `Concurrent solid`, the fluid's
+     * threads and the machine's cores. */
+    SolidThread
+    solid_thread() const;
+
+    /** Wall time of the solid's steps so far [s]: on a thread of its own,
+     * the time the fluid waited for it after its RK stages; on one of the
+     * fluid's threads, its whole time (the fluid's phase times leave it out). */
     double solid_seconds() const
     {
       return solid_time;

@@ -27,9 +27,11 @@ namespace fsi::coupling
                       "'energy conservative' (eqs. 45-49).");
     prm.declare_entry("Epsilon limit", "0.15", Patterns::Double(0., 1.),
                       "Bound on |epsilon| of the energy-conservative loads (eq. 49).");
-    prm.declare_entry("Concurrent solid", "false", Patterns::Bool(),
-                      "Advance the solid on its own thread while the fluid does RK stages "
-                      "2-4 (the parallel CPS procedure of section 2.3).");
+    prm.declare_entry("Concurrent solid", "true", Patterns::Bool(),
+                      "Advance the solid while the fluid does RK stages 2-4 (the parallel CPS "
+                      "procedure of section 2.3): on a core of its own if the fluid's threads "
+                      "leave one free, else on one of the fluid's threads during stage 2. "
+                      "Results are the same either way.");
     prm.leave_subsection();
   }
 

@@ -43,8 +43,8 @@ namespace fsi::coupling
     std::string  load_method_name = "force conservative";
     /** |epsilon| bound of eq. (49). */
     double epsilon_limit = 0.15;
-    /** Advance the solid on its own thread while the fluid does RK stages 2-4. */
-    bool concurrent_solid = false;
+    /** Advance the solid while the fluid does RK stages 2-4 (Coupler::advance). */
+    bool concurrent_solid = true;
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     /** Reads the entered subsection "Coupling"; throws InputError. */

@@ -190,14 +190,26 @@ namespace fsi::sph
 
 
 
+  unsigned int
+  Solver::n_threads() const
+  {
+    return static_cast<unsigned int>(omp_get_max_threads());
+  }
+
+
+
   void
-  Solver::step(const Real dt, const std::function<void()> &after_first_stage)
+  Solver::step(const Real dt, const std::function<void()> &after_first_stage,
+               const std::function<void()> &alongside)
   {
     if (!(dt > 0.) || !std::isfinite(dt))
       throw RuntimeError("step: the time step must be positive and finite");
     const double      t_start = omp_get_wtime();
-    const double      t_stages = times.stage_setup + times.ghosts + times.cells
-                               + times.gradients + times.interactions;
+    const auto        phases  = [this]() {
+      return times.stage_setup + times.ghosts + times.cells + times.gradients
+             + times.interactions + times.alongside;
+    };
+    const double      t_stages = phases();
     const std::size_t n = fluid.n_owned();
     x0.assign(fluid.position.begin(), fluid.position.begin() + n);
     v0.assign(fluid.velocity.begin(), fluid.velocity.begin() + n);
@@ -232,6 +244,8 @@ namespace fsi::sph
             store_first_stage_loads();
             if (after_first_stage)
               after_first_stage();
+            if (alongside)
+              alongside_work = &alongside; // taken by the next interaction sweep
           }
         const Real w = weight[s];
 #pragma omp parallel for schedule(dynamic, 1024)
@@ -249,6 +263,10 @@ namespace fsi::sph
               }
           }
       }
+
+    alongside_work = nullptr;
+    if (alongside_error)
+      std::rethrow_exception(std::exchange(alongside_error, nullptr));
 
     // Complete the step.
     const Real w6 = dt / 6.;
@@ -309,9 +327,7 @@ namespace fsi::sph
 
     if (n_steps % prm.reorder_interval == 0)
       reorder_particles();
-    times.update += (omp_get_wtime() - t_start)
-                    - (times.stage_setup + times.ghosts + times.cells + times.gradients
-                       + times.interactions - t_stages);
+    times.update += (omp_get_wtime() - t_start) - (phases() - t_stages);
   }
 
 
@@ -412,6 +428,7 @@ namespace fsi::sph
     n_pairs += neighbors.n_pairs();
     lap(times.gradients);
 
+    const double alongside_before = times.alongside;
     if (scheme == Scheme::delta_sph)
       uniform ? interaction_sweep<Scheme::delta_sph, false, true>(first_stage) :
                 interaction_sweep<Scheme::delta_sph, false, false>(first_stage);
@@ -424,6 +441,8 @@ namespace fsi::sph
     else
       uniform ? interaction_sweep<Scheme::riemann, false, true>(first_stage) :
                 interaction_sweep<Scheme::riemann, false, false>(first_stage);
+    // The alongside work run in the sweep is its own phase.
+    t0 += times.alongside - alongside_before;
     lap(times.interactions);
   }
 

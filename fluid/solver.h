@@ -13,6 +13,7 @@
 #include "fluid/parameters.h"
 #include "fluid/particle_set.h"
 
+#include <exception>
 #include <functional>
 #include <string>
 #include <utility>
@@ -84,6 +85,8 @@ namespace fsi::sph
     double gradients    = 0.; ///< neighbour lists and renormalized gradients
     double interactions = 0.; ///< right-hand sides, energy rates, panel loads
     double update       = 0.; ///< RK4 updates, panels, crossing check, reorder
+    double alongside    = 0.; ///< the caller's work run alongside the stages (step()), not
+                              ///< in the phases above
     unsigned long long neighbor_list_builds = 0; ///< Verlet candidate list rebuilds
   };
 
@@ -146,9 +149,23 @@ namespace fsi::sph
      * been evaluated: the first-stage fields of panel_loads()
      * (averaged_pressure, n_averaged, force, power_first_stage) are then
      * those of this step already, so a coupled solid can start its step
-     * while the fluid does the other three stages (CPS, section 2.3). */
+     * while the fluid does the other three stages (CPS, section 2.3).
+     *
+     * If given, @p alongside is run once, after @p after_first_stage, by
+     * one thread of the fluid's OpenMP team while the other threads start on
+     * the interaction sweep of the second stage; that thread joins them when
+     * it is done (on one thread it simply runs first). So a coupled solid can
+     * use the second core without a thread of its own competing with the
+     * fluid's. It must not touch the fluid. An exception it throws is
+     * rethrown once the four stages are done. The fluid's results do not
+     * depend on it (each particle's sums have a fixed order). */
     void
-    step(Real dt, const std::function<void()> &after_first_stage = {});
+    step(Real dt, const std::function<void()> &after_first_stage = {},
+         const std::function<void()> &alongside = {});
+
+    /** The number of threads of the fluid's OpenMP team. */
+    unsigned int
+    n_threads() const;
 
     /** Current time [s]. */
     Real
@@ -321,6 +338,10 @@ namespace fsi::sph
 
     std::vector<std::vector<PanelLoad>> loads;
     PhaseTimes                          times;
+
+    // step()'s alongside work, until the sweep that runs it takes it.
+    const std::function<void()> *alongside_work = nullptr;
+    std::exception_ptr           alongside_error;
   };
 } // namespace fsi::sph
 

@@ -12,8 +12,13 @@
 #include "fluid/riemann_solver.h"
 #include "fluid/solver.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
+#include <utility>
 
 namespace fsi::sph
 {
@@ -357,7 +362,29 @@ namespace fsi::sph
     block_power.assign(n_blocks * np, 0.);
     block_boundary.assign(n_blocks, Vec2());
 
-#pragma omp parallel for schedule(dynamic, 1)
+    // step()'s alongside work: one thread runs it while the others start on
+    // the blocks, and joins them when it is done (dynamic schedule).
+    const std::function<void()> *side = std::exchange(alongside_work, nullptr);
+    double                       side_seconds = 0.;
+#pragma omp parallel
+    {
+      if (side)
+        {
+#pragma omp single nowait
+          {
+            const double t = omp_get_wtime();
+            try
+              {
+                (*side)();
+              }
+            catch (...)
+              {
+                alongside_error = std::current_exception();
+              }
+            side_seconds = omp_get_wtime() - t;
+          }
+        }
+#pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
         thread_local std::vector<std::size_t> wide; // see widen()
@@ -458,6 +485,8 @@ namespace fsi::sph
         block_rates[b]    = rates;
         block_boundary[b] = boundary;
       }
+    } // omp parallel
+    times.alongside += side_seconds;
 
     // Ordered reductions.
     stage_rates = EnergyRates();

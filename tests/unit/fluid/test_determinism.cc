@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
 using namespace fsi::sph;
 
 namespace
@@ -105,4 +109,81 @@ TEST(Determinism, RestoredStateRepeatsTheStepsBitForBit)
   EXPECT_EQ(a.time, b.time);
   EXPECT_EQ(xa, s.particles().position);
   EXPECT_GT(a.v_max, 0.05);
+}
+
+// step()'s alongside work (a coupled solid's step, in the driver) runs once
+// per step on a thread of the fluid's team, inside its parallel region, and
+// leaves the fluid's results bit-identical; its exception reaches the caller.
+TEST(Determinism, AlongsideWorkRunsOncePerStepInTheTeamAndChangesNothing)
+{
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2})
+    {
+      omp_set_num_threads(threads);
+      Parameters p = test::dam_break("Riemann");
+      Solver     plain(p), with(p);
+      plain.initialize();
+      with.initialize();
+      int  calls = 0, calls_in_team = 0;
+      bool after_first_stage_first = true;
+      bool first_stage_done        = false;
+      double busy                  = 0.;
+      const std::function<void()> first = [&]() { first_stage_done = true; };
+      const std::function<void()> side  = [&]() {
+        ++calls;
+        if (omp_in_parallel() && omp_get_num_threads() == threads)
+          ++calls_in_team;
+        after_first_stage_first = after_first_stage_first && first_stage_done;
+        for (int k = 1; k < 200000; ++k) // some work, so that the team overlaps it
+          busy += 1. / k;
+      };
+      for (int k = 0; k < 20; ++k)
+        {
+          first_stage_done = false;
+          plain.step(plain.stable_time_step());
+          with.step(with.stable_time_step(), first, side);
+          const Diagnostics a = plain.diagnostics(), b = with.diagnostics();
+          EXPECT_EQ(a.E_K, b.E_K) << threads << " thread(s), step " << k;
+          EXPECT_EQ(a.E_V, b.E_V) << threads << " thread(s), step " << k;
+          EXPECT_EQ(a.closure, b.closure) << threads << " thread(s), step " << k;
+        }
+      EXPECT_EQ(calls, 20) << threads << " thread(s)";
+      EXPECT_EQ(calls_in_team, threads > 1 ? 20 : 0) << threads << " thread(s)";
+      EXPECT_TRUE(after_first_stage_first);
+      EXPECT_GT(busy, 1.);
+      EXPECT_EQ(plain.particles().position, with.particles().position);
+      EXPECT_EQ(plain.particles().density, with.particles().density);
+      EXPECT_GT(with.phase_times().alongside, 0.);
+    }
+  omp_set_num_threads(saved);
+}
+
+TEST(Determinism, AnExceptionOfTheAlongsideWorkIsRethrownAndTheStepNotTaken)
+{
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2})
+    {
+      omp_set_num_threads(threads);
+      Solver s(test::dam_break("Riemann"));
+      s.initialize();
+      s.step(s.stable_time_step());
+      const Real              t0 = s.time();
+      const std::vector<Vec2> x0 = s.particles().position;
+      const std::function<void()> fail = []() { throw std::runtime_error("solid failed"); };
+      try
+        {
+          s.step(s.stable_time_step(), {}, fail);
+          ADD_FAILURE() << "no exception, " << threads << " thread(s)";
+        }
+      catch (const std::runtime_error &e)
+        {
+          EXPECT_STREQ(e.what(), "solid failed");
+        }
+      EXPECT_EQ(s.time(), t0) << threads << " thread(s)";
+      EXPECT_EQ(s.particles().position, x0) << threads << " thread(s)";
+      // The next step runs normally.
+      s.step(s.stable_time_step());
+      EXPECT_GT(s.time(), t0);
+    }
+  omp_set_num_threads(saved);
 }
