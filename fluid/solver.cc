@@ -210,6 +210,9 @@ namespace fsi::sph
              + times.interactions + times.alongside;
     };
     const double      t_stages = phases();
+    // Nothing left from a step that threw before its sweep took the work.
+    alongside_work  = nullptr;
+    alongside_error = nullptr;
     const std::size_t n = fluid.n_owned();
     x0.assign(fluid.position.begin(), fluid.position.begin() + n);
     v0.assign(fluid.velocity.begin(), fluid.velocity.begin() + n);
