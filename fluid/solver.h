@@ -157,8 +157,9 @@ namespace fsi::sph
      * it is done (on one thread it simply runs first). So a coupled solid can
      * use the second core without a thread of its own competing with the
      * fluid's. It must not touch the fluid. An exception it throws is
-     * rethrown once the four stages are done. The fluid's results do not
-     * depend on it (each particle's sums have a fixed order). */
+     * rethrown once the four stages are done, and the step is then not
+     * completed (the fluid stays at t^n). The fluid's results do not depend
+     * on it (each particle's sums have a fixed order). */
     void
     step(Real dt, const std::function<void()> &after_first_stage = {},
          const std::function<void()> &alongside = {});

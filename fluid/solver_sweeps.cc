@@ -385,106 +385,106 @@ namespace fsi::sph
           }
         }
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < n_blocks; ++b)
-      {
-        thread_local std::vector<std::size_t> wide; // see widen()
-        EnergyRates       rates;
-        Vec2              boundary;
-        Vec2             *bforce = block_force.data() + b * np;
-        Real             *bpower = block_power.data() + b * np;
-        const std::size_t i_end  = std::min(n, (b + 1) * particle_block_size);
-        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
-          {
-            // Loaded once here: read inside the pair loop they were gathered
-            // at every vector of pairs.
-            Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i], Vec2(), Mat2()};
-            if constexpr (scheme == Scheme::delta_sph)
-              si.grad = GR[i];
-            else if constexpr (muscl)
-              {
-                si.grad   = GP[i];
-                si.grad_v = GV[i];
-              }
-            const Real wi = W[i];
-            // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
-            Real fx = 0., fy = 0., drho_i = 0., ev = 0.; // ev: dE_V/dt / omega_i
-            Real ebf = 0.; // dE_body/fluid/dt / omega_i
+      for (std::size_t b = 0; b < n_blocks; ++b)
+        {
+          thread_local std::vector<std::size_t> wide; // see widen()
+          EnergyRates       rates;
+          Vec2              boundary;
+          Vec2             *bforce = block_force.data() + b * np;
+          Real             *bpower = block_power.data() + b * np;
+          const std::size_t i_end  = std::min(n, (b + 1) * particle_block_size);
+          for (std::size_t i = b * particle_block_size; i < i_end; ++i)
+            {
+              // Loaded once here: read inside the pair loop they were gathered
+              // at every vector of pairs.
+              Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i], Vec2(), Mat2()};
+              if constexpr (scheme == Scheme::delta_sph)
+                si.grad = GR[i];
+              else if constexpr (muscl)
+                {
+                  si.grad   = GP[i];
+                  si.grad_v = GV[i];
+                }
+              const Real wi = W[i];
+              // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
+              Real fx = 0., fy = 0., drho_i = 0., ev = 0.; // ev: dE_V/dt / omega_i
+              Real ebf = 0.; // dE_body/fluid/dt / omega_i
 
-            // Fluid neighbours.
-            const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
-            const std::ptrdiff_t     nf = widen(jb, js - jb, i, wide);
-            const std::size_t *const jw = wide.data();
+              // Fluid neighbours.
+              const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
+              const std::ptrdiff_t     nf = widen(jb, js - jb, i, wide);
+              const std::size_t *const jw = wide.data();
 #pragma omp simd reduction(+ : fx, fy, drho_i, ev)
-            for (std::ptrdiff_t k = 0; k < nf; ++k)
-              {
-                const std::size_t j  = jw[k];
-                const PairTerms     t  = pair(si, j, alpha);
-                const Real          fw = t.fterm * t.omega;
-                fx += fw * t.G.x;
-                fy += fw * t.G.y;
-                drho_i += t.drho;
-                ev += t.ev;
-              }
+              for (std::ptrdiff_t k = 0; k < nf; ++k)
+                {
+                  const std::size_t j  = jw[k];
+                  const PairTerms     t  = pair(si, j, alpha);
+                  const Real          fw = t.fterm * t.omega;
+                  fx += fw * t.G.x;
+                  fy += fw * t.G.y;
+                  drho_i += t.drho;
+                  ev += t.ev;
+                }
 
-            // Ghost neighbours: also the boundary power, eq. (29) / (40), and
-            // the force of the fluid on the panel, eq. (44).
-            for (const ParticleIndex *jp = js; jp != neighbors.end(i); ++jp)
-              {
-                const ParticleIndex j  = *jp;
-                const PairTerms     t  = pair(si, j, alpha_w);
-                const Real          wj = t.omega;
-                fx += t.fterm * wj * t.G.x;
-                fy += t.fterm * wj * t.G.y;
-                drho_i += t.drho;
-                ev += t.ev;
-                const Vec2        vj = V[j];
-                const Real        pj = P[j];
-                const std::size_t gi = j - n;
-                const Real        pair_power =
-                  (-(si.p * dot(vj, t.G) + pj * dot(si.v, t.G))
-                   + 0.5 * t.visc * dot(vj + si.v, t.G)) * wj;
-                ebf += pair_power;
-                const Vec2 f_on_body = (-t.fterm * wi * wj) * t.G;
-                const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
-                if (pb < 0)
-                  {
-                    bforce[pa] += f_on_body;
-                    bpower[pa] += wi * pair_power;
-                  }
-                else
-                  {
-                    // Corner ghost: the force split along the two normals, the
-                    // power along the wall parts of v_G (doc/theory/sph.md,
-                    // "Panel loads").
-                    const Vec2 na = geometry[pa].normal, nb = geometry[pb].normal;
-                    const Real det = cross(na, nb);
-                    const Real ca  = cross(f_on_body, nb) / det;
-                    const Real cb  = cross(na, f_on_body) / det;
-                    bforce[pa] += ca * na;
-                    bforce[pb] += cb * nb;
-                    const Real common = (-si.p + 0.5 * t.visc) * wj * wi;
-                    const Real powa   = common * dot(ghost.wall_a[gi], t.G);
-                    const Real powb   = common * dot(ghost.wall_b[gi], t.G);
-                    const Real rest   = wi * pair_power - powa - powb;
-                    bpower[pa] += powa + 0.5 * rest;
-                    bpower[pb] += powb + 0.5 * rest;
-                  }
-              }
-            const Real mi = fluid.mass[i];
-            const Vec2 ai = Vec2(fx, fy) / si.rho + g; // eq. (13) / (33)
-            accel[i]      = ai;
-            drho[i]       = drho_i;
-            rates.potential += -mi * dot(si.v, g);           // eq. (18)
-            rates.kinetic += mi * dot(si.v, ai);             // eq. (21)
-            rates.compressible += wi * si.p / si.rho * drho_i; // eq. (26)
-            rates.viscous += wi * ev;                        // eq. (27) / (39)
-            rates.body_fluid += wi * ebf;                    // eq. (29) / (40)
-            if (first_stage)
-              boundary += (wi * si.rho) * (ai - g);
-          }
-        block_rates[b]    = rates;
-        block_boundary[b] = boundary;
-      }
+              // Ghost neighbours: also the boundary power, eq. (29) / (40), and
+              // the force of the fluid on the panel, eq. (44).
+              for (const ParticleIndex *jp = js; jp != neighbors.end(i); ++jp)
+                {
+                  const ParticleIndex j  = *jp;
+                  const PairTerms     t  = pair(si, j, alpha_w);
+                  const Real          wj = t.omega;
+                  fx += t.fterm * wj * t.G.x;
+                  fy += t.fterm * wj * t.G.y;
+                  drho_i += t.drho;
+                  ev += t.ev;
+                  const Vec2        vj = V[j];
+                  const Real        pj = P[j];
+                  const std::size_t gi = j - n;
+                  const Real        pair_power =
+                    (-(si.p * dot(vj, t.G) + pj * dot(si.v, t.G))
+                     + 0.5 * t.visc * dot(vj + si.v, t.G)) * wj;
+                  ebf += pair_power;
+                  const Vec2 f_on_body = (-t.fterm * wi * wj) * t.G;
+                  const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
+                  if (pb < 0)
+                    {
+                      bforce[pa] += f_on_body;
+                      bpower[pa] += wi * pair_power;
+                    }
+                  else
+                    {
+                      // Corner ghost: the force split along the two normals, the
+                      // power along the wall parts of v_G (doc/theory/sph.md,
+                      // "Panel loads").
+                      const Vec2 na = geometry[pa].normal, nb = geometry[pb].normal;
+                      const Real det = cross(na, nb);
+                      const Real ca  = cross(f_on_body, nb) / det;
+                      const Real cb  = cross(na, f_on_body) / det;
+                      bforce[pa] += ca * na;
+                      bforce[pb] += cb * nb;
+                      const Real common = (-si.p + 0.5 * t.visc) * wj * wi;
+                      const Real powa   = common * dot(ghost.wall_a[gi], t.G);
+                      const Real powb   = common * dot(ghost.wall_b[gi], t.G);
+                      const Real rest   = wi * pair_power - powa - powb;
+                      bpower[pa] += powa + 0.5 * rest;
+                      bpower[pb] += powb + 0.5 * rest;
+                    }
+                }
+              const Real mi = fluid.mass[i];
+              const Vec2 ai = Vec2(fx, fy) / si.rho + g; // eq. (13) / (33)
+              accel[i]      = ai;
+              drho[i]       = drho_i;
+              rates.potential += -mi * dot(si.v, g);           // eq. (18)
+              rates.kinetic += mi * dot(si.v, ai);             // eq. (21)
+              rates.compressible += wi * si.p / si.rho * drho_i; // eq. (26)
+              rates.viscous += wi * ev;                        // eq. (27) / (39)
+              rates.body_fluid += wi * ebf;                    // eq. (29) / (40)
+              if (first_stage)
+                boundary += (wi * si.rho) * (ai - g);
+            }
+          block_rates[b]    = rates;
+          block_boundary[b] = boundary;
+        }
     } // omp parallel
     times.alongside += side_seconds;
 
