@@ -170,13 +170,12 @@ set_tests_properties(app.coupled_log_time_breakdown PROPERTIES LABELS "unit;app;
 # to spare) or a thread of its own (a core to spare) and leaves the results
 # bit-identical: three runs of the 2 mm case to 0.02 s (after the fluid, on a
 # fluid thread, on its own thread) give the same history.csv byte for byte,
-# and each log.txt names its mode.
-cmake_host_system_information(RESULT fsi_cores QUERY NUMBER_OF_LOGICAL_CORES)
+# and each log.txt names its mode (the tool counts the cores at test time, as
+# the driver does).
 add_test(NAME app.coupled_concurrent_solid_same_results
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_concurrent_solid.py
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/app.coupled_concurrent_solid_same_results
-          --cores ${fsi_cores}
           --set "Fluid/Particle spacing=0.002" --set "Simulation/End time=0.02"
           --set "Output/Write fields=false" --set "Output/History interval=0")
 set_tests_properties(app.coupled_concurrent_solid_same_results PROPERTIES LABELS "unit;app;coupled")
