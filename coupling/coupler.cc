@@ -21,6 +21,7 @@ namespace fsi::coupling
     , solid(solid)
     , fluid(fluid)
     , map(parameters.panels_per_face)
+    , cores(std::thread::hardware_concurrency())
   {
     const auto names = solid.boundary_names();
     // The box of the fluid's rigid walls: a wet face must lie inside it.
@@ -149,7 +150,7 @@ namespace fsi::coupling
     const unsigned int fluid_threads = fluid.n_threads();
     if (!prm.concurrent_solid)
       return SolidThread::none;
-    if (std::thread::hardware_concurrency() > fluid_threads)
+    if (cores > fluid_threads)
       return SolidThread::own;
     return fluid_threads > 1 ? SolidThread::fluid_team : SolidThread::none;
   }

@@ -138,5 +138,8 @@ namespace fsi::coupling
     std::vector<Part> part;
     double            epsilon = 0.;
     double            solid_time = 0.;
+    /** The machine's cores (read once: std::thread::hardware_concurrency()
+     * reads the system at every call). */
+    unsigned int      cores = 0;
   };
 } // namespace fsi::coupling

@@ -14,27 +14,9 @@ fluid's". Exit 0 if all holds, 1 with one line per failure otherwise.
 """
 import argparse
 import os
-import shutil
-import subprocess
 import sys
 
-
-def run(fsi, prm, out, sets, threads, concurrent):
-    shutil.rmtree(out, ignore_errors=True)
-    cmd = [fsi, prm, "--output", out]
-    for s in sets + ["Coupling/Concurrent solid=" + ("true" if concurrent else "false")]:
-        cmd += ["--set", s]
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    r = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                       text=True)
-    if r.returncode != 0:
-        sys.exit(f"check_concurrent_solid: {out}: fsi exited {r.returncode}: "
-                 f"{r.stderr.strip().splitlines()[-1:]}")
-    with open(os.path.join(out, "history.csv"), "rb") as f:
-        history = f.read()
-    with open(os.path.join(out, "log.txt")) as f:
-        log = f.read()
-    return history, log
+from fsi_runs import run_fsi
 
 
 def main():
@@ -55,7 +37,9 @@ def main():
     failures = []
     reference = None
     for name, threads, concurrent, mode in runs:
-        history, log = run(a.fsi, a.prm, os.path.join(a.out, name), a.set, threads, concurrent)
+        concurrent_set = "Coupling/Concurrent solid=" + ("true" if concurrent else "false")
+        history, log = run_fsi(a.fsi, a.prm, os.path.join(a.out, name), a.set + [concurrent_set],
+                               threads)
         if mode not in log:
             failures.append(f"run {name} ({threads} thread(s), concurrent={concurrent}): "
                             f"log.txt does not say '{mode}'")

@@ -177,5 +177,5 @@ add_test(NAME app.coupled_concurrent_solid_same_results
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/app.coupled_concurrent_solid_same_results
           --set "Fluid/Particle spacing=0.002" --set "Simulation/End time=0.02"
-          --set "Output/Write fields=false" --set "Output/History interval=0")
+          --set "Output/History interval=0")
 set_tests_properties(app.coupled_concurrent_solid_same_results PROPERTIES LABELS "unit;app;coupled")
