@@ -134,19 +134,24 @@ namespace fsi::sph
         // itself would write its vector header, which shares a cache line
         // with the headers of the blocks other threads fill (false sharing
         // made this loop slower on two threads than on one).
-        std::vector<ParticleIndex> list, found, others;
+        std::vector<ParticleIndex> list, found, higher, others;
         const std::size_t i_end = std::min(n_targets, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
             found.clear();
+            higher.clear();
             others.clear();
             cells.find_neighbors(points, radii, static_cast<ParticleIndex>(i), found, skin);
             first[i] = static_cast<std::uint32_t>(list.size());
             for (const ParticleIndex j : found)
-              if (j < n_targets)
-                list.push_back(j);
-              else
+              if (j >= n_targets)
                 others.push_back(j);
+              else if (j > i)
+                higher.push_back(j);
+              else
+                list.push_back(j);
+            upper_first[i] = static_cast<std::uint32_t>(list.size());
+            list.insert(list.end(), higher.begin(), higher.end());
             middle[i] = static_cast<std::uint32_t>(list.size());
             list.insert(list.end(), others.begin(), others.end());
             last[i] = static_cast<std::uint32_t>(list.size());
@@ -162,6 +167,7 @@ namespace fsi::sph
   {
     blocks.resize((n_targets + particle_block_size - 1) / particle_block_size);
     first.resize(n_targets);
+    upper_first.resize(n_targets);
     middle.resize(n_targets);
     last.resize(n_targets);
   }

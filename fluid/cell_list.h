@@ -79,8 +79,10 @@ namespace fsi::sph
    * particles) among all points of a stage (fluid and ghost particles),
    * stored per block of particle_block_size targets. Built in parallel; the
    * lists are identical for any number of threads. Each list holds first the
-   * neighbours j < n_targets (fluid), then the others (ghosts), each part in
-   * cell order: [begin(i), split(i)) and [split(i), end(i)).
+   * neighbours j < n_targets (fluid), then the others (ghosts):
+   * [begin(i), split(i)) and [split(i), end(i)). The fluid part holds first
+   * the neighbours j < i, then those j > i, [upper(i), split(i)) (the half
+   * list of the symmetric interaction sweep); each part in cell order.
    */
   class NeighborList
   {
@@ -99,6 +101,13 @@ namespace fsi::sph
     begin(const std::size_t i) const
     {
       return blocks[i / particle_block_size].data() + first[i];
+    }
+
+    /** First fluid neighbour j > i of target i. */
+    const ParticleIndex *
+    upper(const std::size_t i) const
+    {
+      return blocks[i / particle_block_size].data() + upper_first[i];
     }
 
     /** First neighbour of target i that is not a target (a ghost). */
@@ -121,7 +130,8 @@ namespace fsi::sph
 
     /** @name Filling the lists from a fused sweep (see Solver::gradient_sweep):
      * prepare(n), then per block b: block(b).clear(), and for every target i
-     * of the block set_range(i, first, last) with offsets into block(b). */
+     * of the block set_range(i, first, upper, split, last) with offsets into
+     * block(b). */
     ///@{
     void
     prepare(std::size_t n_targets);
@@ -135,18 +145,21 @@ namespace fsi::sph
     void
     set_range(const std::size_t   i,
               const std::uint32_t begin_offset,
+              const std::uint32_t upper_offset,
               const std::uint32_t split_offset,
               const std::uint32_t end_offset)
     {
-      first[i]  = begin_offset;
-      middle[i] = split_offset;
-      last[i]   = end_offset;
+      first[i]       = begin_offset;
+      upper_first[i] = upper_offset;
+      middle[i]      = split_offset;
+      last[i]        = end_offset;
     }
     ///@}
 
   private:
     std::vector<std::vector<ParticleIndex>> blocks;
     std::vector<std::uint32_t>              first;  ///< offset of i in its block
+    std::vector<std::uint32_t>              upper_first; ///< first fluid j > i
     std::vector<std::uint32_t>              middle; ///< first ghost, in its block
     std::vector<std::uint32_t>              last;   ///< one past, in its block
   };

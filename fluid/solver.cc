@@ -176,6 +176,21 @@ namespace fsi::sph
       return;
     cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
     candidates.build(cells, all_x, all_R, n, verlet_skin);
+    // Per block, one past the largest candidate j > i of its particles (at
+    // least past the block): the particles its share of the symmetric
+    // interaction sweep can reach while the candidates hold.
+    const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
+    mirror_end.resize(n_blocks);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      {
+        const std::size_t i_end = std::min(n, (b + 1) * particle_block_size);
+        std::size_t       last  = i_end - 1;
+        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
+          for (const ParticleIndex *j = candidates.upper(i); j != candidates.end(i); ++j)
+            last = std::max<std::size_t>(last, *j);
+        mirror_end[b] = last + 1;
+      }
     x_verlet.assign(all_x.begin(), all_x.begin() + n);
     candidates_valid = true;
     ++times.neighbor_list_builds;

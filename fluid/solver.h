@@ -326,6 +326,17 @@ namespace fsi::sph
     Real              verlet_skin      = 0.;
     std::vector<PanelGeometry> geometry;
 
+    // Symmetric interaction sweep (solver_sweeps.cc): per block, one past
+    // the largest index its half lists reach, its buffer's offset, and the
+    // first block whose buffer reaches it; the buffers; each particle's own
+    // sums.
+    struct PairSums
+    {
+      Real fx = 0., fy = 0., drho = 0., ev = 0.;
+    };
+    std::vector<std::size_t> mirror_end, mirror_offset, mirror_first_block;
+    std::vector<PairSums>    mirror_sums, own_sums;
+
     // Per-block partial sums, reduced in block order.
     std::vector<EnergyRates> block_rates;
     std::vector<Vec2>        block_force;       ///< n_blocks x n_panels

@@ -4,8 +4,11 @@
  * @brief The particle-interaction sweeps of sph::Solver: renormalized
  * gradients, and the delta-SPH (eqs. 12-14) and Riemann-SPH (eqs. 31-34)
  * right-hand sides with their energy rates (eqs. 18-29, 39-40) and the panel
- * loads (eq. 44). Every particle gathers its own sums (no atomics); block
- * sums are added in block order.
+ * loads (eq. 44). The gradients: every particle gathers its own sums. The
+ * interactions: each fluid pair is evaluated once, by its lower index, whose
+ * block keeps the other side's terms in a buffer of its own; every particle
+ * then sums its terms and the buffers that reach it in block order. No
+ * atomics, and the same sums for any number of threads.
  */
 #include "fluid/errors.h"
 #include "fluid/kernel_wendland_c2.h"
@@ -102,18 +105,25 @@ namespace fsi::sph
             const std::size_t   first = list.size();
             const ParticleIndex *cb   = candidates.begin(i);
             const std::size_t   nc    = candidates.end(i) - cb;
+            const std::size_t   nc_lower = candidates.upper(i) - cb;
 
-            // Fluid: compact the candidates within R_ij (branch-free).
+            // Fluid: compact the candidates within R_ij (branch-free), those
+            // j < i, then those j > i (the candidates' order).
             list.resize(first + nc);
             ParticleIndex *out = list.data() + first;
             std::size_t    m   = 0;
+            std::size_t    m_lower = 0;
             for (std::size_t k = 0; k < nc; ++k)
               {
+                if (k == nc_lower)
+                  m_lower = m;
                 const ParticleIndex j   = cb[k];
                 const Real          Rij = uniform ? Ri : 0.5 * (Ri + RR[j]);
                 out[m]                  = j;
                 m += (norm_square(xi - X[j]) < Rij * Rij) ? 1 : 0;
               }
+            if (nc_lower == nc)
+              m_lower = m;
             list.resize(first + m);
             const std::size_t middle = list.size();
 
@@ -141,6 +151,7 @@ namespace fsi::sph
                   }
               }
             neighbors.set_range(i, static_cast<std::uint32_t>(first),
+                                static_cast<std::uint32_t>(first + m_lower),
                                 static_cast<std::uint32_t>(middle),
                                 static_cast<std::uint32_t>(list.size()));
             if constexpr (!gradients)
@@ -256,13 +267,15 @@ namespace fsi::sph
       Real visc;  ///< Pi_ij (14) or Pi'_ij (36)
       Real drho;  ///< contribution to drho_i/dt, eqs. (12), (34)
       Real ev;    ///< contribution to dE_V/dt / omega_i, eqs. (25)+(27), (39)
+      Real drho_j; ///< the same pair seen from j: contribution to drho_j/dt
+      Real ev_j;   ///< and to dE_V/dt / omega_j
     };
 
     /** Everything a pair needs of particle i. */
     struct Side
     {
       Vec2 x, v;
-      Real R, inv_R, rho, p;
+      Real R, inv_R, rho, p, omega;
       Vec2 grad;   ///< grad rho_i (delta-SPH) or grad P_i (MUSCL)
       Mat2 grad_v; ///< grad v_i (MUSCL)
     };
@@ -296,8 +309,14 @@ namespace fsi::sph
     // Branch-free (selects only), so that the fluid loop vectorizes. The
     // captures are by value: by reference, the vectorized loop gathered the
     // array pointers themselves from the closure at every vector of pairs.
-    const auto pair = [=](const Side &si, const std::size_t j,
-                          const Real alpha_pair) -> PairTerms {
+    // With `mirror`, also the terms of the pair seen from j (drho_j, ev_j;
+    // the force on j is -fterm omega_i G): each is computed as j's own
+    // evaluation of the pair would compute it, from i's evaluation with e,
+    // x_ij, G, u_i, u_j and u_e negated (the Riemann solver and the limiters
+    // are odd, bit for bit: riemann_solver.h).
+    const auto pair = [=](const Side &si, const std::size_t j, const Real alpha_pair,
+                          auto mirror) -> PairTerms {
+      constexpr bool with_mirror = decltype(mirror)::value;
       PairTerms  t;
       const Vec2 xij = si.x - X[j];
       const Real r2  = norm_square(xij);
@@ -325,6 +344,13 @@ namespace fsi::sph
           t.fterm = -(si.p + pj) + t.visc;
           t.drho  = (-si.rho * dvG + psiG) * wj;                         // eq. (12)
           t.ev    = (-(si.p / si.rho) * psiG + 0.5 * t.visc * dvG) * wj; // eqs. (25), (27)
+          if constexpr (with_mirror)
+            {
+              // From j: visc and dvG are the same, psiG changes sign.
+              const Real rhoj = RHO[j];
+              t.drho_j = (-rhoj * dvG + (-psiG)) * si.omega;
+              t.ev_j   = (-(pj / rhoj) * (-psiG) + 0.5 * t.visc * dvG) * si.omega;
+            }
         }
       else
         {
@@ -351,16 +377,50 @@ namespace fsi::sph
           t.drho  = -2. * si.rho * (star.velocity - ui) * eG * wj;        // eq. (34)
           const Real psiG = -si.rho * (2. * star.velocity - ui - uj) * eG; // eq. (35)
           t.ev = (-(si.p / si.rho) * psiG + 0.5 * t.visc * dvG) * wj;     // eq. (39)
+          if constexpr (with_mirror)
+            {
+              // From j: u_i -> -u_j, u_j -> -u_i, u_e -> -u_e; P_e, eG, visc
+              // and dvG are the same.
+              const Real rhoj  = RHO[j];
+              const Real psiGj = -rhoj * (2. * (-star.velocity) - (-uj) - (-ui)) * eG;
+              t.drho_j = -2. * rhoj * ((-star.velocity) - (-uj)) * eG * si.omega;
+              t.ev_j   = (-(pj / rhoj) * psiGj + 0.5 * t.visc * dvG) * si.omega;
+            }
         }
       return t;
     };
 
     accel.resize(n);
     drho.resize(n);
+    own_sums.resize(n);
     block_rates.assign(n_blocks, EnergyRates());
     block_force.assign(n_blocks * np, Vec2());
     block_power.assign(n_blocks * np, 0.);
     block_boundary.assign(n_blocks, Vec2());
+
+    // Symmetric sweep: each fluid pair is evaluated once, by the lower index
+    // i (its half list [upper(i), split(i))); the terms of j go into the
+    // buffer of i's block, which covers the particles [b B, mirror_end[b]).
+    // A particle's sum is then its own terms plus the buffers of the blocks
+    // that reach it, in block order: the same for any number of threads.
+    mirror_offset.resize(n_blocks + 1);
+    mirror_first_block.resize(n_blocks);
+    mirror_offset[0] = 0;
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      mirror_offset[b + 1] = mirror_offset[b] + (mirror_end[b] - b * particle_block_size);
+    mirror_sums.resize(mirror_offset[n_blocks]);
+    {
+      // First block whose buffer reaches block b: mirror_end's running
+      // maximum is non-decreasing.
+      std::size_t p = 0, reach = mirror_end[0];
+      for (std::size_t b = 0; b < n_blocks; ++b)
+        {
+          while (reach <= b * particle_block_size)
+            reach = std::max(reach, mirror_end[++p]);
+          mirror_first_block[b] = p;
+        }
+    }
+    PairSums *const own = own_sums.data();
 
     // step()'s alongside work: one thread runs it while the others start on
     // the blocks, and joins them when it is done (dynamic schedule).
@@ -384,20 +444,25 @@ namespace fsi::sph
             side_seconds = omp_get_wtime() - t;
           }
         }
+      // Pass 1: the pairs.
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t b = 0; b < n_blocks; ++b)
         {
           thread_local std::vector<std::size_t> wide; // see widen()
+          thread_local std::vector<Real>        jfx, jfy, jdrho, jev;
           EnergyRates       rates;
-          Vec2              boundary;
           Vec2             *bforce = block_force.data() + b * np;
           Real             *bpower = block_power.data() + b * np;
-          const std::size_t i_end  = std::min(n, (b + 1) * particle_block_size);
-          for (std::size_t i = b * particle_block_size; i < i_end; ++i)
+          const std::size_t base   = b * particle_block_size;
+          const std::size_t i_end  = std::min(n, base + particle_block_size);
+          PairSums *const   buffer = mirror_sums.data() + mirror_offset[b];
+          std::fill(buffer, buffer + (mirror_end[b] - base), PairSums());
+          for (std::size_t i = base; i < i_end; ++i)
             {
               // Loaded once here: read inside the pair loop they were gathered
               // at every vector of pairs.
-              Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i], Vec2(), Mat2()};
+              const Real wi = W[i];
+              Side si{X[i], V[i], RR[i], all_inv_R[i], RHO[i], P[i], wi, Vec2(), Mat2()};
               if constexpr (scheme == Scheme::delta_sph)
                 si.grad = GR[i];
               else if constexpr (muscl)
@@ -405,25 +470,48 @@ namespace fsi::sph
                   si.grad   = GP[i];
                   si.grad_v = GV[i];
                 }
-              const Real wi = W[i];
               // sum_j [...] grad_i W_ij omega_j  (= rho_i dv/dt - rho_i g)
               Real fx = 0., fy = 0., drho_i = 0., ev = 0.; // ev: dE_V/dt / omega_i
               Real ebf = 0.; // dE_body/fluid/dt / omega_i
 
-              // Fluid neighbours.
-              const ParticleIndex *jb = neighbors.begin(i), *js = neighbors.split(i);
-              const std::ptrdiff_t     nf = widen(jb, js - jb, i, wide);
+              // Fluid neighbours j > i, both sides of each pair.
+              const ParticleIndex *jb = neighbors.upper(i), *js = neighbors.split(i);
+              const std::ptrdiff_t     nu = js - jb;
+              const std::ptrdiff_t     nf = widen(jb, nu, i, wide);
               const std::size_t *const jw = wide.data();
+              if (jfx.size() < static_cast<std::size_t>(nf))
+                {
+                  jfx.resize(nf);
+                  jfy.resize(nf);
+                  jdrho.resize(nf);
+                  jev.resize(nf);
+                }
+              Real *const tfx = jfx.data(), *const tfy = jfy.data(),
+                          *const tdrho = jdrho.data(), *const tev = jev.data();
 #pragma omp simd reduction(+ : fx, fy, drho_i, ev)
               for (std::ptrdiff_t k = 0; k < nf; ++k)
                 {
                   const std::size_t j  = jw[k];
-                  const PairTerms     t  = pair(si, j, alpha);
-                  const Real          fw = t.fterm * t.omega;
+                  const PairTerms   t  = pair(si, j, alpha, std::true_type());
+                  const Real        fw = t.fterm * t.omega;
                   fx += fw * t.G.x;
                   fy += fw * t.G.y;
                   drho_i += t.drho;
                   ev += t.ev;
+                  // j's force: fterm omega_i grad_j W_ji, grad_j W_ji = -G.
+                  const Real fwj = t.fterm * wi;
+                  tfx[k]         = fwj * (-t.G.x);
+                  tfy[k]         = fwj * (-t.G.y);
+                  tdrho[k]       = t.drho_j;
+                  tev[k]         = t.ev_j;
+                }
+              for (std::ptrdiff_t k = 0; k < nu; ++k)
+                {
+                  PairSums &a = buffer[jb[k] - base];
+                  a.fx += tfx[k];
+                  a.fy += tfy[k];
+                  a.drho += tdrho[k];
+                  a.ev += tev[k];
                 }
 
               // Ghost neighbours: also the boundary power, eq. (29) / (40), and
@@ -431,7 +519,7 @@ namespace fsi::sph
               for (const ParticleIndex *jp = js; jp != neighbors.end(i); ++jp)
                 {
                   const ParticleIndex j  = *jp;
-                  const PairTerms     t  = pair(si, j, alpha_w);
+                  const PairTerms     t  = pair(si, j, alpha_w, std::false_type());
                   const Real          wj = t.omega;
                   fx += t.fterm * wj * t.G.x;
                   fy += t.fterm * wj * t.G.y;
@@ -470,19 +558,46 @@ namespace fsi::sph
                       bpower[pb] += powb + 0.5 * rest;
                     }
                 }
-              const Real mi = fluid.mass[i];
-              const Vec2 ai = Vec2(fx, fy) / si.rho + g; // eq. (13) / (33)
-              accel[i]      = ai;
-              drho[i]       = drho_i;
-              rates.potential += -mi * dot(si.v, g);           // eq. (18)
-              rates.kinetic += mi * dot(si.v, ai);             // eq. (21)
-              rates.compressible += wi * si.p / si.rho * drho_i; // eq. (26)
-              rates.viscous += wi * ev;                        // eq. (27) / (39)
-              rates.body_fluid += wi * ebf;                    // eq. (29) / (40)
-              if (first_stage)
-                boundary += (wi * si.rho) * (ai - g);
+              own[i] = {fx, fy, drho_i, ev};
+              rates.body_fluid += wi * ebf; // eq. (29) / (40)
             }
-          block_rates[b]    = rates;
+          block_rates[b] = rates;
+        }
+
+      // Pass 2: each particle's sums, its derivatives and energy rates.
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t b = 0; b < n_blocks; ++b)
+        {
+          EnergyRates      &rates = block_rates[b];
+          Vec2              boundary;
+          const std::size_t base  = b * particle_block_size;
+          const std::size_t i_end = std::min(n, base + particle_block_size);
+          for (std::size_t i = base; i < i_end; ++i)
+            {
+              PairSums s = own[i];
+              for (std::size_t c = mirror_first_block[b]; c <= b; ++c)
+                if (i < mirror_end[c])
+                  {
+                    const PairSums &a =
+                      mirror_sums[mirror_offset[c] + (i - c * particle_block_size)];
+                    s.fx += a.fx;
+                    s.fy += a.fy;
+                    s.drho += a.drho;
+                    s.ev += a.ev;
+                  }
+              const Real wi = W[i], rhoi = RHO[i];
+              const Vec2 vi = V[i];
+              const Real mi = fluid.mass[i];
+              const Vec2 ai = Vec2(s.fx, s.fy) / rhoi + g; // eq. (13) / (33)
+              accel[i]      = ai;
+              drho[i]       = s.drho;
+              rates.potential += -mi * dot(vi, g);            // eq. (18)
+              rates.kinetic += mi * dot(vi, ai);              // eq. (21)
+              rates.compressible += wi * P[i] / rhoi * s.drho; // eq. (26)
+              rates.viscous += wi * s.ev;                     // eq. (27) / (39)
+              if (first_stage)
+                boundary += (wi * rhoi) * (ai - g);
+            }
           block_boundary[b] = boundary;
         }
     } // omp parallel

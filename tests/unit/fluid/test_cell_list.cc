@@ -72,7 +72,14 @@ TEST(NeighborList, MatchesCellListAndIsSymmetric)
       nb[i].assign(list.begin(i), list.end(i));
       std::vector<ParticleIndex> ref;
       cells.find_neighbors(c.x, c.R, static_cast<ParticleIndex>(i), ref);
+      // The cell list's neighbours j < i, then those j > i, each in cell
+      // order; upper(i) is the first j > i.
+      std::stable_partition(ref.begin(), ref.end(), [i](const ParticleIndex j) { return j < i; });
       ASSERT_EQ(nb[i], ref);
+      const auto n_lower = std::count_if(ref.begin(), ref.end(),
+                                         [i](const ParticleIndex j) { return j < i; });
+      ASSERT_EQ(list.upper(i) - list.begin(i), n_lower);
+      ASSERT_EQ(list.split(i), list.end(i)); // no ghosts here
       total += nb[i].size();
     }
   EXPECT_EQ(list.n_pairs(), total);
