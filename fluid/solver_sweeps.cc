@@ -409,17 +409,18 @@ namespace fsi::sph
     for (std::size_t b = 0; b < n_blocks; ++b)
       mirror_offset[b + 1] = mirror_offset[b] + (mirror_end[b] - b * particle_block_size);
     mirror_sums.resize(mirror_offset[n_blocks]);
-    {
-      // First block whose buffer reaches block b: mirror_end's running
-      // maximum is non-decreasing.
-      std::size_t p = 0, reach = mirror_end[0];
-      for (std::size_t b = 0; b < n_blocks; ++b)
-        {
-          while (reach <= b * particle_block_size)
-            reach = std::max(reach, mirror_end[++p]);
-          mirror_first_block[b] = p;
-        }
-    }
+    if (n_blocks > 0)
+      {
+        // First block whose buffer reaches block b: mirror_end's running
+        // maximum is non-decreasing.
+        std::size_t p = 0, reach = mirror_end[0];
+        for (std::size_t b = 0; b < n_blocks; ++b)
+          {
+            while (reach <= b * particle_block_size)
+              reach = std::max(reach, mirror_end[++p]);
+            mirror_first_block[b] = p;
+          }
+      }
     PairSums *const own = own_sums.data();
 
     // step()'s alongside work: one thread runs it while the others start on
