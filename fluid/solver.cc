@@ -176,9 +176,11 @@ namespace fsi::sph
       return;
     cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
     candidates.build(cells, all_x, all_R, n, verlet_skin);
-    // Per block, one past the largest candidate j > i of its particles (at
-    // least past the block): the particles its share of the symmetric
-    // interaction sweep can reach while the candidates hold.
+    // The buffers of the symmetric interaction sweep, which depend on the
+    // candidates only. Per block, one past the largest candidate j > i of
+    // its particles (at least past the block): the particles its share of
+    // the sweep can reach while the candidates hold; the buffer's offset;
+    // the first block whose buffer reaches it.
     const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
     mirror_end.resize(n_blocks);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -190,6 +192,18 @@ namespace fsi::sph
           for (const ParticleIndex *j = candidates.upper(i); j != candidates.end(i); ++j)
             last = std::max<std::size_t>(last, *j);
         mirror_end[b] = last + 1;
+      }
+    mirror_offset.assign(n_blocks + 1, 0);
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      mirror_offset[b + 1] = mirror_offset[b] + (mirror_end[b] - b * particle_block_size);
+    mirror_sums.resize(mirror_offset[n_blocks]);
+    mirror_first_block.resize(n_blocks);
+    // mirror_end's running maximum is non-decreasing.
+    for (std::size_t b = 0, p = 0, reach = 0; b < n_blocks; ++b)
+      {
+        while (reach <= b * particle_block_size)
+          reach = std::max(reach, mirror_end[p++]);
+        mirror_first_block[b] = p - 1;
       }
     x_verlet.assign(all_x.begin(), all_x.begin() + n);
     candidates_valid = true;

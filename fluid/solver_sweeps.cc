@@ -400,27 +400,10 @@ namespace fsi::sph
 
     // Symmetric sweep: each fluid pair is evaluated once, by the lower index
     // i (its half list [upper(i), split(i))); the terms of j go into the
-    // buffer of i's block, which covers the particles [b B, mirror_end[b]).
-    // A particle's sum is then its own terms plus the buffers of the blocks
+    // buffer of i's block, which covers the particles [b B, mirror_end[b])
+    // (the layout is set with the candidates, update_candidates()). A
+    // particle's sum is then its own terms plus the buffers of the blocks
     // that reach it, in block order: the same for any number of threads.
-    mirror_offset.resize(n_blocks + 1);
-    mirror_first_block.resize(n_blocks);
-    mirror_offset[0] = 0;
-    for (std::size_t b = 0; b < n_blocks; ++b)
-      mirror_offset[b + 1] = mirror_offset[b] + (mirror_end[b] - b * particle_block_size);
-    mirror_sums.resize(mirror_offset[n_blocks]);
-    if (n_blocks > 0)
-      {
-        // First block whose buffer reaches block b: mirror_end's running
-        // maximum is non-decreasing.
-        std::size_t p = 0, reach = mirror_end[0];
-        for (std::size_t b = 0; b < n_blocks; ++b)
-          {
-            while (reach <= b * particle_block_size)
-              reach = std::max(reach, mirror_end[++p]);
-            mirror_first_block[b] = p;
-          }
-      }
     PairSums *const own = own_sums.data();
 
     // step()'s alongside work: one thread runs it while the others start on
