@@ -154,12 +154,14 @@ namespace fsi::app
         const auto &panels = coupler->panels(p);
         const auto &F      = coupler->loads(p);
         const auto &I      = coupler->impulses(p);
+        const auto &E      = coupler->panel_energies(p);
         for (std::size_t j = 0; j < panels.size(); ++j)
           {
             const sph::Vec2 mid = 0.5 * (panels[j].x_begin + panels[j].x_end);
             interface_loads << t << ',' << coupler->part_name(p) << ',' << j << ',' << mid.x
                             << ',' << mid.y << ',' << F[j].x << ',' << F[j].y << ',' << I[j].x
-                            << ',' << I[j].y << '\n';
+                            << ',' << I[j].y << ',' << E[j].body_fluid << ','
+                            << E[j].ghost_force << ',' << E[j].fluid_body << '\n';
           }
       }
     interface_loads.flush();
@@ -271,7 +273,7 @@ namespace fsi::app
         interface_loads.open(name);
         if (!interface_loads)
           throw RunFailure("cannot write '" + name + "'");
-        interface_loads << std::setprecision(10) << "time,part,panel,x,y,Fx,Fy,Ix,Iy\n";
+        interface_loads << std::setprecision(10) << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_ghost_force,W_fb\n";
       }
     Progress progress(prm.output.progress_interval, 0., t_end);
 

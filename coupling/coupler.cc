@@ -66,6 +66,8 @@ namespace fsi::coupling
         p.panels = map.panels(faces);
         p.forces.assign(p.panels.size(), sph::Vec2());
         p.impulse.assign(p.panels.size(), sph::Vec2());
+        p.held.assign(p.panels.size(), sph::Vec2());
+        p.energy.assign(p.panels.size(), PanelEnergy());
         part.push_back(std::move(p));
       }
   }
@@ -207,13 +209,38 @@ namespace fsi::coupling
           solid_step.wait();
         throw;
       }
-    if (in_team)
-      return;
-    Stopwatch stopwatch{solid_time};
-    if (solid_step.valid())
-      solid_step.get();   // rethrows a solid failure
-    else
-      solid.advance(dt);
+    if (!in_team)
+      {
+        Stopwatch stopwatch{solid_time};
+        if (solid_step.valid())
+          solid_step.get();   // rethrows a solid failure
+        else
+          solid.advance(dt);
+      }
+    book_panel_energies(dt);
+  }
+
+
+
+  void
+  Coupler::book_panel_energies(const double dt)
+  {
+    for (auto &p : part)
+      {
+        const auto &loads = fluid.panel_loads(p.group);
+        const auto  now   = map.panels(solid.interface_faces(p.name));   // t^{n+1}
+        for (std::size_t j = 0; j < p.panels.size(); ++j)
+          {
+            const sph::PanelKinematics &then = p.panels[j];
+            PanelEnergy                &e    = p.energy[j];
+            e.body_fluid = loads[j].work;
+            e.ghost_force -= dt * dot(loads[j].force_rk_mean, 0.5 * (then.v_begin + then.v_end));
+            const sph::Vec2 du =
+              0.5 * ((now[j].x_begin - then.x_begin) + (now[j].x_end - then.x_end));
+            e.fluid_body -= dot(0.5 * (p.held[j] + p.forces[j]), du);
+            p.held[j] = p.forces[j];
+          }
+      }
   }
 
 

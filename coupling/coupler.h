@@ -117,6 +117,32 @@ namespace fsi::coupling
       return part[p].impulse;
     }
 
+    /** The interface ledger of one panel since t = 0 [J/m], each term the
+     * energy the fluid gained (doc/theory/coupling.md, section 5). */
+    struct PanelEnergy
+    {
+      /** The panel's share of E_body/fluid (eq. 40, the fluid's ghosts),
+       * wall bounces included. */
+      double body_fluid = 0.;
+      /** Minus the work of the fluid's eq. (44) force on the panel (its RK4
+       * mean over each step) at the panel's velocity in the fluid's step
+       * (its mid point's at t^n). */
+      double ghost_force = 0.;
+      /** The panel's share of E_fluid/body: minus the work of the loads the
+       * solid held over each step, (F^{n-1} + F^n)/2, on the displacement of
+       * the panel's mid point over the step. */
+      double fluid_body = 0.;
+    };
+
+    /** The ledger of each panel of part @p p. body_fluid - ghost_force is the
+     * part of E_interface that the ghost pairs make (not a force times the
+     * panel's velocity), ghost_force - fluid_body the part that the CPS time
+     * levels make (the solid's loads and displacement against the fluid's). */
+    const std::vector<PanelEnergy> &panel_energies(const unsigned int p) const
+    {
+      return part[p].energy;
+    }
+
   private:
     /** Loads on the solid from the fluid's first-stage loads (the chosen method). */
     void exchange_loads(const double dt);
@@ -129,7 +155,13 @@ namespace fsi::coupling
       std::vector<sph::PanelKinematics> panels;      ///< at t^n
       std::vector<sph::Vec2>            forces;      ///< loads applied over the step
       std::vector<sph::Vec2>            impulse;     ///< sum of forces dt since t = 0
+      std::vector<sph::Vec2>            held;        ///< loads of the step before
+      std::vector<PanelEnergy>          energy;      ///< ledger per panel
     };
+
+    /** Adds the last step of size @p dt to the panel ledgers. */
+    void
+    book_panel_energies(const double dt);
 
     const Parameters  prm;
     structure::Solid &solid;

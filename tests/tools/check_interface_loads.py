@@ -31,7 +31,8 @@ def main():
     times = []
     with open(os.path.join(a.output, "interface_loads.csv")) as f:
         reader = csv.DictReader(f)
-        if reader.fieldnames != ["time", "part", "panel", "x", "y", "Fx", "Fy", "Ix", "Iy"]:
+        if reader.fieldnames != ["time", "part", "panel", "x", "y", "Fx", "Fy", "Ix", "Iy",
+                                 "W_bf", "W_ghost_force", "W_fb"]:
             print(f"unexpected header {reader.fieldnames}")
             return 1
         for r in reader:
@@ -61,6 +62,15 @@ def main():
     print(f"max |sum F - (Fx, Fy)| / max |F| = {worst_f:.2e}, "
           f"max |sum x × F - Mz| / max |F| = {worst_m:.2e} m")
     if worst_f > 1e-8 or worst_m > 1e-8:
+        ok = False
+    escale = max(abs(h["E_fluid_body"]) for h in history)
+    worst_bf = max(abs(sum(r["W_bf"] for r in panels[t]) - h["E_body_fluid_wet"])
+                   for h, t in zip(history, times)) / escale
+    worst_fb = max(abs(sum(r["W_fb"] for r in panels[t]) - h["E_fluid_body"])
+                   for h, t in zip(history, times)) / escale
+    print(f"max |sum W_bf - E_body_fluid_wet| / max |E_fluid_body| = {worst_bf:.2e}, "
+          f"max |sum W_fb - E_fluid_body| / max |E_fluid_body| = {worst_fb:.2e}")
+    if worst_bf > 1e-8 or worst_fb > 1e-3:
         ok = False
     if a.every_step:
         first = panels[times[0]]
