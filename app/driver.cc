@@ -161,7 +161,8 @@ namespace fsi::app
             interface_loads << t << ',' << coupler->part_name(p) << ',' << j << ',' << mid.x
                             << ',' << mid.y << ',' << F[j].x << ',' << F[j].y << ',' << I[j].x
                             << ',' << I[j].y << ',' << E[j].body_fluid << ','
-                            << E[j].ghost_force << ',' << E[j].fluid_body << '\n';
+                            << E[j].bounces << ',' << E[j].ghost_force << ','
+                            << E[j].fluid_body << '\n';
           }
       }
     interface_loads.flush();
@@ -273,7 +274,7 @@ namespace fsi::app
         interface_loads.open(name);
         if (!interface_loads)
           throw RunFailure("cannot write '" + name + "'");
-        interface_loads << std::setprecision(10) << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_ghost_force,W_fb\n";
+        interface_loads << std::setprecision(10) << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";
       }
     Progress progress(prm.output.progress_interval, 0., t_end);
 

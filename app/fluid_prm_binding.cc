@@ -108,6 +108,13 @@ namespace fsi::app
                       "beyond a wall it crossed is mirrored back with its normal velocity "
                       "reflected, the energy booked as boundary work (a particle on a wall "
                       "feels no force from its own ghost); 0: any crossing stops the run.");
+    prm.declare_entry("Free wall ends", d.free_wall_ends, Patterns::Selection("closed|open"),
+                      "Who sees the ghosts near the free end of a wall (an end that no "
+                      "other panel continues): closed: every particle in range, also beyond "
+                      "the end (a kernel-wide wall around it; those pairs exchange energy no "
+                      "wall load carries); open: only the particles over the wall (every "
+                      "pair has its mirror pair; the fluid beyond the end feels nothing of "
+                      "the wall).");
     prm.declare_entry("Reorder interval", std::to_string(d.reorder_interval), Patterns::Integer(),
                       "Particles are cell-sorted every this many steps.");
     prm.declare_entry("Walls", "", Patterns::Anything(),
@@ -147,6 +154,7 @@ namespace fsi::app
     p.delta_delta         = prm.get_double("Density diffusion delta");
     p.wall_alpha          = prm.get_double("Wall viscosity alpha");
     p.wall_bounce_tolerance = prm.get_double("Wall bounce tolerance");
+    p.free_wall_ends        = prm.get("Free wall ends");
     const long reorder    = prm.get_integer("Reorder interval");
     const std::string walls = prm.get("Walls"), blocks = prm.get("Fluid blocks"),
                       zones = prm.get("Resolution zones"), probes = prm.get("Probes");

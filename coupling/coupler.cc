@@ -234,6 +234,7 @@ namespace fsi::coupling
             const sph::PanelKinematics &then = p.panels[j];
             PanelEnergy                &e    = p.energy[j];
             e.body_fluid = loads[j].work;
+            e.bounces    = loads[j].bounce_work;
             e.ghost_force -= dt * dot(loads[j].force_rk_mean, 0.5 * (then.v_begin + then.v_end));
             const sph::Vec2 du =
               0.5 * ((now[j].x_begin - then.x_begin) + (now[j].x_end - then.x_end));

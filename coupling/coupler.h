@@ -124,6 +124,9 @@ namespace fsi::coupling
       /** The panel's share of E_body/fluid (eq. 40, the fluid's ghosts),
        * wall bounces included. */
       double body_fluid = 0.;
+      /** The part of body_fluid that the wall bounces on the panel gave
+       * (they exchange no force with it). */
+      double bounces = 0.;
       /** Minus the work of the fluid's eq. (44) force on the panel (its RK4
        * mean over each step) at the panel's velocity in the fluid's step
        * (its mid point's at t^n). */

@@ -30,6 +30,7 @@ namespace fsi::sph
     mirror.resize(n);
     wall_a.resize(n);
     wall_b.resize(n);
+
   }
 
 
@@ -49,6 +50,7 @@ namespace fsi::sph
     mirror.clear();
     wall_a.clear();
     wall_b.clear();
+
   }
 
 
@@ -134,7 +136,83 @@ namespace fsi::sph
         g.tangent       = (g.b - g.a) / g.length;
         g.normal        = left_normal(g.tangent);
         g.group         = panel_group[k];
+        g.prev = g.next = -1;
       }
+    // Joints: the b of one panel at the a of another. The a points sorted
+    // by x, each b looked up among those within the tolerance in x.
+    std::vector<std::int32_t> by_x(out.size());
+    for (std::size_t k = 0; k < out.size(); ++k)
+      by_x[k] = static_cast<std::int32_t>(k);
+    std::sort(by_x.begin(), by_x.end(), [&out](const std::int32_t p, const std::int32_t q) {
+      return out[p].a.x < out[q].a.x || (out[p].a.x == out[q].a.x && p < q);
+    });
+    Real longest = 0.;
+    for (const auto &g : out)
+      longest = std::max(longest, g.length);
+    for (std::size_t k = 0; k < out.size(); ++k)
+      {
+        const Vec2 b  = out[k].b;
+        auto       it = std::lower_bound(by_x.begin(), by_x.end(), b.x - 1e-6 * longest,
+                                         [&out](const std::int32_t p, const Real x) {
+                                           return out[p].a.x < x;
+                                         });
+        for (; it != by_x.end() && out[*it].a.x <= b.x + 1e-6 * longest; ++it)
+          {
+            const std::int32_t q   = *it;
+            const Real         tol = 1e-6 * std::min(out[k].length, out[q].length);
+            if (q != static_cast<std::int32_t>(k) && out[q].prev < 0 &&
+                norm_square(out[q].a - b) <= tol * tol)
+              {
+                out[k].next = q;
+                out[q].prev = static_cast<std::int32_t>(k);
+                break;
+              }
+          }
+      }
+  }
+
+
+
+  bool
+  PanelBoundary::sees_ghost(const std::vector<PanelGeometry> &geometry, std::int32_t p,
+                            const Vec2 &x, const Real behind, const bool open_ends)
+  {
+    if (!open_ends)
+      return dot(x - geometry[p].a, geometry[p].normal) >= -behind;
+    const auto along = [&](const std::int32_t q) {
+      return dot(x - geometry[q].a, geometry[q].tangent) / geometry[q].length;
+    };
+    Real w = along(p);
+    // Along the chain to the panel x projects on (the ghosts' own rule: 0 <=
+    // w < 1), never back. Beyond the end of one panel and before the start
+    // of the next, x is in the wedge of their joint: inside the fluid at a
+    // concave joint (the chain turns left, towards the fluid), where it is
+    // on the chain; outside at a convex one (the corner of a body), where
+    // it is not.
+    const auto concave = [&](const std::int32_t a, const std::int32_t b) {
+      return cross(geometry[a].tangent, geometry[b].tangent) > 0.;
+    };
+    for (std::size_t steps = 0; w < 0. && steps < geometry.size(); ++steps)
+      {
+        const std::int32_t q = geometry[p].prev;
+        if (q < 0)
+          return false;
+        w = along(q);
+        if (w >= 1.)
+          return concave(q, p);
+        p = q;
+      }
+    for (std::size_t steps = 0; w >= 1. && steps < geometry.size(); ++steps)
+      {
+        const std::int32_t q = geometry[p].next;
+        if (q < 0)
+          return false;
+        w = along(q);
+        if (w < 0.)
+          return concave(p, q);
+        p = q;
+      }
+    return dot(x - geometry[p].a, geometry[p].normal) >= -behind;
   }
 
 

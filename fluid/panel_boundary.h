@@ -33,6 +33,11 @@ namespace fsi::sph
     Vec2          normal;    ///< unit normal into the fluid (left of tangent)
     Real          length;    ///< |b - a| [m]
     std::uint32_t group;     ///< panel group
+    /** The panel whose b is this panel's a (of any group), or -1: a free
+     * end, where no panel continues the wall. */
+    std::int32_t  prev = -1;
+    /** The panel whose a is this panel's b, or -1 (a free end). */
+    std::int32_t  next = -1;
   };
 
   /**
@@ -126,7 +131,8 @@ namespace fsi::sph
     group_kinematics(unsigned int group) const;
 
     /** Geometry of every panel at time offset @p tau after the current
-     * positions (x + tau v). */
+     * positions (x + tau v), with the joints of the chains (prev, next: one
+     * panel's b within 1e-6 of the shorter length from another's a). */
     void
     geometry_at(Real tau, std::vector<PanelGeometry> &out) const;
 
@@ -145,7 +151,8 @@ namespace fsi::sph
      * in, at a distance 0 <= d < (R_i + cutoff_extra)/2, with its projection
      * on the panel (end points: first included, second excluded); of two
      * candidate panels less than 45 degrees apart only the closer one is
-     * used (joints of a polyline). For two candidate panels between 45 and
+     * used (joints of a polyline). (Which particles see a ghost is the
+     * caller's: sees_ghost().) For two candidate panels between 45 and
      * 120 degrees apart (a corner) it also gets the double mirror image
      * across both. Ghost order is deterministic.
      *
@@ -170,6 +177,22 @@ namespace fsi::sph
                  std::vector<Real>                *pressure_sum,
                  std::vector<std::uint32_t>       *pressure_count,
                  std::vector<GhostSet>            *scratch = nullptr) const;
+
+    /**
+     * Whether a fluid particle at @p x sees the single mirror ghosts across
+     * panel @p p of @p geometry. Never if it is behind the panel's line by
+     * more than @p behind (a particle on the other side of a body must not
+     * see the fluid mirrored on this side). With @p open_ends, moreover, only if
+     * its projection falls on the chain of panels through p (followed along
+     * prev and next, never back; not beyond a free end), and then the line
+     * is that of the panel it projects on: a particle sees the ghost of a
+     * neighbour across a straight chain exactly when the neighbour sees its
+     * own ghost, so that the pairs come in mirror pairs (doc/theory/sph.md,
+     * "Ghost pairs and the wall's energy").
+     */
+    static bool
+    sees_ghost(const std::vector<PanelGeometry> &geometry, std::int32_t p, const Vec2 &x,
+               Real behind, bool open_ends);
 
     /** What bounce_slivers() did. */
     struct BounceResult

@@ -183,6 +183,9 @@ namespace fsi::sph
     if (!(std::isfinite(alpha_delta) && alpha_delta >= 0.))
       throw InputError("Artificial viscosity alpha",
                        "must be >= 0, but is " + str(alpha_delta) + ".");
+    if (free_wall_ends != "closed" && free_wall_ends != "open")
+      throw InputError("Free wall ends",
+                       "unknown choice '" + free_wall_ends + "' (closed or open)");
     if (!(wall_bounce_tolerance >= 0. && wall_bounce_tolerance <= 0.5))
       throw InputError("Wall bounce tolerance", "must be in [0, 0.5] (a fraction of the particle spacing)");
     if (!std::isfinite(wall_alpha))

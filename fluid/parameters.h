@@ -119,6 +119,15 @@ namespace fsi::sph
      * any crossing stops the run. */
     Real wall_bounce_tolerance = 0.05;
 
+    /** `Free wall ends`: "closed" (a ghost is seen by every fluid particle
+     * in range, also beyond the free end of its chain of panels, where it
+     * acts as a kernel-wide wall around the end; those pairs have no mirror
+     * pair and exchange with the fluid energy that no wall load carries) or
+     * "open" (only by the particles whose projection falls on the chain:
+     * every pair of a straight wall has its mirror pair, the fluid beyond a
+     * free end feels nothing of the wall). doc/theory/sph.md section 4. */
+    std::string free_wall_ends = "closed";
+
     /** `Reorder interval`: the particles are cell-sorted every this many
      * steps (>= 1). */
     unsigned int reorder_interval = 10;
@@ -146,6 +155,13 @@ namespace fsi::sph
     /** The reconstruction as an enum (after validate()). */
     Reconstruction
     reconstruction_type() const;
+
+    /** `Free wall ends` = open (after validate()). */
+    bool
+    open_wall_ends() const
+    {
+      return free_wall_ends == "open";
+    }
 
     /** The limiter as an enum (after validate()). */
     Limiter

@@ -348,9 +348,14 @@ namespace fsi::sph
             ledger.E_K += b.dE_K;
             ledger.E_P += b.dE_P;
             ledger.E_bf += b.dE_K + b.dE_P;
+            E_wall_bounces += b.dE_K + b.dE_P;
             for (unsigned int g = 0; g < panels.n_groups(); ++g)
               for (std::size_t k = 0; k < panels.n_panels(g); ++k)
-                loads[g][k].work += b.panel_energy[panels.first_panel(g) + k];
+                {
+                  const Real e = b.panel_energy[panels.first_panel(g) + k];
+                  loads[g][k].work += e;
+                  loads[g][k].bounce_work += e;
+                }
           }
         check = b.deeper_crossing;
       }
@@ -494,6 +499,7 @@ namespace fsi::sph
     d.E_body_fluid      = ledger.E_bf;
     d.closure           = ledger.closure();
     d.n_wall_bounces    = n_wall_bounces;
+    d.E_wall_bounces    = E_wall_bounces;
     d.boundary_force    = boundary_force_stage1;
     d.n_particles       = fluid.n_owned();
     d.n_ghosts          = ghost.size();
@@ -540,7 +546,7 @@ namespace fsi::sph
   Solver::save_state() const
   {
     return {fluid, panels, ledger, current_time, n_steps, n_pairs, boundary_force_stage1, loads,
-            n_wall_bounces};
+            n_wall_bounces, E_wall_bounces};
   }
 
 
@@ -559,6 +565,7 @@ namespace fsi::sph
     boundary_force_stage1 = state.boundary_force;
     loads                 = state.loads;
     n_wall_bounces        = state.n_wall_bounces;
+    E_wall_bounces        = state.E_wall_bounces;
     candidates_valid      = false; // the particle order may differ
   }
 

@@ -45,6 +45,8 @@ namespace fsi::sph
     Real power_first_stage = 0.;
     /** The panel's share of E_body/fluid since the start [J/m]. */
     Real work = 0.;
+    /** The part of `work` that the wall bounces on the panel gave [J/m]. */
+    Real bounce_work = 0.;
   };
 
   /** Global quantities of the fluid at the current time. */
@@ -71,6 +73,7 @@ namespace fsi::sph
     std::size_t n_ghosts    = 0;        ///< ghosts at the last stage
     unsigned long long n_steps = 0;     ///< RK4 steps taken
     unsigned long long n_wall_bounces = 0; ///< particles put back from a sliver beyond a wall
+    Real E_wall_bounces = 0.; ///< the energy those bounces gave the fluid, part of E_body_fluid [J/m]
     unsigned long long n_pair_interactions = 0; ///< ordered pairs (i, j), r_ij < R_ij,
                                                 ///< over all stages since the start
   };
@@ -238,6 +241,7 @@ namespace fsi::sph
       Vec2                                boundary_force;
       std::vector<std::vector<PanelLoad>> loads;
       unsigned long long                  n_wall_bounces = 0;
+      Real                                E_wall_bounces = 0.;
     };
 
     /** A copy of the current state. */
@@ -296,6 +300,7 @@ namespace fsi::sph
     unsigned long long n_steps      = 0;
     unsigned long long n_pairs      = 0;
     unsigned long long n_wall_bounces = 0;
+    Real               E_wall_bounces = 0.;
     std::vector<Real>  bounce_slack;
     Real               radius_min   = 0.;
     Real               radius_max   = 0.;

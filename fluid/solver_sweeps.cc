@@ -85,6 +85,12 @@ namespace fsi::sph
     const Vec2 *X = all_x.data(), *V = all_v.data();
     const Real *RR = all_R.data(), *IR = all_inv_R.data(), *RHO = all_rho.data(),
                *P = all_p.data(), *W = all_omega.data();
+    // A particle up to half its kernel radius beyond a wall's line still
+    // sees that wall's ghosts (they push it back: a particle a sliver beyond
+    // is put back at the end of the step, one deeper has crossed the wall);
+    // one farther beyond is on the other side of a body.
+    const Real behind    = 0.5;
+    const bool open_ends = prm.open_wall_ends();
 
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
@@ -143,9 +149,16 @@ namespace fsi::sph
                       ghost_cells.cell_start[row + std::min(cx + rg, ghost_cells.n_x - 1) + 1];
                     for (std::uint32_t k = k0; k < k1; ++k)
                       {
-                        const auto j   = static_cast<ParticleIndex>(n + ghost_cells.sorted[k]);
-                        const Real Rij = 0.5 * (Ri + RR[j]);
-                        if (norm_square(xi - X[j]) < Rij * Rij)
+                        const std::uint32_t g   = ghost_cells.sorted[k];
+                        const auto          j   = static_cast<ParticleIndex>(n + g);
+                        const Real          Rij = 0.5 * (Ri + RR[j]);
+                        // A single mirror ghost only for a particle on its
+                        // panel's side (and over its chain with open ends;
+                        // corner ghosts: as they are).
+                        if (norm_square(xi - X[j]) < Rij * Rij &&
+                            (ghost.panel_b[g] >= 0 ||
+                             PanelBoundary::sees_ghost(geometry, ghost.panel_a[g], xi, behind * Ri,
+                                                       open_ends)))
                           list.push_back(j);
                       }
                   }

@@ -109,24 +109,70 @@ def read_reference(path):
     return np.loadtxt(rows[1:], delimiter=",", ndmin=2)
 
 
+def front_error(T, Z, ref, T_min, T_max, shift=0.0, show=False):
+    """Mean |Z_SPH / Z_exp - 1| over the reference points with T_exp in
+    [T_min, T_max], the SPH front read at T_exp - shift (the simulated time
+    shifted by +shift, as Lethe's dam-break example compares with Martin &
+    Moyce); None if the run ends before the last point."""
+    sel = (ref[:, 0] >= T_min) & (ref[:, 0] <= T_max)
+    if not np.any(sel) or T[-1] < ref[sel, 0].max() - shift:
+        return None
+    Zi = np.interp(ref[sel, 0] - shift, T, Z)
+    if show:
+        for Tr, Zr, Zs in zip(ref[sel, 0], ref[sel, 1], Zi):
+            print(f"  T = {Tr:.3f}: experiment Z = {Zr:.3f}, SPH Z = {Zs:.3f}")
+    return float(np.mean(np.abs(Zi / ref[sel, 1] - 1.0)))
+
+
 def cmd_front(a):
     """Surge front: mean relative error of Z = front_x / L against the
-    experiment at its T = t sqrt(2 g / L) in [t_min, t_max]."""
+    experiment at its T = t sqrt(2 g / L) in [t_min, t_max], the simulated
+    time shifted by --time-shift (in T); --report: the unshifted errors
+    against other references, printed, not asserted."""
     h = read_history(a.history)
-    ref = read_reference(a.reference)
     T = h["time"] * math.sqrt(2.0 * a.g / a.L)
     Z = h["front_x"] / a.L
-    sel = (ref[:, 0] >= a.T_min) & (ref[:, 0] <= a.T_max)
-    if not np.any(sel) or T[-1] < ref[sel, 0].max():
+    for r in a.report or []:
+        e = front_error(T, Z, read_reference(r), a.T_min, a.T_max)
+        label = os.path.basename(r)
+        print(f"reported, not asserted: mean relative error against {label} without a "
+              f"time shift: " + ("run too short" if e is None else f"{100 * e:.2f} %"))
+    err = front_error(T, Z, read_reference(a.reference), a.T_min, a.T_max, a.time_shift,
+                      show=True)
+    if err is None:
         print(f"the run ends at T = {T[-1]:.3f}, before the last reference point")
         return False
-    Zi = np.interp(ref[sel, 0], T, Z)
-    err = np.mean(np.abs(Zi - ref[sel, 1]) / ref[sel, 1])
-    for Tr, Zr, Zs in zip(ref[sel, 0], ref[sel, 1], Zi):
-        print(f"  T = {Tr:.3f}: experiment Z = {Zr:.3f}, SPH Z = {Zs:.3f}")
-    print(f"mean relative error of Z over T in [{a.T_min}, {a.T_max}]: {100 * err:.2f} % "
-          f"(allowed {100 * a.rtol:.1f} %)")
+    print(f"mean relative error of Z over T in [{a.T_min}, {a.T_max}] against "
+          f"{os.path.basename(a.reference)}, simulated T shifted by {a.time_shift:+.3f}: "
+          f"{100 * err:.2f} % (allowed {100 * a.rtol:.1f} %)")
     return err <= a.rtol
+
+
+def cmd_front_convergence(a):
+    """Self-convergence of the surge front: Z(T) of three runs (coarse to
+    fine, each halving the spacing) on T in [T_min, T_max] every 0.01; the
+    mean |dZ| between the two finer runs must be smaller than between the two
+    coarser; prints the observed order log2 of their ratio."""
+    Ts = np.arange(a.T_min, a.T_max + 1e-9, 0.01)
+    Zs = []
+    for path in a.histories:
+        h = read_history(path)
+        T = h["time"] * math.sqrt(2.0 * a.g / a.L)
+        if T[-1] < a.T_max:
+            print(f"{path}: the run ends at T = {T[-1]:.3f} < {a.T_max}")
+            return False
+        Zs.append(np.interp(Ts, T, h["front_x"] / a.L))
+    d_coarse = float(np.mean(np.abs(Zs[1] - Zs[0])))
+    d_fine = float(np.mean(np.abs(Zs[2] - Zs[1])))
+    for k, Tk in enumerate((0.5, 1.0, 1.5, 2.0, 2.5, 3.0)):
+        if Tk <= a.T_max:
+            i = int(np.argmin(np.abs(Ts - Tk)))
+            print(f"  T = {Ts[i]:.2f}: Z = " + ", ".join(f"{z[i]:.4f}" for z in Zs))
+    order = math.log2(d_coarse / d_fine) if d_fine > 0 and d_coarse > 0 else float("nan")
+    print(f"mean |dZ| over T in [{a.T_min}, {a.T_max}]: coarse-medium {d_coarse:.4e}, "
+          f"medium-fine {d_fine:.4e}; observed order {order:.2f} "
+          f"(required: medium-fine < coarse-medium)")
+    return d_fine < d_coarse
 
 
 def cmd_frequency(a):
@@ -218,6 +264,57 @@ def cmd_experiment(a):
     return e <= limit
 
 
+def cmd_envelope(a):
+    """The simulated curve inside the envelope of other codes' published
+    curves, at each time of the experiment up to --t-max: between the
+    smallest and the largest of them there, widened by --widen. A code's
+    curve that starts after t = 0 starts from rest (0 at t = 0)."""
+    h = read_history(a.history)
+    t_exp = read_reference(a.times)[:, 0]
+    t_exp = t_exp[t_exp <= a.t_max]
+    if h["time"][-1] < t_exp.max() - 1e-12:
+        raise ValueError(f"the run ends at t = {h['time'][-1]} before the last experimental time")
+    curves = []
+    for c in a.codes:
+        r = read_reference(c)
+        t, y = r[:, 0], r[:, 1]
+        if t[0] > 0.0:
+            t, y = np.concatenate(([0.0], t)), np.concatenate(([0.0], y))
+        if t[-1] < t_exp.max():
+            raise ValueError(f"{os.path.basename(c)} ends at t = {t[-1]} before the last time")
+        curves.append(np.interp(t_exp, t, y))
+    lo = np.min(curves, axis=0) - a.widen
+    hi = np.max(curves, axis=0) + a.widen
+    y = np.interp(t_exp, h["time"], h[a.column])
+    ok = True
+    for k, tk in enumerate(t_exp):
+        inside = lo[k] <= y[k] <= hi[k]
+        ok = ok and inside
+        print(f"  t = {tk:.4f} s: {a.column} = {1e3 * y[k]:7.2f} mm, envelope "
+              f"[{1e3 * lo[k]:7.2f}, {1e3 * hi[k]:7.2f}] mm" + ("" if inside else "  OUTSIDE"))
+    names = ", ".join(os.path.basename(c) for c in a.codes)
+    print(f"{a.column} inside the envelope of {names} widened by {1e3 * a.widen:.1f} mm at the "
+          f"{len(t_exp)} experimental times up to {a.t_max} s: {ok}")
+    return ok
+
+
+def cmd_falls(a):
+    """|numerator / denominator| at time --at (the last row at or before it)
+    falls strictly from one history to the next (coarse to fine runs)."""
+    values = []
+    for path in a.histories:
+        h = read_history(path)
+        i = int(np.searchsorted(h["time"], a.at + 1e-9)) - 1
+        if i < 0 or h["time"][i] < a.at - 1e-6:
+            raise ValueError(f"{path} ends at t = {h['time'][-1]}, before t = {a.at}")
+        values.append(abs(h[a.numerator][i] / h[a.denominator][i]))
+        print(f"  {path}: |{a.numerator} / {a.denominator}| at t = {h['time'][i]:.4f} s: "
+              f"{100 * values[-1]:.3f} %")
+    ok = all(b < c for c, b in zip(values, values[1:]))
+    print(f"falls from run to run: {ok}")
+    return ok
+
+
 def cmd_peak(a):
     """The largest value of a column and when it occurs, within bounds; and
     optionally that the last value has come back by a fraction of it."""
@@ -280,6 +377,16 @@ def main():
     fr.add_argument("--T-min", dest="T_min", type=float, default=0.4)
     fr.add_argument("--T-max", dest="T_max", type=float, default=3.0)
     fr.add_argument("--rtol", type=float, required=True)
+    fr.add_argument("--time-shift", dest="time_shift", type=float, default=0.0,
+                    help="added to the simulated T before the comparison")
+    fr.add_argument("--report", action="append",
+                    help="another reference: its unshifted error is printed, not asserted")
+    fc = sub.add_parser("front-convergence")
+    fc.add_argument("histories", nargs=3, help="coarse, medium, fine")
+    fc.add_argument("--L", type=float, required=True)
+    fc.add_argument("--g", type=float, default=9.81)
+    fc.add_argument("--T-min", dest="T_min", type=float, default=0.4)
+    fc.add_argument("--T-max", dest="T_max", type=float, default=3.0)
     ex = sub.add_parser("experiment")
     ex.add_argument("history")
     ex.add_argument("--column", required=True)
@@ -288,6 +395,18 @@ def main():
     lim.add_argument("--rtol", type=float)
     lim.add_argument("--no-worse-than", dest="no_worse_than",
                      help="another code's curve (CSV t, value): its RMS / peak is the limit")
+    en = sub.add_parser("envelope")
+    en.add_argument("history")
+    en.add_argument("--column", required=True)
+    en.add_argument("--times", required=True, help="CSV t, value: the experiment's times")
+    en.add_argument("--codes", nargs="+", required=True, help="CSVs t, value of other codes")
+    en.add_argument("--widen", type=float, required=True, help="[same unit as the column]")
+    en.add_argument("--t-max", dest="t_max", type=float, default=0.4)
+    fa = sub.add_parser("falls")
+    fa.add_argument("histories", nargs="+", help="coarse to fine")
+    fa.add_argument("--numerator", required=True)
+    fa.add_argument("--denominator", required=True)
+    fa.add_argument("--at", type=float, required=True)
     pk = sub.add_parser("peak")
     pk.add_argument("history")
     pk.add_argument("--column", required=True)
@@ -299,7 +418,9 @@ def main():
     try:
         ok = {"frequency": cmd_frequency, "constant": cmd_constant, "bound": cmd_bound,
               "ratio": cmd_ratio, "value": cmd_value,
-              "elastica": cmd_elastica, "front": cmd_front, "experiment": cmd_experiment,
+              "elastica": cmd_elastica, "front": cmd_front,
+              "front-convergence": cmd_front_convergence, "experiment": cmd_experiment,
+              "envelope": cmd_envelope, "falls": cmd_falls,
               "peak": cmd_peak}[a.cmd](a)
     except (OSError, KeyError, ValueError) as e:
         print(f"check_history: error: {e}", file=sys.stderr)

@@ -32,7 +32,7 @@ def main():
     with open(os.path.join(a.output, "interface_loads.csv")) as f:
         reader = csv.DictReader(f)
         if reader.fieldnames != ["time", "part", "panel", "x", "y", "Fx", "Fy", "Ix", "Iy",
-                                 "W_bf", "W_ghost_force", "W_fb"]:
+                                 "W_bf", "W_bounce", "W_ghost_force", "W_fb"]:
             print(f"unexpected header {reader.fieldnames}")
             return 1
         for r in reader:

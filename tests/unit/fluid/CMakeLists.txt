@@ -12,7 +12,8 @@ add_executable(test_fluid
   test_particle_generator.cc
   test_parameters.cc
   test_riemann.cc
-  test_wall_bounce.cc)
+  test_wall_bounce.cc
+  test_wall_energy.cc)
 target_link_libraries(test_fluid PRIVATE fsi_fluid GTest::gtest_main)
 target_compile_options(test_fluid PRIVATE $<$<CONFIG:Release>:-O3>)
 fsi_set_warnings(test_fluid)

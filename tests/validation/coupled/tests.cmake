@@ -15,6 +15,14 @@ set(antoci_exp_y ${CMAKE_SOURCE_DIR}/tests/data/antoci2007/gate_tip_vertical_dis
 #  - The fluid budget (eq. 28) closes to round-off inside the coupled run.
 set(antoci_yang_x ${CMAKE_SOURCE_DIR}/tests/data/antoci2007/gate_tip_horizontal_displacement_yang2012_sphfem.csv)
 set(antoci_yang_y ${CMAKE_SOURCE_DIR}/tests/data/antoci2007/gate_tip_vertical_displacement_yang2012_sphfem.csv)
+# The envelope of the published 12 MPa-class codes (issue 14; see the long tests below).
+set(antoci_data ${CMAKE_SOURCE_DIR}/tests/data/antoci2007)
+foreach(c "x;horizontal;0.003" "y;vertical;0.002")
+  list(GET c 0 xy)
+  list(GET c 1 dir)
+  list(GET c 2 widen)
+  set(antoci_envelope_${xy} "envelope --column tip_u${xy} --times ${antoci_data}/gate_tip_${dir}_displacement_exp.csv --codes ${antoci_data}/gate_tip_${dir}_displacement_yang2012_sphfem.csv ${antoci_data}/gate_tip_${dir}_displacement_khayyer2018_isph_sph.csv ${antoci_data}/gate_tip_${dir}_displacement_ng2020_sph_vcpm.csv --widen ${widen}")
+endforeach()
 fsi_add_case_test(NAME validation.coupled.antoci_dx2mm
   PRM prm/coupled/antoci_dam_break.prm
   LABELS validation coupled
@@ -23,6 +31,8 @@ fsi_add_case_test(NAME validation.coupled.antoci_dx2mm
   CHECKS "peak --column tip_ux --min-value 0.025 --t-min 0.08 --t-max 0.25 --returns-by 0.1"
          "experiment --column tip_ux --reference ${antoci_exp_x} --no-worse-than ${antoci_yang_x}"
          "experiment --column tip_uy --reference ${antoci_exp_y} --no-worse-than ${antoci_yang_y}"
+         "${antoci_envelope_x}"
+         "${antoci_envelope_y}"
          "ratio --numerator closure --denominator E_M --below 1e-6")
 
 # interface_loads.csv (Output/Interface loads): at every history row the panel
@@ -79,11 +89,15 @@ fsi_add_case_test(NAME validation.coupled.antoci_solid_budget_aa
   CHECKS "ratio --numerator E_S_dissipated --denominator E_S --below 1e-5"
          "ratio --numerator closure --denominator E_M --below 1e-6")
 
-# Long: dx = 1 mm and 0.5 mm with the measures of the CI test (the story, RMS /
-# peak no worse than Yang et al. 2012, closure); then, on the same output, the
-# project's goal (RMS / peak <= 5 % for ux, <= 8 % for uy; Antoci's own SPH:
-# 8.1 % and 8.7 %) as a test of its own, so that a miss of the goal is not
-# hidden behind a pass of the issue's measures, nor the other way round.
+# Long: dx = 1 mm and 0.5 mm. Ruling of issue 14 (replacing "no worse than
+# Yang 2012"): the story of the experiment, as at 2 mm; the tip curve inside
+# the envelope of the published 12 MPa-class codes (at each experimental time
+# up to 0.4 s, between the smallest and the largest of Yang et al. 2012,
+# Khayyer et al. 2018 and Ng et al. 2020, widened by 3 mm for ux and 2 mm for
+# uy): "our code agrees with the others for the same rubber"; the closure.
+# Then, on the same output, the project's goal (RMS / peak <= 5 % for ux,
+# <= 8 % for uy; Antoci's own SPH: 8.1 % and 8.7 %) as a test of its own
+# (label goal), which prints the RMS / peak errors against the experiment.
 foreach(level "1mm;0.001" "05mm;0.0005")
   list(GET level 0 tag)
   list(GET level 1 dx)
@@ -93,8 +107,8 @@ foreach(level "1mm;0.001" "05mm;0.0005")
     SET "Fluid/Particle spacing=${dx}" "Output/Field output interval=0.05"
         "Output/Interface loads=true"
     CHECKS "peak --column tip_ux --min-value 0.025 --t-min 0.08 --t-max 0.25 --returns-by 0.1"
-           "experiment --column tip_ux --reference ${antoci_exp_x} --no-worse-than ${antoci_yang_x}"
-           "experiment --column tip_uy --reference ${antoci_exp_y} --no-worse-than ${antoci_yang_y}"
+           "${antoci_envelope_x}"
+           "${antoci_envelope_y}"
            "ratio --numerator closure --denominator E_M --below 1e-6")
   set_tests_properties(long.coupled.antoci_dx${tag} PROPERTIES FIXTURES_SETUP antoci_dx${tag}_output)
   set(history ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_dx${tag}/history.csv)
@@ -109,6 +123,19 @@ foreach(level "1mm;0.001" "05mm;0.0005")
       LABELS "long;coupled;goal" FIXTURES_REQUIRED antoci_dx${tag}_output)
   endforeach()
 endforeach()
+
+# The paper's claim (section 4.2, Fig. 24): the interface energy vanishes
+# under refinement. |E_interface / E_TOT| at t = 0.4 s (force-conservative
+# loads, Newmark alpha_s = -0.3) falls from 2 to 1 to 0.5 mm (the outputs of
+# the three tests above).
+add_test(NAME long.coupled.antoci_interface_energy_falls
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py falls
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm/history.csv
+          ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_dx1mm/history.csv
+          ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_dx05mm/history.csv
+          --numerator E_interface --denominator E_TOT --at 0.4)
+set_tests_properties(long.coupled.antoci_interface_energy_falls PROPERTIES LABELS "long;coupled"
+  FIXTURES_REQUIRED "antoci_output;antoci_dx1mm_output;antoci_dx05mm_output")
 
 # The paper's stability finding (Figs. 25-26 vs 36). HHT alpha_s = -0.1:
 # with averaged-pressure loads (A) E_interface grows until the gate fails

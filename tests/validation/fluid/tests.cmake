@@ -13,18 +13,63 @@ foreach(scheme Riemann delta-SPH)
            "ratio --numerator closure --denominator E_M --below 1e-6")
 endforeach()
 
-# n^2 = 2 dam break: surge front against Koshizuka & Oka and Martin & Moyce,
-# mean relative error of Z over T in [0.4, 3] within 10 % (issue 3), and the
-# energy closure of eq. (28). Long: minutes per scheme on two cores.
+# n^2 = 2 dam break: surge front against Martin & Moyce (a = 2.25 in), the
+# simulated time shifted by Delta T = +0.175 (in T = t sqrt(2 g / L)) before
+# the comparison, as Lethe's dam-break example does (chaos-polymtl/lethe,
+# examples/multiphysics/dam-break/dam-break-2d.py: the experiment's time origin
+# is late by the time its diaphragm took to clear the column; the value is
+# taken from that source, not fitted here). Ruling of issue 14: mean
+# |Z_SPH / Z_exp - 1| over T in [0.4, 3] <= 8 % at 2 mm, both schemes; the
+# unshifted errors against Koshizuka & Oka and Martin & Moyce are printed,
+# not asserted (doc/validation/fluid.md). Long: minutes per scheme.
+set(db_mm ${CMAKE_SOURCE_DIR}/tests/data/dambreak_2d/martin_moyce1952_surge_front_n2_2_a2.25in.csv)
+set(db_ko ${CMAKE_SOURCE_DIR}/tests/data/dambreak_2d/koshizuka_oka1996_surge_front.csv)
+set(db_front "front --reference ${db_mm} --L 0.146 --time-shift 0.175 --rtol 0.08 --report ${db_ko} --report ${db_mm}")
 foreach(scheme Riemann delta-SPH)
   fsi_add_case_test(NAME long.fluid.dam_break_${scheme}
     PRM prm/fluid/dam_break.prm
     LABELS long fluid
     SET "Fluid/Scheme=${scheme}" "Output/Write fields=false"
-    CHECKS "front --reference ${CMAKE_SOURCE_DIR}/tests/data/dambreak_2d/koshizuka_oka1996_surge_front.csv --L 0.146 --rtol 0.10"
-           "front --reference ${CMAKE_SOURCE_DIR}/tests/data/dambreak_2d/martin_moyce1952_surge_front_n2_2_a2.25in.csv --L 0.146 --rtol 0.10"
+    CHECKS "${db_front}"
            "ratio --numerator closure --denominator E_M --below 1e-6")
 endforeach()
+# CI: the same criterion at 4 mm. delta-SPH at this spacing needs the wall
+# viscosity of the dry bed (as validation.fluid.dissipation_decreases below):
+# with the paper's alpha a particle at the front crosses the floor at
+# t = 0.256 s (doc/theory/sph.md, section 9).
+set(db_wall_Riemann "Fluid/Wall viscosity alpha=-1")
+set(db_wall_delta-SPH "Fluid/Wall viscosity alpha=0.2")
+foreach(scheme Riemann delta-SPH)
+  fsi_add_case_test(NAME validation.fluid.dam_break_dx4mm_${scheme}
+    PRM prm/fluid/dam_break.prm
+    LABELS validation fluid
+    SET "Fluid/Scheme=${scheme}" "Output/Write fields=false" "Fluid/Particle spacing=0.004"
+        "${db_wall_${scheme}}"
+    CHECKS "${db_front}"
+           "ratio --numerator closure --denominator E_M --below 1e-6")
+endforeach()
+set_tests_properties(long.fluid.dam_break_Riemann PROPERTIES FIXTURES_SETUP dam_break_dx2mm)
+set_tests_properties(validation.fluid.dam_break_dx4mm_Riemann PROPERTIES
+  FIXTURES_SETUP dam_break_dx4mm)
+
+# Self-convergence of the front (Riemann-MUSCL, 4, 2 and 1 mm, no time shift):
+# it changes less from 2 to 1 mm than from 4 to 2 mm (mean |dZ| over T in
+# [0.4, 3]); the observed order is printed. The 1 mm run takes about 15 min.
+fsi_add_case_test(NAME long.fluid.dam_break_dx1mm_Riemann
+  PRM prm/fluid/dam_break.prm
+  LABELS long fluid
+  SET "Fluid/Scheme=Riemann" "Output/Write fields=false" "Fluid/Particle spacing=0.001"
+  CHECKS "${db_front}"
+         "ratio --numerator closure --denominator E_M --below 1e-6")
+set_tests_properties(long.fluid.dam_break_dx1mm_Riemann PROPERTIES FIXTURES_SETUP dam_break_dx1mm)
+add_test(NAME long.fluid.dam_break_front_convergence
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py front-convergence
+          ${CMAKE_BINARY_DIR}/tests/output/validation.fluid.dam_break_dx4mm_Riemann/history.csv
+          ${CMAKE_BINARY_DIR}/tests/output/long.fluid.dam_break_Riemann/history.csv
+          ${CMAKE_BINARY_DIR}/tests/output/long.fluid.dam_break_dx1mm_Riemann/history.csv
+          --L 0.146)
+set_tests_properties(long.fluid.dam_break_front_convergence PROPERTIES LABELS "long;fluid"
+  FIXTURES_REQUIRED "dam_break_dx4mm;dam_break_dx2mm;dam_break_dx1mm")
 
 # Reductions in a fixed order: history.csv is bit-identical for 1 and 2 threads
 # (0.1 s of the dam break, both schemes).

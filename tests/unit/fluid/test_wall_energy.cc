@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Ghost pairs and the wall's energy (doc/theory/sph.md, "Ghost pairs and the
+// wall's energy"): the power the ghosts give the fluid, eq. (40), against the
+// work of the eq. (44) panel loads, for walls with free ends.
+#include "fluid/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+using namespace fsi::sph;
+
+namespace
+{
+  /** A wall x = x_w + bow (y - y_mid)^2 from y_top down to y_bottom in @p n
+   * panels (the fluid on the +x side; straight for bow = 0), moving with
+   * the velocity @p V. */
+  std::vector<PanelKinematics>
+  wall(const Real x_w, const Real y_top, const Real y_bottom, const int n, const Vec2 &V,
+       const Real bow = 0.)
+  {
+    const Real y_mid = 0.5 * (y_top + y_bottom);
+    const auto at    = [&](const Real y) { return Vec2(x_w + bow * (y - y_mid) * (y - y_mid), y); };
+    std::vector<PanelKinematics> w;
+    for (int k = 0; k < n; ++k)
+      w.push_back({at(y_top - (y_top - y_bottom) * k / n),
+                   at(y_top - (y_top - y_bottom) * (k + 1) / n), V, V});
+    return w;
+  }
+
+  struct WallRun
+  {
+    Real E_bf;         ///< E_body/fluid at the end [J/m]
+    Real work;         ///< minus the work of the eq. (44) loads at the wall's velocity [J/m]
+    Real E_K0;         ///< E_K at t = 0 [J/m]
+    Real max_E_bf;     ///< max |E_body/fluid| over the run [J/m]
+    Real closure;      ///< eq. (28) at the end [J/m]
+    Real E_bounces;    ///< the wall bounces' part of E_bf [J/m]
+    unsigned long long n_bounces;
+  };
+
+  /** Water (a block [0, 0.2] x [0.1, 0.3] with velocity @p u, no gravity)
+   * along the wall @p w for 0.05 s. */
+  WallRun
+  run_along(const std::string &scheme, const std::vector<PanelKinematics> &w, const Vec2 &u,
+            const std::string &free_wall_ends = "open")
+  {
+    Parameters p;
+    p.scheme              = scheme;
+    p.free_wall_ends      = free_wall_ends;
+    p.gravity             = {0., 0.};
+    p.speed_of_sound      = 20.;
+    p.particle_spacing    = 0.01;
+    p.kernel_radius_ratio = 3.;
+    p.fluid_blocks        = {{{{0., 0.1}, {0.2, 0.3}}, u}};
+    Solver s(p);
+    s.initialize();
+    const unsigned int g = s.add_panel_group(w);
+    WallRun            r{0., 0., s.diagnostics().E_K, 0., 0., 0., 0};
+    while (s.time() < 0.05 - 1e-12)
+      {
+        const auto kin = s.panel_kinematics(g);
+        const Real dt  = s.stable_time_step();
+        s.step(dt);
+        for (std::size_t k = 0; k < kin.size(); ++k)
+          r.work -= dt * dot(s.panel_loads(g)[k].force_rk_mean,
+                             0.5 * (kin[k].v_begin + kin[k].v_end));
+        r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
+      }
+    r.E_bf    = s.diagnostics().E_body_fluid;
+    r.closure   = s.diagnostics().closure;
+    r.E_bounces = s.diagnostics().E_wall_bounces;
+    r.n_bounces = s.diagnostics().n_wall_bounces;
+    return r;
+  }
+} // namespace
+
+
+
+TEST(WallEnergy, WaterStreamingPastTheFreeEndsOfAFixedWallGainsNothingWithOpenEnds)
+{
+  // A fixed straight wall of three panels with two free ends (nothing
+  // continues it), the water streaming onto it and past its ends, no
+  // gravity. A fixed wall does no work. With `Free wall ends = open` the
+  // ghost pairs give the fluid none either: a particle sees the ghosts of a
+  // chain of panels only if its own projection falls on the chain
+  // (PanelBoundary::sees_ghost), so that beyond a free end no particle meets
+  // the mirror image of one whose own mirror image it does not have. With
+  // `closed` (the default) the particles past the ends meet the ghosts of
+  // those beside them: the test requires E_bf above 1e-3 of E_K(0) then
+  // (measured 3.1e-2 for Riemann, 3.0e-2 for delta-SPH after 0.05 s), so that
+  // the open rule is what it checks.
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      const auto    w      = wall(0., 0.25, 0.15, 3, Vec2());
+      const WallRun open   = run_along(scheme, w, Vec2(-1., 0.), "open");
+      const WallRun closed = run_along(scheme, w, Vec2(-1., 0.), "closed");
+      std::printf("[ %s ] E_K(0) = %.4e J/m, max |E_bf| = %.3e J/m (%.2e of E_K(0)) with open "
+                  "ends, %.3e J/m (%.2e) with closed ends; closure %.2e J/m\n",
+                  scheme.c_str(), open.E_K0, open.max_E_bf, open.max_E_bf / open.E_K0,
+                  closed.max_E_bf, closed.max_E_bf / closed.E_K0, open.closure);
+      EXPECT_LE(open.max_E_bf, 1e-12 * open.E_K0);
+      EXPECT_LE(std::abs(open.closure), 1e-12 * open.E_K0);
+      EXPECT_GT(closed.max_E_bf, 1e-3 * closed.E_K0);
+    }
+}
+
+
+
+TEST(WallEnergy, WaterBeyondAThinWallDoesNotFeelTheFluidMirroredOnItsOtherSide)
+{
+  // A thin fixed wall (x = 0, fluid on the +x side) with water on both
+  // sides, no gravity: the wet-side block moves onto the wall, the dry-side
+  // block rests 34 mm behind it, farther than a kernel radius (R = 30 mm)
+  // from the wet-side water but within one of its ghosts. A particle behind
+  // a wall's line by more than half its kernel radius does not see that
+  // wall's ghosts (either `Free wall ends`), so the loads on the wall are
+  // those without the dry-side block. (Without that rule: -194.6 against -233.1
+  // N/m after 20 steps. Fluid particles closer than R on the two sides of a
+  // thin wall still see each other: doc/theory/sph.md, section 9.)
+  for (const std::string ends : {"closed", "open"})
+    {
+      const auto run = [&](const bool dry_block) {
+        Parameters p;
+        p.scheme              = "Riemann";
+        p.free_wall_ends      = ends;
+        p.gravity             = {0., 0.};
+        p.speed_of_sound      = 20.;
+        p.particle_spacing    = 0.01;
+        p.kernel_radius_ratio = 3.;
+        p.fluid_blocks        = {{{{0., 0.}, {0.1, 0.1}}, {-0.5, 0.}}};
+        if (dry_block)
+          p.fluid_blocks.push_back({{{-0.134, 0.}, {-0.034, 0.1}}, {0., 0.}});
+        Solver s(p);
+        s.initialize();
+        const unsigned int g = s.add_panel_group(wall(0., 0.15, -0.05, 4, Vec2()));
+        for (int k = 0; k < 20; ++k)
+          s.step(s.stable_time_step());
+        Vec2 F;
+        for (const PanelLoad &l : s.panel_loads(g))
+          F += l.force;
+        return F;
+      };
+      const Vec2 alone = run(false), beside = run(true);
+      std::printf("[ %s ] load on the wall: wet side alone (%.9e, %.9e) N/m, with the dry-side "
+                  "block (%.9e, %.9e) N/m\n",
+                  ends.c_str(), alone.x, alone.y, beside.x, beside.y);
+      EXPECT_LT(alone.x, 0.); // the water pushes the wall towards -x
+      EXPECT_NEAR(beside.x, alone.x, 1e-12 * std::abs(alone.x)); // the same but for the order of the sums
+      EXPECT_NEAR(beside.y, alone.y, 1e-12 * std::abs(alone.x)); // 0 but for round-off
+    }
+}
+
+
+
+TEST(WallEnergy, AMovingStraightWallWithOpenEndsGivesTheFluidTheWorkOfItsLoads)
+{
+  // The same wall in ten panels moving into the water at 0.5 m/s while the
+  // water streams along it and past its lower end: the ghosts give the
+  // fluid exactly the work of the eq. (44) forces at the wall's velocity
+  // (their mirror pairs cancel but for the wall's part of v_G), besides the
+  // energy of the wall bounces (which exchange no force). The rule is that
+  // of the chain, not of each panel: with the free ends of each of the ten
+  // panels (a first version of it) E_bf missed that work by 1.4 %.
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      const WallRun r =
+        run_along(scheme, wall(0., 0.35, -0.05, 10, Vec2(0.5, 0.)), Vec2(0., -1.));
+      std::printf("[ %s ] E_bf = %.9e J/m (of it %llu wall bounces %.3e J/m), work of the "
+                  "loads = %.9e J/m, closure %.2e J/m\n",
+                  scheme.c_str(), r.E_bf, r.n_bounces, r.E_bounces, r.work, r.closure);
+      EXPECT_GT(r.E_bf, 0.); // the wall pushed the water
+      // Round-off (Riemann: no particle crosses the wall line). The
+      // particles that cross it within a step, less than their bounce slack,
+      // are put back at its end (delta-SPH: 4 bounces, 1.3 % of E_bf); during
+      // the stages they spend a sliver beyond the line they still see the
+      // ghosts of the others (PanelBoundary::sees_ghost's `behind`, so that
+      // the wall pushes them back) without a ghost of their own: measured 4 %
+      // of the bounces' energy.
+      const Real tol = r.n_bounces == 0 ? 1e-10 * r.max_E_bf : 0.1 * std::abs(r.E_bounces);
+      EXPECT_NEAR(r.work, r.E_bf - r.E_bounces, tol);
+      EXPECT_LE(std::abs(r.closure), 1e-10 * r.max_E_bf);
+    }
+}
