@@ -79,7 +79,8 @@ namespace fsi::app
     if (fluid)
       {
         for (const char *n : {"E_P", "E_K", "E_C", "E_V", "E_TOT", "E_M", "E_body_fluid",
-                              "closure", "v_max", "front_x", "n_particles", "n_wall_bounces"})
+                              "closure", "v_max", "front_x", "n_particles", "n_wall_bounces",
+                              "E_wall_bounces"})
           c.push_back(n);
         for (const auto &p : prm.fluid.probes)
           c.push_back(p.name + "_p");
@@ -118,7 +119,7 @@ namespace fsi::app
       {
         for (const double x : {d.E_P, d.E_K, d.E_C, d.E_V, d.E_TOT, d.E_M, d.E_body_fluid,
                                d.closure, d.v_max, d.front_x, double(d.n_particles),
-                               double(d.n_wall_bounces)})
+                               double(d.n_wall_bounces), d.E_wall_bounces})
           r.push_back(x);
         for (const auto &[name, p] : fluid->probe_values())
           r.push_back(p);
@@ -274,7 +275,8 @@ namespace fsi::app
         interface_loads.open(name);
         if (!interface_loads)
           throw RunFailure("cannot write '" + name + "'");
-        interface_loads << std::setprecision(10) << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";
+        interface_loads << std::setprecision(10)
+                        << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";
       }
     Progress progress(prm.output.progress_interval, 0., t_end);
 

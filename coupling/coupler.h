@@ -137,10 +137,11 @@ namespace fsi::coupling
       double fluid_body = 0.;
     };
 
-    /** The ledger of each panel of part @p p. body_fluid - ghost_force is the
-     * part of E_interface that the ghost pairs make (not a force times the
-     * panel's velocity), ghost_force - fluid_body the part that the CPS time
-     * levels make (the solid's loads and displacement against the fluid's). */
+    /** The ledger of each panel of part @p p. body_fluid - bounces -
+     * ghost_force is the part of E_interface that the ghost pairs make (not a
+     * force times the panel's velocity), bounces that of the wall bounces,
+     * ghost_force - fluid_body the part that the CPS time levels make (the
+     * solid's loads and displacement against the fluid's). */
     const std::vector<PanelEnergy> &panel_energies(const unsigned int p) const
     {
       return part[p].energy;

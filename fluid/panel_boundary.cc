@@ -30,7 +30,6 @@ namespace fsi::sph
     mirror.resize(n);
     wall_a.resize(n);
     wall_b.resize(n);
-
   }
 
 
@@ -50,7 +49,6 @@ namespace fsi::sph
     mirror.clear();
     wall_a.clear();
     wall_b.clear();
-
   }
 
 

@@ -184,3 +184,45 @@ TEST(WallEnergy, AMovingStraightWallWithOpenEndsGivesTheFluidTheWorkOfItsLoads)
       EXPECT_LE(std::abs(r.closure), 1e-10 * r.max_E_bf);
     }
 }
+
+
+
+TEST(WallEnergy, ACurvedFixedWallExchangesEnergyThatFallsWithTheSpacing)
+{
+  // What remains (doc/theory/sph.md section 4): a fixed wall bowed to a
+  // radius of curvature rho = 0.3 m (40 panels), the water streaming along
+  // it at 1 m/s, no gravity. Neighbours mirrored across two panels at an
+  // angle do not make mirror pairs, and the fixed wall gives the fluid
+  // energy: measured 5.9e-3 of E_K(0) in 0.05 s at dx = 10 mm (R = 30 mm =
+  // rho / 10) and 1.4e-3 at 5 mm, as (R / rho)^2. The test requires it to be
+  // there (above 1e-3) and to fall with the spacing by at least 1.5, so that
+  // a change of the ghosts at joints shows here.
+  Real share[2];
+  for (int level = 0; level < 2; ++level)
+    {
+      Parameters p;
+      p.scheme              = "Riemann";
+      p.free_wall_ends      = "open";
+      p.gravity             = {0., 0.};
+      p.speed_of_sound      = 20.;
+      p.particle_spacing    = level == 0 ? 0.01 : 0.005;
+      p.kernel_radius_ratio = 3.;
+      p.fluid_blocks        = {{{{0., 0.}, {0.2, 0.3}}, {0., -1.}}};
+      Solver s(p);
+      s.initialize();
+      // x = -bow (y - 0.15)^2 - 1 mm: curvature 2 bow at the middle.
+      s.add_panel_group(wall(-0.001, 0.35, -0.05, 40, Vec2(), -1. / (2. * 0.3)));
+      const Real ek0     = s.diagnostics().E_K;
+      Real       max_ebf = 0.;
+      while (s.time() < 0.05 - 1e-12)
+        {
+          s.step(s.stable_time_step());
+          max_ebf = std::max(max_ebf, std::abs(s.diagnostics().E_body_fluid));
+        }
+      share[level] = max_ebf / ek0;
+      std::printf("dx = %.3f m: max |E_bf| = %.3e of E_K(0), closure %.2e J/m\n",
+                  p.particle_spacing, share[level], s.diagnostics().closure);
+    }
+  EXPECT_GT(share[0], 1e-3);
+  EXPECT_GT(share[0], 1.5 * share[1]);
+}

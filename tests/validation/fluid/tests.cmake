@@ -54,7 +54,8 @@ set_tests_properties(validation.fluid.dam_break_dx4mm_Riemann PROPERTIES
 
 # Self-convergence of the front (Riemann-MUSCL, 4, 2 and 1 mm, no time shift):
 # it changes less from 2 to 1 mm than from 4 to 2 mm (mean |dZ| over T in
-# [0.4, 3]); the observed order is printed. The 1 mm run takes about 15 min.
+# [0.4, 3]); the observed order is printed. The 1 mm run takes about 10 min.
+# It fails today: 0.01926 against 0.01918 (order -0.01; doc/validation/fluid.md).
 fsi_add_case_test(NAME long.fluid.dam_break_dx1mm_Riemann
   PRM prm/fluid/dam_break.prm
   LABELS long fluid
