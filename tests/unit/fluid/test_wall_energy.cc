@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Ghost pairs and the wall's energy (doc/theory/sph.md, "Ghost pairs and the
 // wall's energy"): the power the ghosts give the fluid, eq. (40), against the
-// work of the eq. (44) panel loads, for walls with free ends.
+// work of the eq. (44) panel loads, for walls with free ends, thin walls and
+// curved walls.
 #include "fluid/solver.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 using namespace fsi::sph;
 
@@ -22,7 +22,9 @@ namespace
        const Real bow = 0.)
   {
     const Real y_mid = 0.5 * (y_top + y_bottom);
-    const auto at    = [&](const Real y) { return Vec2(x_w + bow * (y - y_mid) * (y - y_mid), y); };
+    const auto at    = [&](const Real y) {
+      return Vec2(x_w + bow * (y - y_mid) * (y - y_mid), y);
+    };
     std::vector<PanelKinematics> w;
     for (int k = 0; k < n; ++k)
       w.push_back({at(y_top - (y_top - y_bottom) * k / n),
@@ -38,7 +40,7 @@ namespace
     Real max_E_bf;     ///< max |E_body/fluid| over the run [J/m]
     Real closure;      ///< eq. (28) at the end [J/m]
     Real E_bounces;    ///< the wall bounces' part of E_bf [J/m]
-    unsigned long long n_bounces;
+    unsigned long long n_bounces; ///< their number
   };
 
   /** Water (a block [0, 0.2] x [0.1, 0.3] with velocity @p u, no gravity)
@@ -69,7 +71,7 @@ namespace
                              0.5 * (kin[k].v_begin + kin[k].v_end));
         r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
       }
-    r.E_bf    = s.diagnostics().E_body_fluid;
+    r.E_bf      = s.diagnostics().E_body_fluid;
     r.closure   = s.diagnostics().closure;
     r.E_bounces = s.diagnostics().E_wall_bounces;
     r.n_bounces = s.diagnostics().n_wall_bounces;
