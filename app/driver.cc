@@ -436,6 +436,8 @@ namespace fsi::app
     history.write_hdf5();
     progress.finish(step, time());
     log << "steps: " << step;
+    if (fluid)
+      log << ", neighbour list rebuilds: " << fluid->phase_times().neighbor_list_builds;
     if (solid)
       log << ", Newton iterations: " << newton_total << ", factorizations: " << factorizations;
     log << ", wall time: " << progress.elapsed() << " s, peak memory: " << peak_memory_mib()

@@ -5,6 +5,7 @@ add_library(fsi_fluid STATIC
   energy_ledger.cc
   kernel_wendland_c2.cc
   panel_boundary.cc
+  panel_sweep.cc
   parameters.cc
   particle_generator.cc
   particle_set.cc

@@ -9,6 +9,7 @@
 #include "fluid/cell_list.h"
 #include "fluid/equation_of_state.h"
 #include "fluid/errors.h"
+#include "fluid/panel_sweep.h"
 
 #include <algorithm>
 #include <sstream>
@@ -217,31 +218,6 @@ namespace fsi::sph
 
   namespace
   {
-    /** If the path x_before -> x_after of a step went from the wet side of
-     * a panel (geometry @p before at its start, @p after at its end) to its
-     * dry side through the panel, not past its ends: the final signed
-     * distance (< 0). Otherwise +1. */
-    Real
-    crossing_depth(const PanelGeometry &before,
-                   const PanelGeometry &after,
-                   const Vec2          &x_before,
-                   const Vec2          &x_after)
-    {
-      const Real d0 = dot(x_before - before.a, before.normal);
-      const Real d1 = dot(x_after - after.a, after.normal);
-      if (!(d0 >= 0. && d1 < 0.))
-        return 1.;
-      // Where the path meets the panel line, in the panel's coordinate.
-      const Real w  = d0 / (d0 - d1);
-      const Vec2 xc = x_before + w * (x_after - x_before);
-      const Vec2 a  = before.a + w * (after.a - before.a);
-      const Vec2 b  = before.b + w * (after.b - before.b);
-      const Real s  = dot(xc - a, b - a) / norm_square(b - a);
-      return s >= 0. && s <= 1. ? d1 : 1.;
-    }
-
-
-
     /** A panel a particle is mirrored across. */
     struct Candidate
     {
@@ -479,20 +455,31 @@ namespace fsi::sph
     result.panel_energy.assign(after.size(), 0.);
     // Find (in parallel) the panel each particle slipped through, if any.
     // One pass serves the crossing check too: deeper crossings are flagged.
+    // Only the panels whose swept region a path meets can be crossed by it
+    // (SweptPanelIndex), tested in ascending order as over all panels.
     std::vector<std::int32_t> through(n, -1);
     bool                      deeper = false;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(|| : deeper)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k = 0; k < after.size(); ++k)
+    SweptPanelIndex           index;
+    index.build(before, after, x_before, x_after, n);
+#pragma omp parallel reduction(|| : deeper)
+    {
+      std::vector<std::uint32_t> near;
+#pragma omp for schedule(dynamic, 1024)
+      for (std::size_t i = 0; i < n; ++i)
         {
-          const Real d1 = crossing_depth(before[k], after[k], x_before[i], x_after[i]);
-          if (!(d1 < 0.))
-            continue;
-          if (d1 < -slack[i])
-            deeper = true;
-          else if (through[i] < 0)
-            through[i] = static_cast<std::int32_t>(k);
+          index.candidates(i, near);
+          for (const std::uint32_t k : near)
+            {
+              const Real d1 = crossing_depth(before[k], after[k], x_before[i], x_after[i]);
+              if (!(d1 < 0.))
+                continue;
+              if (d1 < -slack[i])
+                deeper = true;
+              else if (through[i] < 0)
+                through[i] = static_cast<std::int32_t>(k);
+            }
         }
+    }
     result.deeper_crossing = deeper;
     // Apply them in particle order.
     for (std::size_t i = 0; i < n; ++i)
@@ -531,12 +518,21 @@ namespace fsi::sph
                                 const Real                        time) const
   {
     // Smallest offending particle index: deterministic message.
-    std::size_t bad = n, bad_panel = 0;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(min : bad)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k = 0; k < after.size(); ++k)
-        if (crossing_depth(before[k], after[k], x_before[i], x_after[i]) < 0.)
-          bad = std::min(bad, i);
+    std::size_t     bad = n, bad_panel = 0;
+    SweptPanelIndex index;
+    index.build(before, after, x_before, x_after, n);
+#pragma omp parallel reduction(min : bad)
+    {
+      std::vector<std::uint32_t> near;
+#pragma omp for schedule(dynamic, 1024)
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          index.candidates(i, near);
+          for (const std::uint32_t k : near)
+            if (crossing_depth(before[k], after[k], x_before[i], x_after[i]) < 0.)
+              bad = std::min(bad, i);
+        }
+    }
     if (bad == n)
       return;
     for (std::size_t k = 0; k < after.size(); ++k)

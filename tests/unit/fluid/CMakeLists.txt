@@ -9,6 +9,7 @@ add_executable(test_fluid
   test_hydrostatic.cc
   test_kernel.cc
   test_panel_boundary.cc
+  test_panel_sweep.cc
   test_particle_generator.cc
   test_parameters.cc
   test_riemann.cc
