@@ -83,6 +83,12 @@ namespace fsi::app
                       "C_0 of eq. (8) [m/s].");
     prm.declare_entry("Gravity", to_string(d.gravity.x) + ", " + to_string(d.gravity.y),
                       Patterns::List(Patterns::Double(), 2, 2), "Body acceleration [m/s^2].");
+    prm.declare_entry("Potential energy datum",
+                      to_string(d.potential_datum.x) + ", " + to_string(d.potential_datum.y),
+                      Patterns::List(Patterns::Double(), 2, 2),
+                      "The point (x, y) of zero potential energy: E_P = -sum m g . (x - datum) "
+                      "[m]. Sets the level of E_P and E_TOT (and so E_interface / E_TOT), "
+                      "nothing else: e.g. the tank floor, for a positive E_TOT.");
     prm.declare_entry("Particle spacing", to_string(d.particle_spacing), Patterns::Double(),
                       "Reference particle spacing Delta x of the case, outside every resolution "
                       "zone [m].");
@@ -155,6 +161,7 @@ namespace fsi::app
     p.reference_density = prm.get_double("Reference density");
     p.speed_of_sound    = prm.get_double("Speed of sound");
     const std::string g = prm.get("Gravity");
+    const std::string datum = prm.get("Potential energy datum");
     p.particle_spacing    = prm.get_double("Particle spacing");
     p.kernel_radius_ratio = prm.get_double("Kernel radius ratio");
     p.cfl                 = prm.get_double("CFL number");
@@ -174,6 +181,8 @@ namespace fsi::app
 
     const auto gv = numbers(g, "Gravity", 2);
     p.gravity     = {gv[0], gv[1]};
+    const auto dv     = numbers(datum, "Potential energy datum", 2);
+    p.potential_datum = {dv[0], dv[1]};
     if (reorder < 1)
       throw EntryError("Fluid/Reorder interval", "must be at least 1");
     p.reorder_interval = static_cast<unsigned int>(reorder);

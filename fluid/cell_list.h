@@ -75,13 +75,20 @@ namespace fsi::sph
     {
       int cx, cy;
       cell_coordinates(x, cx, cy);
-      const int K = static_cast<int>(0.5 * factor * (R + max_radius) / size) + 1;
+      const Real reach_max = 0.5 * factor * (R + max_radius);
+      const int  K         = static_cast<int>(reach_max / size) + 1;
+      const int  jx0 = std::max(cx - K, 0), jx1 = std::min(cx + K, n_x - 1);
       for (int jy = std::max(cy - K, 0); jy <= std::min(cy + K, n_y - 1); ++jy)
         {
           const Real y0 = origin.y + jy * size;
           const Real dy = std::max({y0 - x.y, x.y - (y0 + size), Real(0.)});
           const std::size_t row = static_cast<std::size_t>(jy) * n_x;
-          for (int jx = std::max(cx - K, 0); jx <= std::min(cx + K, n_x - 1); ++jx)
+          // A row out of reach, or empty over the range (its cells are
+          // contiguous in `sorted`), is skipped whole: the same cells are
+          // visited, far fewer tested (ghosts: mostly empty cells).
+          if (!(dy < reach_max) || cell_start[row + jx0] == cell_start[row + jx1 + 1])
+            continue;
+          for (int jx = jx0; jx <= jx1; ++jx)
             {
               const std::size_t c = row + jx;
               if (cell_start[c] == cell_start[c + 1])

@@ -52,7 +52,7 @@ namespace fsi::sph
     void
     end_step(Real dt);
 
-    Real E_P  = 0.; ///< potential energy, from y = 0 of the case [J/m]
+    Real E_P  = 0.; ///< potential energy, from the case's datum [J/m]
     Real E_K  = 0.; ///< kinetic energy [J/m]
     Real E_C  = 0.; ///< reversible compressible energy [J/m]
     Real E_V  = 0.; ///< irreversible (numerical) internal energy [J/m]

@@ -166,6 +166,9 @@ namespace fsi::sph
     require_positive(speed_of_sound, "Speed of sound", "the speed of sound C_0");
     if (!finite(gravity))
       throw InputError("Gravity", "must be a finite vector, but is " + str(gravity) + ".");
+    if (!finite(potential_datum))
+      throw InputError("Potential energy datum",
+                       "must be a finite point, but is " + str(potential_datum) + ".");
     require_positive(particle_spacing, "Particle spacing", "the particle spacing");
     if (!(std::isfinite(kernel_radius_ratio) && kernel_radius_ratio >= 2.
           && kernel_radius_ratio <= 8.))

@@ -93,6 +93,9 @@ namespace fsi::sph
     Real speed_of_sound = 30.;
     /** `Gravity`: the body force per unit mass g [m/s^2]. */
     Vec2 gravity{0., -9.81};
+    /** `Potential energy datum`: the point where E_P = -sum m g . (x - datum)
+     * is zero [m]. Only the level of E_P (and E_TOT) depends on it. */
+    Vec2 potential_datum{0., 0.};
 
     /** `Particle spacing`: the reference Delta x of the case, used outside
      * every resolution zone [m]. */

@@ -37,6 +37,12 @@ namespace fsi::sph
      * larger skin means fewer rebuilds but more candidates to test at every
      * stage ((1 + skin)^2 per neighbour). Only speed depends on it. */
     constexpr Real verlet_skin_ratio = 0.15;
+
+    /** Mixed radii: a particle's skin also covers the distance it travels
+     * in this many steps at its speed at the build (at most its radius), so
+     * the fast few (a 300 m/s jet moves 0.075 R per step at 1 mm) do not
+     * force a rebuild every step or two. Only speed depends on it. */
+    constexpr Real verlet_skin_steps = 8.;
   } // namespace
 
 
@@ -190,15 +196,16 @@ namespace fsi::sph
           }
         else
           {
-            // Mixed radii: the skin of particle i is verlet_skin_ratio R_i
-            // (that of a pair the mean of its two), so a pair with
-            // r_ij < R_ij now had r_ij < (1 + ratio) R_ij at the build while
-            // every particle has moved by less than half its own skin.
-            Real q = 0.;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(max : q)
+            // Mixed radii: particle i has its own skin s_i (verlet_skin_i,
+            // set at the build), a pair the sum of its two, so a pair with
+            // r_ij < R_ij now had r_ij < R_ij + s_i + s_j at the build while
+            // every particle has moved by less than its own skin.
+            bool moved = false;
+#pragma omp parallel for schedule(dynamic, 1024) reduction(|| : moved)
             for (std::size_t i = 0; i < n; ++i)
-              q = std::max(q, norm_square(all_x[i] - x_verlet[i]) / (all_R[i] * all_R[i]));
-            rebuild = !(4. * q < verlet_skin_ratio * verlet_skin_ratio);
+              if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
+                moved = true;
+            rebuild = moved;
           }
       }
     if (!rebuild)
@@ -213,8 +220,21 @@ namespace fsi::sph
         // Cells of the finest radius; a particle visits only the cells that
         // can hold a candidate (its own radius and theirs): the fine
         // particles do not scan cells sized for the coarsest.
-        cells.build_graded(all_x, all_R, n, radius_min, 64 * n + 1000000);
-        candidates.build(cells, all_x, all_R, n, 0., verlet_skin_ratio);
+        // Skins s_i = max(verlet_skin_ratio R_i / 2, verlet_skin_steps dt
+        // |v_i|), at most R_i; the candidates are the pairs with
+        // r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
+        verlet_skin_i.resize(n);
+        verlet_reach.resize(n);
+#pragma omp parallel for schedule(dynamic, 1024)
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const Real s = std::min(all_R[i], std::max(0.5 * verlet_skin_ratio * all_R[i],
+                                                       verlet_skin_steps * step_dt * norm(all_v[i])));
+            verlet_skin_i[i] = s;
+            verlet_reach[i]  = all_R[i] + 2. * s;
+          }
+        cells.build_graded(all_x, verlet_reach, n, radius_min, 64 * n + 1000000);
+        candidates.build(cells, all_x, verlet_reach, n);
       }
     // The largest radius among each particle's candidates and itself: no
     // particle of a larger radius is within reach of it, nor of its ghosts
@@ -285,6 +305,7 @@ namespace fsi::sph
   {
     if (!(dt > 0.) || !std::isfinite(dt))
       throw RuntimeError("step: the time step must be positive and finite");
+    step_dt = dt;
     const double      t_start = omp_get_wtime();
     const auto        phases  = [this]() {
       return times.stage_setup + times.ghosts + times.cells + times.gradients
@@ -579,7 +600,7 @@ namespace fsi::sph
             const Real mi = fluid.mass[i];
             const Real v2 = norm_square(fluid.velocity[i]);
             ek[b] += 0.5 * mi * v2;
-            ep[b] -= mi * dot(prm.gravity, fluid.position[i]);
+            ep[b] -= mi * dot(prm.gravity, fluid.position[i] - prm.potential_datum);
             m[b] += mi;
             mom[b] += mi * fluid.velocity[i];
             vmax2 = std::max(vmax2, v2);

@@ -62,7 +62,7 @@ namespace fsi::sph
     Real E_body_fluid = 0.; ///< eq. (29) / (40) integrated [J/m]
     Real closure = 0.;      ///< (E_TOT - E_TOT(0)) - E_body_fluid, eq. (28) [J/m]
     Real E_K_state = 0.;    ///< sum 1/2 m v^2 from the particles [J/m]
-    Real E_P_state = 0.;    ///< -sum m g . x from the particles [J/m]
+    Real E_P_state = 0.;    ///< -sum m g . (x - datum) from the particles [J/m]
     Real mass = 0.;         ///< sum m_i [kg/m]
     Vec2 momentum;          ///< sum m_i v_i [kg/s per m]
     Vec2 boundary_force;    ///< force of the ghosts on the fluid at the first
@@ -329,6 +329,11 @@ namespace fsi::sph
     std::vector<Vec2> x_verlet;
     bool              candidates_valid = false;
     Real              verlet_skin      = 0.;
+    /** Mixed radii: each particle's skin at the last build [m] and its
+     * reach R_i + 2 s_i. */
+    std::vector<Real> verlet_skin_i;
+    std::vector<Real> verlet_reach;
+    Real              step_dt = 0.; ///< the time step being taken [s]
     /** Per fluid particle, the largest radius among its candidates and itself
      * (mixed radii: the reach of its ghosts). */
     std::vector<Real> partner_radius;

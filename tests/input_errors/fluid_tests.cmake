@@ -23,3 +23,5 @@ fsi_add_input_error_test(NAME input_error.fluid.zone_not_graded PRM input_errors
   REGEX "fluid_zone_not_graded\\.prm:17: Fluid/Resolution zones: zone 1 has spacing 0\\.0025 inside a spacing of 0\\.01: the ratio must not exceed 2")
 fsi_add_input_error_test(NAME input_error.fluid.wall_velocities_count PRM input_errors/fluid_wall_velocities_count.prm
   REGEX "fluid_wall_velocities_count\\.prm:17: Fluid/Wall velocities: expected one velocity per wall \\(2\\), got 1")
+fsi_add_input_error_test(NAME input_error.fluid.bad_potential_datum PRM input_errors/fluid_bad_potential_datum.prm
+  REGEX "fluid_bad_potential_datum\\.prm:14: ")

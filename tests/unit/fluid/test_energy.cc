@@ -2,6 +2,7 @@
 // The energy ledger of section 3: closure of eq. (28), E_body/fluid = 0 at
 // fixed flat walls without gravity, and a moving piston driven through the
 // panel interface (work and momentum of the eq. (44) forces).
+#include "fluid/errors.h"
 #include "fluid/solver.h"
 
 #include "cases.h"
@@ -228,4 +229,41 @@ TEST(EnergyLedger, PistonWorkEqualsBodyFluidEnergyAndForcesBalanceMomentum)
       // eq. (1): the piston sees a positive averaged pressure while pushing.
       EXPECT_GT(pressure_avg_max, 0.);
     }
+}
+
+TEST(EnergyLedger, ThePotentialEnergyDatumShiftsEPByMassTimesGDotDatumAndNothingElse)
+{
+  // E_P = -sum m g . (x - datum): moving the datum adds M g . datum to E_P and
+  // E_TOT at every step; the motion, E_K and the closure are the same.
+  Parameters a = test::dam_break("Riemann");
+  Parameters b = a;
+  b.potential_datum = {0.3, -1.0};
+  Solver sa(a), sb(b);
+  sa.initialize();
+  sb.initialize();
+  Real mass = 0.;
+  for (std::size_t i = 0; i < sa.particles().n_owned(); ++i)
+    mass += sa.particles().mass[i];
+  const Real shift = mass * dot(a.gravity, b.potential_datum);
+  EXPECT_GT(shift, 0.);
+  for (int step = 0; step < 20; ++step)
+    {
+      const Real dt = sa.stable_time_step();
+      sa.step(dt);
+      sb.step(dt);
+    }
+  const Diagnostics da = sa.diagnostics(), db = sb.diagnostics();
+  EXPECT_NEAR(db.E_P - da.E_P, shift, 1e-12 * std::abs(shift));
+  EXPECT_NEAR(db.E_TOT - da.E_TOT, shift, 1e-12 * std::abs(shift));
+  EXPECT_EQ(db.E_K, da.E_K);
+  EXPECT_NEAR(db.closure, da.closure, 1e-12 * std::abs(db.E_TOT));
+  for (std::size_t i = 0; i < sa.particles().n_owned(); ++i)
+    ASSERT_EQ(sa.particles().position[i], sb.particles().position[i]);
+}
+
+TEST(EnergyLedger, APotentialEnergyDatumThatIsNotFiniteIsAnInputError)
+{
+  Parameters p      = test::dam_break("Riemann");
+  p.potential_datum = {0., std::nan("")};
+  EXPECT_THROW(Solver{p}, InputError);
 }
