@@ -437,6 +437,71 @@ def cmd_converges(a):
     return closer and below
 
 
+def cmd_agree(a):
+    """Two runs of one case agree: the RMS over time (up to --t-max) of the
+    difference of --column, the other run interpolated at this run's rows,
+    over the other run's peak |value|, at most --rtol."""
+    h, o = read_history(a.history), read_history(a.against)
+    t_max = min(a.t_max, h["time"][-1], o["time"][-1])
+    sel = h["time"] <= t_max + 1e-12
+    y = h[a.column][sel]
+    y_o = np.interp(h["time"][sel], o["time"], o[a.column])
+    peak = np.max(np.abs(o[a.column][o["time"] <= t_max + 1e-12]))
+    e = math.sqrt(np.mean((y - y_o) ** 2)) / peak
+    print(f"{a.column} of {a.history} against {a.against} up to t = {t_max:.6g} s: "
+          f"RMS difference / peak = {100 * e:.3f} % (allowed {100 * a.rtol:.2f} %)")
+    return e <= a.rtol
+
+
+def roughness(h, column, t_from, t_to, width):
+    """RMS of a column minus its running mean over --width seconds (the
+    high-frequency part), over the RMS of the column, in [t_from, t_to]."""
+    t, y = window(h, column, t_from, t_to)
+    dt = float(np.median(np.diff(t)))
+    k = max(3, int(round(width / dt)) | 1)  # odd number of rows
+    if len(y) < 2 * k:
+        raise ValueError(f"[{t_from}, {t_to}] holds {len(y)} rows, fewer than twice the "
+                         f"running mean's {k}")
+    smooth = np.convolve(y, np.ones(k) / k, mode="valid")
+    high = y[k // 2: k // 2 + len(smooth)] - smooth
+    return math.sqrt(np.mean(high ** 2)) / math.sqrt(np.mean(y ** 2)), k
+
+
+def cmd_roughness(a):
+    """The high-frequency content of --column (roughness()) over
+    [--from, --to]: at most --below, or at least --factor times that of the
+    --against run (an instability: the paper's Fig. 16)."""
+    h = read_history(a.history)
+    r, k = roughness(h, a.column, a.t_from, a.t_to, a.width)
+    print(f"{a.history}: RMS of {a.column} minus its {k}-row running mean ({a.width:g} s) / "
+          f"RMS of {a.column} over t in [{a.t_from}, {a.t_to}] s = {r:.4e}")
+    ok = True
+    if a.below is not None:
+        ok = ok and r <= a.below
+        print(f"  required at most {a.below:.4e}")
+    if a.against is not None:
+        r_o, _ = roughness(read_history(a.against), a.column, a.t_from, a.t_to, a.width)
+        print(f"  {a.against}: {r_o:.4e}; ratio {r / r_o:.3f} (required at least {a.factor})")
+        ok = ok and r >= a.factor * r_o
+    return ok
+
+
+def cmd_smaller(a):
+    """max |--column| over [--from, --to] of this run at most --factor times
+    that of the --against run (e.g. the interface energy of one load method
+    against another's)."""
+    def maxabs(path):
+        t, y = window(read_history(path), a.column, a.t_from, a.t_to)
+        i = int(np.argmax(np.abs(y)))
+        return abs(y[i]), t[i]
+    m, tm = maxabs(a.history)
+    o, to = maxabs(a.against)
+    print(f"max |{a.column}| over t in [{a.t_from}, {a.t_to}] s: {a.history}: {m:.4e} "
+          f"(t = {tm:.4g} s); {a.against}: {o:.4e} (t = {to:.4g} s); ratio {m / o:.4f} "
+          f"(allowed {a.factor})")
+    return m <= a.factor * o
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -555,11 +620,36 @@ def main():
     lg = sub.add_parser("ledger")
     lg.add_argument("history")
     lg.add_argument("--rtol", type=float, required=True)
+    ag = sub.add_parser("agree")
+    ag.add_argument("history")
+    ag.add_argument("--against", required=True, help="the other run's history.csv")
+    ag.add_argument("--column", required=True)
+    ag.add_argument("--t-max", dest="t_max", type=float, default=math.inf)
+    ag.add_argument("--rtol", type=float, required=True)
+    ro = sub.add_parser("roughness")
+    ro.add_argument("history")
+    ro.add_argument("--column", required=True)
+    ro.add_argument("--from", dest="t_from", type=float, required=True)
+    ro.add_argument("--to", dest="t_to", type=float, required=True)
+    ro.add_argument("--width", type=float, required=True, help="running mean's width [s]")
+    ro.add_argument("--below", type=float)
+    ro.add_argument("--against", help="another run's history.csv (with --factor)")
+    ro.add_argument("--factor", type=float)
+    sm = sub.add_parser("smaller")
+    sm.add_argument("history")
+    sm.add_argument("--against", required=True, help="the other run's history.csv")
+    sm.add_argument("--column", required=True)
+    sm.add_argument("--from", dest="t_from", type=float, default=-math.inf)
+    sm.add_argument("--to", dest="t_to", type=float, default=math.inf)
+    sm.add_argument("--factor", type=float, required=True)
     a = p.parse_args()
     if a.cmd == "slope" and a.rtol is None and (a.min is None or a.max is None):
         p.error("slope needs --rtol or both --min and --max")
     if a.cmd == "window-mean" and (a.reference is None) == (a.expected is None):
         p.error("window-mean needs exactly one of --reference and --expected")
+    if a.cmd == "roughness" and (a.below is None and a.against is None
+                                 or (a.against is None) != (a.factor is None)):
+        p.error("roughness needs --below, or --against with --factor")
     try:
         ok = {"frequency": cmd_frequency, "constant": cmd_constant, "bound": cmd_bound,
               "ratio": cmd_ratio, "value": cmd_value,
@@ -568,7 +658,8 @@ def main():
               "envelope": cmd_envelope, "falls": cmd_falls,
               "peak": cmd_peak, "slope": cmd_slope, "window-mean": cmd_window_mean,
               "reference": cmd_reference, "ledger": cmd_ledger,
-              "converges": cmd_converges}[a.cmd](a)
+              "converges": cmd_converges, "agree": cmd_agree,
+              "roughness": cmd_roughness, "smaller": cmd_smaller}[a.cmd](a)
     except (OSError, KeyError, ValueError) as e:
         print(f"check_history: error: {e}", file=sys.stderr)
         sys.exit(2)

@@ -217,14 +217,17 @@ set(scolan_data ${CMAKE_SOURCE_DIR}/tests/data/scolan)
 # is largest after 1.8 ms), eq. (28) closure inside the coupled run, and the
 # global ledger of the paper's Fig. 13: dE_F+S = E_outside (the work of the
 # imposed 30 m/s) + E_interface - E_S_dissipated (Newmark alpha_s = -0.3), at
-# every row to 1e-6 of max |dE_F+S| (measured 5e-11: the history's digits).
+# every row to 1e-6 of max |dE_F+S| (measured 5e-11: the history's digits);
+# and |E_interface / E_TOT| below 1 % all through (force-conservative loads,
+# E_P from the tank floor; measured 0.25 %; averaged pressures: 5.1 % at 2 mm).
 fsi_add_case_test(NAME validation.coupled.scolan_dx4mm
   PRM prm/coupled/scolan_wedge.prm
   LABELS validation coupled
   SET "Fluid/Particle spacing=0.064" "${scolan_zones_4mm}" "Output/Field output interval=5e-4"
   CHECKS "peak --column mid_deflection --min-value 0.002 --t-min 1.8e-3 --t-max 2.5e-3"
          "ledger --rtol 1e-6"
-         "ratio --numerator closure --denominator E_M --below 1e-6")
+         "ratio --numerator closure --denominator E_M --below 1e-6"
+         "bound --column E_interface_over_E_TOT --stat maxabs --below 0.01")
 
 # Long: 2 mm and 1 mm at the body. The story and the ledger as in CI; then,
 # printed and asserted, the midpoint deflection against the semi-analytic
@@ -259,3 +262,92 @@ foreach(level "2mm;0.032;${scolan_zones_2mm}" "1mm;0.016;")
   set_tests_properties(long.coupled.scolan_dx${tag}_goal PROPERTIES
     LABELS "long;coupled;goal" FIXTURES_REQUIRED scolan_dx${tag}_output)
 endforeach()
+
+# The alpha_s study of the paper's Figs. 14-16 (section 4.1), at 2 mm at the
+# body, with the paper's averaged-pressure loads (eq. 1): Newmark and HHT,
+# alpha_s = -0.05, -0.1, -0.3 (doc/validation/scolan.md, "alpha_s"). Each run
+# checks the ledger and the eq. (28) closure; the paper's statements are
+# tests of their own:
+#  - "no influence on the solution for alpha_s < -0.05 with the Newmark
+#    scheme": Newmark -0.1 and -0.3 agree, the midpoint deflection to 1 % of
+#    its peak (RMS over the run; a tenth of its 11.8 % error against the
+#    semi-analytic curve at this resolution), Fy to 2 % (measured 0.24 % and
+#    1.12 %; -0.05 against -0.3: 1.61 % and 1.44 %);
+#  - "instabilities appear" with HHT -0.05 (high-frequency Fy, Fig. 16): its
+#    Fy's high-frequency content (RMS of Fy minus its 0.1 ms running mean,
+#    over RMS Fy, 1-2.5 ms) at least twice that of HHT -0.3. Measured 1.27
+#    times (0.0219 against 0.0173; HHT -0.1: 1.24, Newmark -0.3: 1.02) and
+#    E_interface / E_TOT -0.38 % at the end (HHT -0.3: +0.16 %): at 2 mm the
+#    run is stable and the test FAILS (the paper's study is at 1 mm);
+#  - section 5: with force-conservative loads "even HHT with alpha_s = -0.05
+#    provides correct results": its deflection agrees with Newmark -0.3's
+#    (long.coupled.scolan_dx2mm) to 1 % (measured 0.03 %).
+set(scolan_alpha_out ${CMAKE_BINARY_DIR}/tests/output)
+foreach(scheme Newmark HHT)
+  foreach(alpha -0.05 -0.1 -0.3)
+    set(name long.coupled.scolan_alpha_${scheme}${alpha})
+    fsi_add_case_test(NAME ${name}
+      PRM prm/coupled/scolan_wedge.prm
+      LABELS long coupled
+      SET "Fluid/Particle spacing=0.032" "${scolan_zones_2mm}" "Output/Write fields=false"
+          "Coupling/Load method=averaged pressure" "Structure/Time integration/Scheme=${scheme}"
+          "Structure/Time integration/Alpha s=${alpha}"
+      CHECKS "ledger --rtol 1e-6"
+             "ratio --numerator closure --denominator E_M --below 1e-6")
+    set_tests_properties(${name} PROPERTIES FIXTURES_SETUP ${name}_output)
+  endforeach()
+endforeach()
+foreach(column_tol "mid_deflection;0.01" "Fy;0.02")
+  list(GET column_tol 0 column)
+  list(GET column_tol 1 tol)
+  add_test(NAME long.coupled.scolan_alpha_newmark_insensitive_${column}
+    COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py agree
+            ${scolan_alpha_out}/long.coupled.scolan_alpha_Newmark-0.1/history.csv
+            --against ${scolan_alpha_out}/long.coupled.scolan_alpha_Newmark-0.3/history.csv
+            --column ${column} --rtol ${tol})
+  set_tests_properties(long.coupled.scolan_alpha_newmark_insensitive_${column} PROPERTIES
+    LABELS "long;coupled" FIXTURES_REQUIRED
+    "long.coupled.scolan_alpha_Newmark-0.1_output;long.coupled.scolan_alpha_Newmark-0.3_output")
+endforeach()
+add_test(NAME long.coupled.scolan_alpha_hht005_unstable
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py roughness
+          ${scolan_alpha_out}/long.coupled.scolan_alpha_HHT-0.05/history.csv
+          --column Fy --from 1e-3 --to 2.5e-3 --width 1e-4
+          --against ${scolan_alpha_out}/long.coupled.scolan_alpha_HHT-0.3/history.csv --factor 2)
+set_tests_properties(long.coupled.scolan_alpha_hht005_unstable PROPERTIES
+  LABELS "long;coupled" FIXTURES_REQUIRED
+  "long.coupled.scolan_alpha_HHT-0.05_output;long.coupled.scolan_alpha_HHT-0.3_output")
+fsi_add_case_test(NAME long.coupled.scolan_force_conservative_hht005
+  PRM prm/coupled/scolan_wedge.prm
+  LABELS long coupled
+  SET "Fluid/Particle spacing=0.032" "${scolan_zones_2mm}" "Output/Write fields=false"
+      "Structure/Time integration/Scheme=HHT" "Structure/Time integration/Alpha s=-0.05"
+  CHECKS "ledger --rtol 1e-6"
+         "agree --against ${scolan_alpha_out}/long.coupled.scolan_dx2mm/history.csv --column mid_deflection --rtol 0.01")
+set_tests_properties(long.coupled.scolan_force_conservative_hht005 PROPERTIES
+  FIXTURES_REQUIRED scolan_dx2mm_output)
+
+# E_interface for the three load methods at 1 mm (the case as shipped, Newmark
+# alpha_s = -0.3; doc/validation/scolan.md, "Load methods"): each run checks
+# the ledger and the closure; the paper's section 5 (force- and
+# energy-conservative loads take the interface energy of averaged pressures
+# away) is asserted as max |E_interface| of the force-conservative run
+# (long.coupled.scolan_dx1mm) at most half that of averaged pressures.
+foreach(method "averaged pressure" "energy conservative")
+  string(REPLACE " " "_" tag "${method}")
+  fsi_add_case_test(NAME long.coupled.scolan_dx1mm_${tag}
+    PRM prm/coupled/scolan_wedge.prm
+    LABELS long coupled
+    SET "Output/Write fields=false" "Coupling/Load method=${method}"
+    CHECKS "ledger --rtol 1e-6"
+           "ratio --numerator closure --denominator E_M --below 1e-6")
+  set_tests_properties(long.coupled.scolan_dx1mm_${tag} PROPERTIES
+    FIXTURES_SETUP scolan_dx1mm_${tag}_output)
+endforeach()
+add_test(NAME long.coupled.scolan_dx1mm_force_conservative_interface_energy
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py smaller
+          ${scolan_alpha_out}/long.coupled.scolan_dx1mm/history.csv
+          --against ${scolan_alpha_out}/long.coupled.scolan_dx1mm_averaged_pressure/history.csv
+          --column E_interface --factor 0.5)
+set_tests_properties(long.coupled.scolan_dx1mm_force_conservative_interface_energy PROPERTIES
+  LABELS "long;coupled" FIXTURES_REQUIRED "scolan_dx1mm_output;scolan_dx1mm_averaged_pressure_output")
