@@ -291,37 +291,52 @@ namespace fsi::sph
       {
         GhostSet              &gs = block_ghosts[blk];
         thread_local std::vector<Candidate> cand;
-        thread_local std::vector<std::uint32_t> near;
+        thread_local std::vector<std::uint32_t> near, near_block;
         gs.clear();
         const std::size_t      i_begin = blk * particle_block_size;
         const std::size_t      i_end   = std::min(n, (blk + 1) * particle_block_size);
-        // The panels that can reach a particle of this block: those whose
-        // box, grown by the block's largest reach, meets the block's box
-        // (particles are stored in spatial order, so blocks are compact).
-        // The same panels in the same order as a test of every panel.
-        Vec2 lo = x[i_begin], hi = x[i_begin];
-        Real reach = 0.;
+        // The panels that can reach a particle of [i0, i1): those whose box,
+        // grown by the range's largest reach, meets the range's box
+        // (particles are stored in spatial order, so ranges are compact),
+        // taken from @p from in its (ascending) order. First for the block,
+        // then for each run of 32 of its particles (a block of cells in
+        // row-major order is a long strip: along a plate of 1 mm panels its
+        // box meets some 90 of them, a run's a sixth of that). The same
+        // panels in the same order as a test of every panel.
+        const auto panels_near = [&](const std::size_t i0, const std::size_t i1,
+                                     const auto &from, const std::size_t n_from,
+                                     std::vector<std::uint32_t> &out) {
+          Vec2 lo = x[i0], hi = x[i0];
+          Real reach = 0.;
+          for (std::size_t i = i0; i < i1; ++i)
+            {
+              lo.x  = std::min(lo.x, x[i].x);
+              lo.y  = std::min(lo.y, x[i].y);
+              hi.x  = std::max(hi.x, x[i].x);
+              hi.y  = std::max(hi.y, x[i].y);
+              const Real partner = options.partner_radius ? (*options.partner_radius)[i]
+                                                          : options.cutoff_extra;
+              reach = std::max(reach, std::max(0.5 * (R[i] + partner), R[i]));
+            }
+          out.clear();
+          for (std::size_t m = 0; m < n_from; ++m)
+            {
+              const std::uint32_t  k  = from(m);
+              const PanelGeometry &pg = geometry[k];
+              if (std::min(pg.a.x, pg.b.x) - reach <= hi.x && std::max(pg.a.x, pg.b.x) + reach >= lo.x
+                  && std::min(pg.a.y, pg.b.y) - reach <= hi.y
+                  && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
+                out.push_back(k);
+            }
+        };
+        panels_near(i_begin, i_end, [](const std::size_t m) { return static_cast<std::uint32_t>(m); },
+                    n_panels_total, near_block);
+        constexpr std::size_t run = 32;
         for (std::size_t i = i_begin; i < i_end; ++i)
           {
-            lo.x  = std::min(lo.x, x[i].x);
-            lo.y  = std::min(lo.y, x[i].y);
-            hi.x  = std::max(hi.x, x[i].x);
-            hi.y  = std::max(hi.y, x[i].y);
-            const Real partner = options.partner_radius ? (*options.partner_radius)[i]
-                                                        : options.cutoff_extra;
-            reach = std::max(reach, std::max(0.5 * (R[i] + partner), R[i]));
-          }
-        near.clear();
-        for (std::size_t k = 0; k < n_panels_total; ++k)
-          {
-            const PanelGeometry &pg = geometry[k];
-            if (std::min(pg.a.x, pg.b.x) - reach <= hi.x && std::max(pg.a.x, pg.b.x) + reach >= lo.x
-                && std::min(pg.a.y, pg.b.y) - reach <= hi.y
-                && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
-              near.push_back(static_cast<std::uint32_t>(k));
-          }
-        for (std::size_t i = i_begin; i < i_end; ++i)
-          {
+            if ((i - i_begin) % run == 0)
+              panels_near(i, std::min(i_end, i + run),
+                          [](const std::size_t m) { return near_block[m]; }, near_block.size(), near);
             const Vec2 xi     = x[i];
             const Real cutoff = 0.5 * (R[i] + (options.partner_radius ? (*options.partner_radius)[i]
                                                                      : options.cutoff_extra));
