@@ -332,17 +332,33 @@ set_tests_properties(long.coupled.scolan_force_conservative_hht005 PROPERTIES
 # the ledger and the closure; the paper's section 5 (force- and
 # energy-conservative loads take the interface energy of averaged pressures
 # away) is asserted as max |E_interface| of the force-conservative run
-# (long.coupled.scolan_dx1mm) at most half that of averaged pressures.
+# (long.coupled.scolan_dx1mm) at most half that of averaged pressures
+# (measured 394 against 16,967 J/m: 0.023), and the energy-conservative run's
+# |E_interface / E_TOT| below 0.1 % all through (measured 7e-6: eq. 48 keeps
+# epsilon inside its clamp at every step) with its deflection within 1 % of
+# the force-conservative one (measured 0.08 %). Averaged pressures: -7.3 % at
+# the end (the paper: about 7 %), the deflection 3.8 % of the peak above.
 foreach(method "averaged pressure" "energy conservative")
   string(REPLACE " " "_" tag "${method}")
+  set(extra_checks)
+  if(method STREQUAL "energy conservative")
+    set(extra_checks
+        "bound --column E_interface_over_E_TOT --stat maxabs --below 0.001"
+        "agree --against ${CMAKE_BINARY_DIR}/tests/output/long.coupled.scolan_dx1mm/history.csv --column mid_deflection --rtol 0.01")
+  endif()
   fsi_add_case_test(NAME long.coupled.scolan_dx1mm_${tag}
     PRM prm/coupled/scolan_wedge.prm
     LABELS long coupled
     SET "Output/Write fields=false" "Coupling/Load method=${method}"
     CHECKS "ledger --rtol 1e-6"
-           "ratio --numerator closure --denominator E_M --below 1e-6")
+           "ratio --numerator closure --denominator E_M --below 1e-6"
+           ${extra_checks})
   set_tests_properties(long.coupled.scolan_dx1mm_${tag} PROPERTIES
     FIXTURES_SETUP scolan_dx1mm_${tag}_output)
+  if(extra_checks)
+    set_tests_properties(long.coupled.scolan_dx1mm_${tag} PROPERTIES
+      FIXTURES_REQUIRED scolan_dx1mm_output)
+  endif()
 endforeach()
 add_test(NAME long.coupled.scolan_dx1mm_force_conservative_interface_energy
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py smaller
