@@ -367,3 +367,19 @@ add_test(NAME long.coupled.scolan_dx1mm_force_conservative_interface_energy
           --column E_interface --factor 0.5)
 set_tests_properties(long.coupled.scolan_dx1mm_force_conservative_interface_energy PROPERTIES
   LABELS "long;coupled" FIXTURES_REQUIRED "scolan_dx1mm_output;scolan_dx1mm_averaged_pressure_output")
+
+# The paper's HHT -0.05 finding at its own resolution, 1 mm (Figs. 16-17):
+# averaged-pressure loads, HHT alpha_s = -0.05 against Newmark -0.3
+# (long.coupled.scolan_dx1mm_averaged_pressure): Fy's high-frequency content
+# at least twice as large. Measured 10.2 times (0.0862 against 0.0084), the
+# oscillations growing after 1.5 ms; the solid dissipates 763 J/m against
+# 2.3; the midpoint deflection within 0.14 % all the same.
+fsi_add_case_test(NAME long.coupled.scolan_dx1mm_hht005_averaged_pressure
+  PRM prm/coupled/scolan_wedge.prm
+  LABELS long coupled
+  SET "Output/Write fields=false" "Coupling/Load method=averaged pressure"
+      "Structure/Time integration/Scheme=HHT" "Structure/Time integration/Alpha s=-0.05"
+  CHECKS "ledger --rtol 1e-6"
+         "roughness --column Fy --from 1e-3 --to 2.5e-3 --width 1e-4 --against ${CMAKE_BINARY_DIR}/tests/output/long.coupled.scolan_dx1mm_averaged_pressure/history.csv --factor 2")
+set_tests_properties(long.coupled.scolan_dx1mm_hht005_averaged_pressure PROPERTIES
+  FIXTURES_REQUIRED scolan_dx1mm_averaged_pressure_output)
