@@ -129,6 +129,7 @@ endforeach()
 # body, then 2, 4, 8 and 16 mm).
 set(scolan_zones_4mm "Fluid/Resolution zones=0, -0.8, 1.6, 0: 0.032<sc> 0, -0.4, 1.1, 0: 0.016<sc> 0, -0.2, 0.8, 0: 0.008<sc> 0, -0.1, 0.64, 0: 0.004")
 set(scolan_zones_2mm "Fluid/Resolution zones=0, -0.8, 1.6, 0: 0.016<sc> 0, -0.4, 1.1, 0: 0.008<sc> 0, -0.2, 0.8, 0: 0.004<sc> 0, -0.1, 0.64, 0: 0.002")
+set(scolan_zones_1mm "Fluid/Resolution zones=0, -0.8, 1.6, 0: 0.008<sc> 0, -0.4, 1.1, 0: 0.004<sc> 0, -0.2, 0.8, 0: 0.002<sc> 0, -0.1, 0.64, 0: 0.001")
 
 # The Scolan wedge made rigid (prm/fluid/rigid_wedge.prm) against Wagner's
 # theory for a wedge entering at constant speed (doc/validation/scolan.md):
@@ -137,12 +138,13 @@ set(scolan_zones_2mm "Fluid/Resolution zones=0, -0.8, 1.6, 0: 0.016<sc> 0, -0.4,
 #  - CI (4 mm at the body, about 30 s): the spray root, the panel of largest
 #    pressure along the face, moves at Wagner's dc/dt within 10 % over
 #    0.25-2.0 ms (measured 0.927; 0.959 at 2 mm); eq. (28) closure.
-#  - long (2 mm, about 4.5 min): the force slope and the mean keel pressure
-#    over 0.25-2.0 ms come closer to Wagner from 4 to 2 mm and stay below
-#    1.05 of it (Wagner's flat-plate model overestimates both; measured
-#    0.529 -> 0.671 and 0.723 -> 0.859).
+#  - long (2 mm, about 4.5 min; 1 mm, about 17 min): the force slope and the
+#    mean keel pressure over 0.25-2.0 ms come closer to Wagner from 4 to 2 to
+#    1 mm and stay below 1.05 of it (Wagner's flat-plate model overestimates
+#    both; measured 0.529 -> 0.671 -> 0.757 and 0.723 -> 0.859 -> 0.903;
+#    spray root 0.927 -> 0.959 -> 0.953).
 set(wagner_window "--from 2.5e-4 --to 2e-3")
-foreach(level "validation;4mm;0.064" "long;2mm;0.032")
+foreach(level "validation;4mm;0.064" "long;2mm;0.032" "long;1mm;0.016")
   list(GET level 0 label)
   list(GET level 1 tag)
   list(GET level 2 far)
@@ -164,7 +166,8 @@ foreach(m "force;slope --column Fy --expected 3.3657e9" "keel_pressure;mean --co
     COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py converges
             ${rw_out}/validation.fluid.rigid_wedge_dx4mm/history.csv
             ${rw_out}/long.fluid.rigid_wedge_dx2mm/history.csv
+            ${rw_out}/long.fluid.rigid_wedge_dx1mm/history.csv
             --metric ${how_args} --max 1.05)
   set_tests_properties(long.fluid.rigid_wedge_${what}_approaches_wagner PROPERTIES
-    LABELS "long;fluid" FIXTURES_REQUIRED "rigid_wedge_dx4mm;rigid_wedge_dx2mm")
+    LABELS "long;fluid" FIXTURES_REQUIRED "rigid_wedge_dx4mm;rigid_wedge_dx2mm;rigid_wedge_dx1mm")
 endforeach()
