@@ -11,7 +11,7 @@
  *
  *   structure_step [steps [case]]   (default 2000 steps, every case; case: a substring)
  */
-#include "bench/antoci_gate_case.h"
+#include "common/antoci_gate_case.h"
 #include "structure/solid.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -85,11 +85,11 @@ main(int argc, char **argv)
   if (wanted("table1_plate_linear"))
     run("table1_plate_linear", plate, 1e-6, steps);
   if (wanted("antoci_gate_linear"))
-    run("antoci_gate_linear", fsi::bench::antoci_gate_case("linear elastic"), 5e-5, steps);
+    run("antoci_gate_linear", fsi::testing::antoci_gate_case("linear elastic"), 5e-5, steps);
   if (wanted("antoci_gate_neo_hookean"))
-    run("antoci_gate_neo_hookean", fsi::bench::antoci_gate_case("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
+    run("antoci_gate_neo_hookean", fsi::testing::antoci_gate_case("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
   if (wanted("antoci_gate_neo_hookean_modified"))
-    run("antoci_gate_neo_hookean_modified", fsi::bench::antoci_gate_case("neo-Hookean", "when slow"), 5e-5,
+    run("antoci_gate_neo_hookean_modified", fsi::testing::antoci_gate_case("neo-Hookean", "when slow"), 5e-5,
         std::max(1u, steps / 10));
   return 0;
 }

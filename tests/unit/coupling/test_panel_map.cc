@@ -7,7 +7,7 @@
 #include "coupling/panel_map.h"
 #include "structure/parameters.h"
 #include "structure/solid.h"
-#include "../structure/test_helpers.h"
+#include "common/solid_fixtures.h"
 
 #include <gtest/gtest.h>
 

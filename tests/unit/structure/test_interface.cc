@@ -5,7 +5,7 @@
  *        consistent nodal forces from face loads.
  */
 #include "structure/solid.h"
-#include "test_helpers.h"
+#include "common/solid_fixtures.h"
 
 #include <gtest/gtest.h>
 

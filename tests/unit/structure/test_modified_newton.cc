@@ -11,9 +11,9 @@
  * fluid step): a dynamic bending in which the tangent changes with every
  * step.
  */
-#include "bench/antoci_gate_case.h"
+#include "common/antoci_gate_case.h"
 #include "structure/solid.h"
-#include "test_helpers.h"
+#include "common/solid_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ namespace
   run(const std::string &tangent, const unsigned int steps)
   {
     std::ostringstream log;
-    Solid              solid(make_parameters(fsi::bench::antoci_gate_case("neo-Hookean", tangent)), log);
+    Solid              solid(make_parameters(fsi::testing::antoci_gate_case("neo-Hookean", tangent)), log);
     solid.setup();
     GateRun r;
     for (unsigned int k = 0; k < steps; ++k)

@@ -6,7 +6,7 @@
  *        and the internal force is the gradient of the strain energy.
  */
 #include "structure/solid.h"
-#include "test_helpers.h"
+#include "common/solid_fixtures.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
  * single eigenmode with omega^2 = (K_xx + K_xy) / M_xx.
  */
 #include "structure/solid.h"
-#include "test_helpers.h"
+#include "common/solid_fixtures.h"
 
 #include <deal.II/lac/full_matrix.h>
 

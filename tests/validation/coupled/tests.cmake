@@ -42,18 +42,18 @@ fsi_add_case_test(NAME validation.coupled.antoci_dx2mm
 add_test(NAME app.coupled_interface_loads_sum
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_interface_loads.py
           ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm)
-set_tests_properties(app.coupled_interface_loads_sum PROPERTIES LABELS "unit;app;coupled"
+set_tests_properties(app.coupled_interface_loads_sum PROPERTIES LABELS "app;coupled"
   FIXTURES_REQUIRED antoci_output)
 fsi_add_case_test(NAME app.coupled_interface_loads_impulse
   PRM prm/coupled/antoci_dam_break.prm
-  LABELS unit app coupled
+  LABELS app coupled
   SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.02" "Output/History interval=0"
       "Output/Write fields=false" "Output/Interface loads=true"
   CHECKS "ratio --numerator closure --denominator E_M --below 1e-6")
 add_test(NAME app.coupled_interface_loads_impulse_check
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_interface_loads.py
           ${CMAKE_BINARY_DIR}/tests/output/app.coupled_interface_loads_impulse --every-step)
-set_tests_properties(app.coupled_interface_loads_impulse_check PROPERTIES LABELS "unit;app;coupled"
+set_tests_properties(app.coupled_interface_loads_impulse_check PROPERTIES LABELS "app;coupled"
   FIXTURES_REQUIRED antoci_interface_loads_impulse)
 set_tests_properties(app.coupled_interface_loads_impulse PROPERTIES
   FIXTURES_SETUP antoci_interface_loads_impulse)
@@ -172,7 +172,7 @@ add_test(NAME app.coupled_vtu_series_same_times
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_vtu.py
           ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm particles.pvd
           velocity pressure density volume mass id --same-times-as solid.pvd)
-set_tests_properties(app.coupled_vtu_series_same_times PROPERTIES LABELS "unit;app;coupled"
+set_tests_properties(app.coupled_vtu_series_same_times PROPERTIES LABELS "app;coupled"
   FIXTURES_REQUIRED antoci_output)
 set_tests_properties(validation.coupled.antoci_dx2mm PROPERTIES FIXTURES_SETUP antoci_output)
 
@@ -182,7 +182,7 @@ add_test(NAME app.coupled_log_time_on_failure
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_log_times.py
           ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_stability/A
           --fluid --solid --failed)
-set_tests_properties(app.coupled_log_time_on_failure PROPERTIES LABELS "unit;app;coupled"
+set_tests_properties(app.coupled_log_time_on_failure PROPERTIES LABELS "app;coupled"
   FIXTURES_REQUIRED antoci_hht_output)
 
 # log.txt ends with where the wall time went (fluid phases, solid, output):
@@ -190,7 +190,7 @@ set_tests_properties(app.coupled_log_time_on_failure PROPERTIES LABELS "unit;app
 add_test(NAME app.coupled_log_time_breakdown
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_log_times.py
           ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm --fluid --solid)
-set_tests_properties(app.coupled_log_time_breakdown PROPERTIES LABELS "unit;app;coupled"
+set_tests_properties(app.coupled_log_time_breakdown PROPERTIES LABELS "app;coupled"
   FIXTURES_REQUIRED antoci_output)
 
 # Coupling/Concurrent solid moves the solid's step onto a fluid thread (no core
@@ -205,7 +205,7 @@ add_test(NAME app.coupled_concurrent_solid_same_results
           --out ${CMAKE_BINARY_DIR}/tests/output/app.coupled_concurrent_solid_same_results
           --set "Fluid/Particle spacing=0.002" --set "Simulation/End time=0.02"
           --set "Output/History interval=0")
-set_tests_properties(app.coupled_concurrent_solid_same_results PROPERTIES LABELS "unit;app;coupled")
+set_tests_properties(app.coupled_concurrent_solid_same_results PROPERTIES LABELS "app;coupled")
 
 # The elastic wedge of Scolan (prm/coupled/scolan_wedge.prm, paper section
 # 4.1, Table 1; doc/validation/scolan.md). The case file runs dx = 1 mm at the

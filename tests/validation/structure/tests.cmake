@@ -116,16 +116,16 @@ set_tests_properties(validation.structure.rubber_curve_fit PROPERTIES LABELS "va
 
 # The driver: parameter listing and interruption.
 add_test(NAME app.print_parameters_json COMMAND fsi --print-parameters json)
-set_tests_properties(app.print_parameters_json PROPERTIES LABELS "unit;app"
+set_tests_properties(app.print_parameters_json PROPERTIES LABELS "app"
   PASS_REGULAR_EXPRESSION "\"Alpha s\"")
 add_test(NAME app.print_parameters_description COMMAND fsi --print-parameters description)
-set_tests_properties(app.print_parameters_description PROPERTIES LABELS "unit;app"
+set_tests_properties(app.print_parameters_description PROPERTIES LABELS "app"
   PASS_REGULAR_EXPRESSION "Spectral radius at infinity")
 add_test(NAME app.interrupt_keeps_output
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_interrupt.py $<TARGET_FILE:fsi>
           ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
           ${CMAKE_BINARY_DIR}/tests/output/interrupt)
-set_tests_properties(app.interrupt_keeps_output PROPERTIES LABELS "unit;app")
+set_tests_properties(app.interrupt_keeps_output PROPERTIES LABELS "app")
 
 # The VTU/PVD series opens as VTK XML with the documented fields (runs after
 # the cantilever case, whose output it reads).
@@ -133,7 +133,7 @@ add_test(NAME app.vtu_series_well_formed
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_vtu.py
           ${CMAKE_BINARY_DIR}/tests/output/validation.structure.cantilever_vibration solid.pvd
           displacement velocity von_mises pressure)
-set_tests_properties(app.vtu_series_well_formed PROPERTIES LABELS "unit;app"
+set_tests_properties(app.vtu_series_well_formed PROPERTIES LABELS "app"
   FIXTURES_REQUIRED cantilever_output)
 set_tests_properties(validation.structure.cantilever_vibration PROPERTIES
   FIXTURES_SETUP cantilever_output)

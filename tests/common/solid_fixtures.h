@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 /**
- * @file test_helpers.h
- * @brief Building structure::Parameters from prm text in unit tests.
+ * @file solid_fixtures.h
+ * @brief Fixtures shared by the structure and coupling unit tests: Parameters from prm text, a coarse gate, a relative comparison.
  */
-#pragma once
+#ifndef FSI_TESTS_COMMON_SOLID_FIXTURES_H
+#define FSI_TESTS_COMMON_SOLID_FIXTURES_H
 
 #include "structure/parameters.h"
 
@@ -56,3 +57,5 @@ end
                                          << std::abs(a - b) / scale << " > " << rtol;
   }
 } // namespace fsi::structure::testing
+
+#endif

@@ -7,12 +7,12 @@
  * "Structure" section for bench/structure_step and the modified-Newton unit
  * test.
  */
-#ifndef FSI_BENCH_ANTOCI_GATE_CASE_H
-#define FSI_BENCH_ANTOCI_GATE_CASE_H
+#ifndef FSI_TESTS_COMMON_ANTOCI_GATE_CASE_H
+#define FSI_TESTS_COMMON_ANTOCI_GATE_CASE_H
 
 #include <string>
 
-namespace fsi::bench
+namespace fsi::testing
 {
   /** @p model: Material/Model; @p tangent: Nonlinear solver/Tangent. */
   inline std::string
@@ -48,6 +48,6 @@ subsection Boundary conditions
 end
 )";
   }
-} // namespace fsi::bench
+} // namespace fsi::testing
 
 #endif
