@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # Unit tests of the deal.II solid (links fsi_structure only).
 add_executable(test_structure
+  test_banded_cholesky.cc
   test_interface.cc
   test_material.cc
   test_modified_newton.cc
