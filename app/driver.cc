@@ -10,6 +10,8 @@
 #include "app/progress.h"
 #include "fluid/errors.h"
 
+#include <deal.II/base/discrete_time.h>
+
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -20,10 +22,39 @@
 
 namespace fsi::app
 {
-  volatile bool interrupt_requested = false;
+  volatile std::sig_atomic_t interrupt_requested = 0;
 
   namespace
   {
+    /** When the next output is due: every `interval` of simulated time
+     * (every step if it is 0) and at the end. */
+    struct OutputSchedule
+    {
+      double interval;
+      double next = interval;
+
+      /** True if an output is due at @p t after a step of @p dt (@p last:
+       * the run's last step); then moves the next time past @p t. */
+      bool
+      due(const double t, const double dt, const bool last)
+      {
+        const double tol = 1e-9 * dt;
+        if (!(t >= next - tol || last))
+          return false;
+        while (next <= t + tol)
+          next += std::max(interval, dt);
+        return true;
+      }
+    };
+
+    /** A failure of a solver during a step (the run stops with what it has). */
+    bool
+    is_solver_failure(const std::exception &e)
+    {
+      return dynamic_cast<const structure::NewtonFailure *>(&e) != nullptr ||
+             dynamic_cast<const sph::RuntimeError *>(&e) != nullptr;
+    }
+
     double
     seconds_since(const std::chrono::steady_clock::time_point t0)
     {
@@ -55,6 +86,7 @@ namespace fsi::app
         try
           {
             coupler = std::make_unique<coupling::Coupler>(parameters.coupling, *solid, *fluid);
+            cps     = std::make_unique<coupling::CpsScheme>(*coupler, *fluid, *solid);
           }
         catch (const coupling::InputError &e)
           {
@@ -78,32 +110,6 @@ namespace fsi::app
 
 
 
-  Driver::MovingWallLoads
-  Driver::moving_wall_loads() const
-  {
-    // Walls are the fluid's panel groups 0, 1, ... in the order of `Walls`.
-    MovingWallLoads out;
-    for (unsigned int w = 0; w < prm.fluid.walls.size(); ++w)
-      {
-        if (!(norm(prm.fluid.walls[w].velocity) > 0.))
-          continue;
-        const auto &loads  = fluid->panel_loads(w);
-        const auto  panels = fluid->panel_kinematics(w);
-        for (std::size_t k = 0; k < loads.size(); ++k)
-          {
-            out.force += loads[k].force_rk_mean;
-            if (loads[k].n_averaged > 0 && loads[k].averaged_pressure > out.p_max)
-              {
-                out.p_max   = loads[k].averaged_pressure;
-                out.p_max_x = 0.5 * (panels[k].x_begin.x + panels[k].x_end.x);
-              }
-          }
-      }
-    return out;
-  }
-
-
-
   double
   Driver::time() const
   {
@@ -112,102 +118,24 @@ namespace fsi::app
 
 
 
-  std::vector<std::string>
-  Driver::history_columns() const
-  {
-    std::vector<std::string> c = {"time"};
-    if (solid)
-      {
-        for (const char *n : {"E_S_kin", "E_S_el", "E_S", "W_ext", "W_imposed", "E_S_dissipated",
-                              "von_mises_max"})
-          c.push_back(n);
-        for (const auto &m : prm.structure.monitor_points)
-          {
-            c.push_back(m.name + "_ux");
-            c.push_back(m.name + "_uy");
-          }
-        for (const auto &m : prm.structure.monitor_deflections)
-          c.push_back(m.name + "_deflection");
-      }
-    if (fluid)
-      {
-        for (const char *n : {"E_P", "E_K", "E_C", "E_V", "E_TOT", "E_M", "E_body_fluid",
-                              "closure", "v_max", "front_x", "n_particles", "n_wall_bounces",
-                              "E_wall_bounces"})
-          c.push_back(n);
-        for (const auto &p : prm.fluid.probes)
-          c.push_back(p.name + "_p");
-        if (has_moving_walls())
-          for (const char *n : {"Fx", "Fy", "wall_p_max", "wall_p_max_x"})
-            c.push_back(n);
-      }
-    if (coupler)
-      for (const char *n : {"E_fluid_body", "E_body_fluid_wet", "E_interface", "E_FS", "dE_FS",
-                            "E_outside", "epsilon", "Fx", "Fy", "Mz", "E_interface_over_E_TOT",
-                            "E_interface_over_E_V"})
-        c.push_back(n);
-    if (coupler)
-      for (const auto &p : prm.coupling.probes)
-        c.push_back(p.name + "_p");
-    return c;
-  }
-
-
-
-  std::vector<double>
+  History::Row
   Driver::history_row() const
   {
-    std::vector<double> r = {time()};
-    sph::Diagnostics    d;
+    // Each module's columns, (name, value) together (doc/output.md).
+    History::Row row = {{"time", time()}};
+    const auto   append = [&row](const History::Row &columns) {
+      row.insert(row.end(), columns.begin(), columns.end());
+    };
+    sph::Diagnostics d;
     if (fluid)
       d = fluid->diagnostics();
     if (solid)
-      {
-        const auto &e = solid->energies();
-        for (const double x : {e.kinetic, e.elastic, e.total(), e.w_ext, e.w_imposed,
-                               e.dissipated(solid->initial_total_energy()),
-                               solid->compute_von_mises_max()})
-          r.push_back(x);
-        for (const auto &[name, d] : solid->compute_monitor_displacements())
-          {
-            r.push_back(d[0]);
-            r.push_back(d[1]);
-          }
-        for (const auto &[name, w] : solid->compute_monitor_deflections())
-          r.push_back(w);
-      }
+      append(solid->history_columns());
     if (fluid)
-      {
-        for (const double x : {d.E_P, d.E_K, d.E_C, d.E_V, d.E_TOT, d.E_M, d.E_body_fluid,
-                               d.closure, d.v_max, d.front_x, double(d.n_particles),
-                               double(d.n_wall_bounces), d.E_wall_bounces})
-          r.push_back(x);
-        for (const auto &[name, p] : fluid->probe_values())
-          r.push_back(p);
-        if (has_moving_walls())
-          {
-            const MovingWallLoads m = moving_wall_loads();
-            for (const double x : {m.force.x, m.force.y, m.p_max, m.p_max_x})
-              r.push_back(x);
-          }
-      }
+      append(fluid->history_columns(d, has_moving_walls()));
     if (coupler)
-      {
-        // The ledger of section 2.4: E_FS = E_TOT + E_S, and
-        // dE_FS = E_interface + E_outside - E_S_dissipated (doc/output.md).
-        const auto   ie   = coupler->energies(d);
-        const auto  &se   = solid->energies();
-        const double E_FS = d.E_TOT + se.total();
-        for (const double x :
-             {ie.E_fluid_body, ie.E_body_fluid_wet, ie.E_interface, E_FS, E_FS - E_FS_at_start,
-              se.w_imposed, ie.epsilon, ie.force.x, ie.force.y, ie.moment,
-              d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.,
-              d.E_V != 0. ? ie.E_interface / d.E_V : 0.})
-          r.push_back(x);
-        for (const auto &[name, p] : coupler->probe_values())
-          r.push_back(p);
-      }
-    return r;
+      append(coupler->history_columns(d));
+    return row;
   }
 
 
@@ -257,19 +185,24 @@ namespace fsi::app
   void
   Driver::advance(const double dt)
   {
-    if (coupler)
+    if (cps)
+      cps->advance(dt);
+    else
       {
-        coupler->advance(dt);
-        return;
+        if (solid)
+          {
+            const auto t0 = std::chrono::steady_clock::now();
+            solid->advance(dt);
+            solid_seconds += seconds_since(t0);
+          }
+        if (fluid)
+          fluid->step(dt);
       }
     if (solid)
       {
-        const auto t0 = std::chrono::steady_clock::now();
-        solid->advance(dt);
-        solid_seconds += seconds_since(t0);
+        newton_total += solid->last_step().newton_iterations;
+        factorizations += solid->last_step().factorizations;
       }
-    if (fluid)
-      fluid->step(dt);
   }
 
 
@@ -294,7 +227,7 @@ namespace fsi::app
       }
     if (solid)
       {
-        const double s = coupler ? coupler->solid_seconds() : solid_seconds;
+        const double s = cps ? cps->solid_seconds() : solid_seconds;
         accounted += s;
         line << "solid " << s << " s, ";
       }
@@ -305,10 +238,9 @@ namespace fsi::app
 
 
 
-  int
-  Driver::run()
+  void
+  Driver::setup()
   {
-    const double t_end = prm.simulation.end_time;
     if (fluid)
       {
         fluid->initialize();
@@ -330,26 +262,12 @@ namespace fsi::app
     if (coupler)
       {
         coupler->initialize();
-        E_FS_at_start = fluid->diagnostics().E_TOT + solid->energies().total();
         log << "Coupling: wet boundaries";
         for (const auto &w : prm.coupling.wet_boundaries)
           log << " '" << w << "'";
         log << ", " << prm.coupling.panels_per_face << " panel(s) per face, load method '"
-            << prm.coupling.load_method_name << "', solid step ";
-        switch (coupler->solid_thread())
-          {
-            case coupling::Coupler::SolidThread::own:
-              log << "concurrent (own thread)\n";
-              break;
-            case coupling::Coupler::SolidThread::fluid_team:
-              log << "concurrent (on a fluid thread)\n";
-              break;
-            case coupling::Coupler::SolidThread::none:
-              log << "after the fluid's\n";
-              break;
-          }
+            << prm.coupling.load_method_name << "', " << cps->placement_description() << "\n";
       }
-    History  history(prm.output.directory, history_columns());
     if (coupler && prm.output.interface_loads)
       {
         const std::string name = prm.output.directory + "/interface_loads.csv";
@@ -359,90 +277,92 @@ namespace fsi::app
         interface_loads << std::setprecision(10)
                         << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";
       }
-    Progress progress(prm.output.progress_interval, 0., t_end);
+  }
 
+
+
+  void
+  Driver::write_last_state(History &history, const double wall)
+  {
     record(history);
     write_fields();
-    double       next_field   = prm.output.field_interval;
-    double       next_history = prm.output.history_interval;
-    unsigned int step         = 0;
-    unsigned int newton_total = 0, factorizations = 0;
-    int          status       = 0;
-    // The fluid's stable step is imposed (paper, section 2.3).
-    const double dt0 = fluid ? fluid->stable_time_step() : prm.simulation.time_step;
+    history.write_hdf5();
+    report_times(wall);
+  }
 
-    while (time() < t_end - 1e-6 * dt0)
+
+
+  int
+  Driver::run()
+  {
+    setup();
+    History  history(prm.output.directory);
+    Progress progress(prm.output.progress_interval, 0., prm.simulation.end_time);
+    record(history);
+    write_fields();
+    OutputSchedule history_schedule{prm.output.history_interval};
+    OutputSchedule field_schedule{prm.output.field_interval};
+
+    // The fluid's stable step is imposed on the solid (paper, section 2.3);
+    // DiscreteTime lands on the end time.
+    dealii::DiscreteTime time_control(0., prm.simulation.end_time,
+                                      fluid ? fluid->stable_time_step() :
+                                              prm.simulation.time_step);
+    while (!time_control.is_at_end() && !interrupt_requested)
       {
-        if (interrupt_requested)
-          {
-            status = 130;
-            break;
-          }
-        // Land exactly on the end time (the loop skips a sliver below 1e-6 dt).
-        double dt = fluid ? fluid->stable_time_step() : dt0;
-        if (time() + dt > t_end - 1e-6 * dt0)
-          dt = t_end - time();
+        if (fluid)
+          time_control.set_desired_next_step_size(fluid->stable_time_step());
+        const double dt = time_control.get_next_step_size();
         try
           {
             advance(dt);
           }
-        catch (const structure::NewtonFailure &e)
+        catch (const std::exception &e)
           {
-            // The solid is back at the last converged state: write it, then stop.
-            record(history);
-            write_fields();
-            history.write_hdf5();
-            report_times(progress.elapsed());
-            throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
+            if (!is_solver_failure(e))
+              throw;
+            // The solvers are at the last consistent state (the solid at its
+            // last converged one): write it, then stop.
+            write_last_state(history, progress.elapsed());
+            throw RunFailure("step " + std::to_string(time_control.get_step_number() + 1) +
+                             ": " + e.what());
           }
-        catch (const sph::RuntimeError &e)
-          {
-            record(history);
-            write_fields();
-            history.write_hdf5();
-            report_times(progress.elapsed());
-            throw RunFailure("step " + std::to_string(step + 1) + ": " + e.what());
-          }
-        ++step;
-        if (solid)
-          {
-            newton_total += solid->last_step().newton_iterations;
-            factorizations += solid->last_step().factorizations;
-          }
-        const double t    = time();
-        const double tol  = 1e-9 * dt;
-        const bool   last = t >= t_end - 1e-6 * dt0;
-        const auto t_out = std::chrono::steady_clock::now();
-        if (t >= next_history - tol || last)
-          {
-            record(history);
-            while (next_history <= t + tol)
-              next_history += std::max(prm.output.history_interval, dt);
-          }
-        if (t >= next_field - tol || last)
-          {
-            write_fields();
-            while (next_field <= t + tol)
-              next_field += std::max(prm.output.field_interval, dt);
-          }
+        time_control.advance_time();
+
+        const double t     = time();
+        const bool   last  = time_control.is_at_end();
+        const auto   t_out = std::chrono::steady_clock::now();
+        if (history_schedule.due(t, dt, last))
+          record(history);
+        if (field_schedule.due(t, dt, last))
+          write_fields();
         output_seconds += seconds_since(t_out);
-        progress.update(step, t);
+        progress.update(time_control.get_step_number(), t);
       }
-    if (status == 130)
+    // Interrupted (SIGINT, SIGTERM): what was reached is written.
+    const bool interrupted = !time_control.is_at_end();
+    if (interrupted)
       {
         record(history);
         write_fields();
       }
     history.write_hdf5();
-    progress.finish(step, time());
-    log << "steps: " << step;
+    progress.finish(time_control.get_step_number(), time());
+    report_counters(time_control.get_step_number(), progress.elapsed());
+    report_times(progress.elapsed());
+    return interrupted ? 130 : 0;
+  }
+
+
+
+  void
+  Driver::report_counters(const unsigned int steps, const double wall) const
+  {
+    log << "steps: " << steps;
     if (fluid)
       log << ", neighbour list rebuilds: " << fluid->phase_times().neighbor_list_builds;
     if (solid)
       log << ", Newton iterations: " << newton_total << ", factorizations: " << factorizations;
-    log << ", wall time: " << progress.elapsed() << " s, peak memory: " << peak_memory_mib()
-        << " MiB\n";
-    report_times(progress.elapsed());
-    return status;
+    log << ", wall time: " << wall << " s, peak memory: " << peak_memory_mib() << " MiB\n";
   }
 } // namespace fsi::app

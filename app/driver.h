@@ -3,22 +3,28 @@
  * @file driver.h
  * @brief The time loop of a run: owns the solvers, the history and the output schedule.
  */
-#pragma once
+#ifndef FSI_APP_DRIVER_H
+#define FSI_APP_DRIVER_H
 
 #include "app/run_parameters.h"
 #include "coupling/coupler.h"
+#include "coupling/cps_scheme.h"
 #include "fluid/solver.h"
 #include "structure/solid.h"
 
+#include <csignal>
 #include <fstream>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fsi::app
 {
   class History;
 
   /** Set by SIGINT/SIGTERM: the loop stops after the current step and writes what it has. */
-  extern volatile bool interrupt_requested;
+  extern volatile std::sig_atomic_t interrupt_requested;
 
   /** A solver failure during the run (Newton, a particle through a wall): exit status 1. */
   class RunFailure : public std::runtime_error
@@ -50,21 +56,21 @@ namespace fsi::app
     double                   time() const;
     /** A fluid-only run with a wall of non-zero velocity (history Fx, Fy, wall_p_max[_x]). */
     bool                     has_moving_walls() const;
-    /** The fluid's force on the moving walls (RK4 mean of the last step) and
-     * the largest averaged pressure (eq. 1) of their panels, at the mid-point x. */
-    struct MovingWallLoads
-    {
-      sph::Vec2 force;
-      double    p_max   = 0.;
-      double    p_max_x = 0.;
-    };
-    MovingWallLoads          moving_wall_loads() const;
-    std::vector<std::string> history_columns() const;
-    std::vector<double>      history_row() const;
+    /** The history row now: the time, then each module's named columns. */
+    std::vector<std::pair<std::string, double>> history_row() const;
     void                     write_fields();
     /** A row of history.csv, and of interface_loads.csv if asked for. */
     void                     record(History &history);
+    /** Initialize the solvers (particles, wet panels), open interface_loads.csv,
+     * and write the log's lines on the case. */
+    void                     setup();
+    /** One step of the solvers (coupled: the CPS step). */
     void                     advance(const double dt);
+    /** After a solver failure: the last consistent state into the history and
+     * the fields, the HDF5 history and the time line. */
+    void                     write_last_state(History &history, const double wall);
+    /** One line: steps, neighbour list rebuilds, Newton iterations, wall time, memory. */
+    void                     report_counters(const unsigned int steps, const double wall) const;
     /** One line: where the wall time of the run went (fluid phases, solid, output). */
     void                     report_times(const double wall) const;
 
@@ -73,11 +79,15 @@ namespace fsi::app
     std::unique_ptr<structure::Solid> solid;
     std::unique_ptr<sph::Solver>      fluid;
     std::unique_ptr<coupling::Coupler> coupler;
-    double                            E_FS_at_start = 0.;
+    std::unique_ptr<coupling::CpsScheme> cps;
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                      n_field_outputs = 0;
     std::ofstream                     interface_loads;   ///< open if Output/Interface loads
     double                            output_seconds = 0.;   ///< history rows and fields
     double                            solid_seconds  = 0.;   ///< solid steps, uncoupled runs
+    unsigned long long                newton_total   = 0;    ///< Newton iterations so far
+    unsigned long long                factorizations = 0;    ///< matrix factorizations so far
   };
 } // namespace fsi::app
+
+#endif

@@ -5,7 +5,8 @@
  *        (house style C5, rule 2): declares every sph::Parameters field with
  *        its default, pattern and unit, and reads it back.
  */
-#pragma once
+#ifndef FSI_APP_FLUID_PRM_BINDING_H
+#define FSI_APP_FLUID_PRM_BINDING_H
 
 #include "fluid/parameters.h"
 
@@ -23,3 +24,5 @@ namespace fsi::app
    */
   sph::Parameters parse_fluid_parameters(dealii::ParameterHandler &prm);
 } // namespace fsi::app
+
+#endif

@@ -13,18 +13,12 @@
 
 namespace fsi::app
 {
-  History::History(const std::string &directory, const std::vector<std::string> &columns)
+  History::History(const std::string &directory)
     : dir(directory)
-    , names(columns)
-    , data(columns.size())
     , csv(directory + "/history.csv")
   {
     if (!csv)
       throw std::runtime_error("cannot write '" + directory + "/history.csv'");
-    for (unsigned int i = 0; i < names.size(); ++i)
-      csv << (i ? "," : "") << names[i];
-    csv << '\n' << std::scientific << std::setprecision(10);
-    csv.flush();
   }
 
 
@@ -42,15 +36,27 @@ namespace fsi::app
 
 
   void
-  History::add_row(const std::vector<double> &values)
+  History::add_row(const Row &row)
   {
-    if (values.size() != names.size())
-      throw std::logic_error("History::add_row: " + std::to_string(values.size()) +
-                             " values for " + std::to_string(names.size()) + " columns");
-    for (unsigned int i = 0; i < values.size(); ++i)
+    if (names.empty())
       {
-        csv << (i ? "," : "") << values[i];
-        data[i].push_back(values[i]);
+        for (const auto &[name, value] : row)
+          names.push_back(name);
+        data.resize(names.size());
+        for (unsigned int i = 0; i < names.size(); ++i)
+          csv << (i ? "," : "") << names[i];
+        csv << '\n' << std::scientific << std::setprecision(10);
+      }
+    if (row.size() != names.size())
+      throw std::logic_error("History::add_row: " + std::to_string(row.size()) +
+                             " values for " + std::to_string(names.size()) + " columns");
+    for (unsigned int i = 0; i < row.size(); ++i)
+      {
+        if (row[i].first != names[i])
+          throw std::logic_error("History::add_row: column " + std::to_string(i) + " is '" +
+                                 row[i].first + "', the header says '" + names[i] + "'");
+        csv << (i ? "," : "") << row[i].second;
+        data[i].push_back(row[i].second);
       }
     csv << '\n';
     csv.flush();

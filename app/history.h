@@ -3,10 +3,12 @@
  * @file history.h
  * @brief Time histories: history.csv (one header row) and history.h5 (one dataset per column).
  */
-#pragma once
+#ifndef FSI_APP_HISTORY_H
+#define FSI_APP_HISTORY_H
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fsi::app
@@ -14,12 +16,17 @@ namespace fsi::app
   class History
   {
   public:
-    /** Opens DIR/history.csv and writes the header; the first column is "time". */
-    History(const std::string &directory, const std::vector<std::string> &columns);
+    /** A row: (column name, value), in the order of the columns. */
+    using Row = std::vector<std::pair<std::string, double>>;
+
+    /** Opens DIR/history.csv (the header is the first row's names). */
+    explicit History(const std::string &directory);
     ~History();
 
-    /** Appends one row (as many values as columns) and flushes the CSV. */
-    void add_row(const std::vector<double> &values);
+    /** Appends one row and flushes the CSV. The first row sets the columns
+     * (and writes the header); every later row must have the same names in
+     * the same order. */
+    void add_row(const Row &row);
 
     /** Rewrites DIR/history.h5 with every row so far. */
     void write_hdf5() const;
@@ -33,3 +40,5 @@ namespace fsi::app
     std::ofstream                    csv;
   };
 } // namespace fsi::app
+
+#endif

@@ -3,7 +3,8 @@
  * @file input_errors.h
  * @brief One-line input errors "FILE:LINE: message" and the map from entry paths to lines.
  */
-#pragma once
+#ifndef FSI_APP_INPUT_ERRORS_H
+#define FSI_APP_INPUT_ERRORS_H
 
 #include <map>
 #include <stdexcept>
@@ -58,3 +59,5 @@ namespace fsi::app
   std::string
   one_line(const std::string &text);
 } // namespace fsi::app
+
+#endif

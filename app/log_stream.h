@@ -4,7 +4,8 @@
  * @brief The run's log: buffered until the output directory exists, then
  *        written to log.txt and echoed to the terminal.
  */
-#pragma once
+#ifndef FSI_APP_LOG_STREAM_H
+#define FSI_APP_LOG_STREAM_H
 
 #include <fstream>
 #include <iostream>
@@ -64,3 +65,5 @@ namespace fsi::app
     LogBuffer buffer;
   };
 } // namespace fsi::app
+
+#endif

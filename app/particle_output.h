@@ -4,7 +4,8 @@
  * @brief VTU files of the SPH particles, written with deal.II's DataOutBase
  *        (so fluid/ stays free of output formats).
  */
-#pragma once
+#ifndef FSI_APP_PARTICLE_OUTPUT_H
+#define FSI_APP_PARTICLE_OUTPUT_H
 
 #include "fluid/solver.h"
 
@@ -22,3 +23,5 @@ namespace fsi::app
                        const unsigned int index,
                        std::vector<std::pair<double, std::string>> &records);
 } // namespace fsi::app
+
+#endif

@@ -3,7 +3,8 @@
  * @file progress.h
  * @brief Progress line on stderr: step, simulated time, steps/s, ETA.
  */
-#pragma once
+#ifndef FSI_APP_PROGRESS_H
+#define FSI_APP_PROGRESS_H
 
 #include <chrono>
 
@@ -34,3 +35,5 @@ namespace fsi::app
     bool              tty;
   };
 } // namespace fsi::app
+
+#endif

@@ -3,7 +3,8 @@
  * @file run_parameters.h
  * @brief Every top-level section of a case file: Simulation, Output, Structure.
  */
-#pragma once
+#ifndef FSI_APP_RUN_PARAMETERS_H
+#define FSI_APP_RUN_PARAMETERS_H
 
 #include "coupling/parameters.h"
 #include "fluid/parameters.h"
@@ -61,3 +62,5 @@ namespace fsi::app
     std::string path;
   };
 } // namespace fsi::app
+
+#endif

@@ -6,13 +6,9 @@
 #include "coupling/coupler.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <functional>
-#include <future>
 #include <limits>
 #include <sstream>
-#include <thread>
 
 namespace fsi::coupling
 {
@@ -21,7 +17,6 @@ namespace fsi::coupling
     , solid(solid)
     , fluid(fluid)
     , map(parameters.panels_per_face)
-    , cores(std::thread::hardware_concurrency())
   {
     const auto names = solid.boundary_names();
     // The box of the fluid's rigid walls: a wet face must lie inside it.
@@ -140,12 +135,25 @@ namespace fsi::coupling
         p.panels = map.panels(solid.interface_faces(p.name));
         p.group  = fluid.add_panel_group(p.panels);
       }
+    E_FS_at_start = fluid.diagnostics().E_TOT + solid.energies().total();
   }
 
 
 
   void
-  Coupler::exchange_loads(const double dt)
+  Coupler::send_panels()
+  {
+    for (auto &p : part)
+      {
+        p.panels = map.panels(solid.interface_faces(p.name));
+        fluid.set_panel_kinematics(p.group, p.panels);
+      }
+  }
+
+
+
+  void
+  Coupler::send_loads(const double dt)
   {
     // The fluid's loads at t^n (first RK stage of this step).
     double P_fb = 0.;   // d E_fluid/body / dt of the eq. (44) forces and the t^n velocities
@@ -204,84 +212,8 @@ namespace fsi::coupling
 
 
 
-  Coupler::SolidThread
-  Coupler::solid_thread() const
-  {
-    const unsigned int fluid_threads = fluid.n_threads();
-    if (!prm.concurrent_solid)
-      return SolidThread::none;
-    if (cores > fluid_threads)
-      return SolidThread::own;
-    return fluid_threads > 1 ? SolidThread::fluid_team : SolidThread::none;
-  }
-
-
-
   void
-  Coupler::advance(const double dt)
-  {
-    // t^n: the solid's wet faces become the fluid's panels.
-    for (auto &p : part)
-      {
-        p.panels = map.panels(solid.interface_faces(p.name));
-        fluid.set_panel_kinematics(p.group, p.panels);
-      }
-
-    // The solid's time, also when it throws.
-    struct Stopwatch
-    {
-      double                               &total;
-      std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-      ~Stopwatch()
-      {
-        total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      }
-    };
-
-    // Concurrent solid (the parallel CPS procedure): on a thread of its own
-    // when the fluid's team leaves a core free; when every core runs a
-    // thread of the fluid's team, by one of them during stage 2 (the others
-    // start on the fluid's work, and it joins them afterwards), so that no
-    // third thread competes with the fluid's two.
-    const SolidThread mode   = solid_thread();
-    const bool        in_team = mode == SolidThread::fluid_team;
-    std::function<void()> alongside;
-    if (in_team)
-      alongside = [this, dt]() {
-        Stopwatch stopwatch{solid_time};
-        solid.advance(dt);
-      };
-    std::future<void> solid_step;
-    const auto        after_first_stage = [&]() {
-      exchange_loads(dt);
-      if (mode == SolidThread::own)
-        solid_step = std::async(std::launch::async, [this, dt]() { solid.advance(dt); });
-    };
-    try
-      {
-        fluid.step(dt, after_first_stage, alongside);
-      }
-    catch (...)
-      {
-        if (solid_step.valid())
-          solid_step.wait();
-        throw;
-      }
-    if (!in_team)
-      {
-        Stopwatch stopwatch{solid_time};
-        if (solid_step.valid())
-          solid_step.get();   // rethrows a solid failure
-        else
-          solid.advance(dt);
-      }
-    book_panel_energies(dt);
-  }
-
-
-
-  void
-  Coupler::book_panel_energies(const double dt)
+  Coupler::book_step(const double dt)
   {
     for (auto &p : part)
       {
@@ -321,5 +253,31 @@ namespace fsi::coupling
     e.E_interface = e.E_body_fluid - e.E_fluid_body;
     e.epsilon     = epsilon;
     return e;
+  }
+
+
+
+  std::vector<std::pair<std::string, double>>
+  Coupler::history_columns(const sph::Diagnostics &d) const
+  {
+    const InterfaceEnergies ie   = energies(d);
+    const auto             &se   = solid.energies();
+    const double            E_FS = d.E_TOT + se.total();
+    std::vector<std::pair<std::string, double>> c = {
+      {"E_fluid_body", ie.E_fluid_body},
+      {"E_body_fluid_wet", ie.E_body_fluid_wet},
+      {"E_interface", ie.E_interface},
+      {"E_FS", E_FS},
+      {"dE_FS", E_FS - E_FS_at_start},
+      {"E_outside", se.w_imposed},
+      {"epsilon", ie.epsilon},
+      {"Fx", ie.force.x},
+      {"Fy", ie.force.y},
+      {"Mz", ie.moment},
+      {"E_interface_over_E_TOT", d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.},
+      {"E_interface_over_E_V", d.E_V != 0. ? ie.E_interface / d.E_V : 0.}};
+    for (const auto &[name, p] : probe_values())
+      c.emplace_back(name + "_p", p);
+    return c;
   }
 } // namespace fsi::coupling

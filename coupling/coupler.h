@@ -4,7 +4,8 @@
  * @brief The CPS coupling of the SPH fluid and the FE solid (paper, section
  *        2.3, Fig. 3), its three load formulations and the interface energies.
  */
-#pragma once
+#ifndef FSI_COUPLING_COUPLER_H
+#define FSI_COUPLING_COUPLER_H
 
 #include "coupling/panel_map.h"
 #include "coupling/parameters.h"
@@ -38,12 +39,11 @@ namespace fsi::coupling
   };
 
   /**
-   * Owns the exchange (the solvers never call each other). Per step (CPS):
-   * the solid's wet faces at t^n become the fluid's panels (positions and
-   * velocities, N); the fluid takes its RK4 step with them, the panels moving
-   * with their t^n velocities; its first-stage loads (the state at t^n) go to
-   * the solid through N^T, which advances to t^{n+1} holding them, while the
-   * fluid does stages 2-4 if `Concurrent solid` (solid_thread()).
+   * Owns the exchange between the fluid and the solid (the solvers never
+   * call each other): the solid's wet faces become the fluid's panels
+   * (positions and velocities, N), the fluid's panel loads become the solid's
+   * face loads (N^T) by the chosen load method, and the interface ledger.
+   * The order of a coupled step is CpsScheme's (cps_scheme.h).
    */
   class Coupler
   {
@@ -54,35 +54,40 @@ namespace fsi::coupling
      */
     Coupler(const Parameters &parameters, structure::Solid &solid, sph::Solver &fluid);
 
-    /** Add the wet faces to the fluid as panel groups (after fluid.initialize()). */
+    /** Add the wet faces to the fluid as panel groups (after fluid.initialize()),
+     * and take E_FS at the start. */
     void initialize();
 
-    /** One coupled step of size @p dt from the current time. */
-    void advance(const double dt);
+    /** t^n: the solid's wet faces become the fluid's panels (their
+     * positions and velocities now). */
+    void send_panels();
+
+    /** The fluid's first-stage loads of the step begun (the state at t^n),
+     * by the chosen method (eqs. 1, 44, 45-49), on the solid's faces through
+     * N^T, held over the step of size @p dt. */
+    void send_loads(const double dt);
+
+    /** Adds the step of size @p dt just completed by both solvers to the
+     * panel ledgers. */
+    void book_step(const double dt);
 
     /** The interface ledger at the current time; @p fluid_now are the
      * fluid's diagnostics at the same time (the caller has them). */
     InterfaceEnergies energies(const sph::Diagnostics &fluid_now) const;
 
-    /** Where the solid's step runs (`Concurrent solid`). */
-    enum class SolidThread
-    {
-      none,       ///< after the fluid's step
-      own,        ///< on a thread of its own during fluid stages 2-4 (a core to spare)
-      fluid_team  ///< on one of the fluid's threads during stage 2 (no core to spare)
-    };
+    /** The coupling's history columns for the fluid's diagnostics @p fluid_now
+     * of the current time, (name, value) together: E_fluid_body,
+     * E_body_fluid_wet, E_interface, E_FS, dE_FS, E_outside, epsilon, Fx, Fy,
+     * Mz, E_interface_over_E_TOT, E_interface_over_E_V, then NAME_p per probe
+     * (the ledger of section 2.4: E_FS = E_TOT + E_S and
+     * dE_FS = E_interface + E_outside - E_S_dissipated; doc/output.md). */
+    std::vector<std::pair<std::string, double>>
+    history_columns(const sph::Diagnostics &fluid_now) const;
 
-    /** The choice advance() makes from `Concurrent solid`, the fluid's
-     * threads and the machine's cores. */
-    SolidThread
-    solid_thread() const;
-
-    /** Wall time of the solid's steps so far [s]: on a thread of its own,
-     * the time the fluid waited for it after its RK stages; on one of the
-     * fluid's threads, its whole time (the fluid's phase times leave it out). */
-    double solid_seconds() const
+    /** The coupling's parameters. */
+    const Parameters &parameters() const
     {
-      return solid_time;
+      return prm;
     }
 
     /** The number of wet boundary parts (in the order of `Wet boundaries`). */
@@ -152,9 +157,6 @@ namespace fsi::coupling
     std::vector<std::pair<std::string, double>> probe_values() const;
 
   private:
-    /** Loads on the solid from the fluid's first-stage loads (the chosen method). */
-    void exchange_loads(const double dt);
-
     struct Part
     {
       std::string                       name;
@@ -166,10 +168,6 @@ namespace fsi::coupling
       std::vector<sph::Vec2>            held;        ///< loads of the step before
       std::vector<PanelEnergy>          energy;      ///< ledger per panel
     };
-
-    /** Adds the last step of size @p dt to the panel ledgers. */
-    void
-    book_panel_energies(const double dt);
 
     /** Where a probe sits: face @p face of part @p part, at the fraction
      * @p s from its first end. */
@@ -188,9 +186,8 @@ namespace fsi::coupling
     PanelMap          map;
     std::vector<Part> part;
     double            epsilon = 0.;
-    double            solid_time = 0.;
-    /** The machine's cores (read once: std::thread::hardware_concurrency()
-     * reads the system at every call). */
-    unsigned int      cores = 0;
+    double            E_FS_at_start = 0.; ///< E_TOT + E_S at initialize() [J/m]
   };
 } // namespace fsi::coupling
+
+#endif

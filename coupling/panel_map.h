@@ -4,7 +4,8 @@
  * @brief FE wet faces <-> SPH panels: positions and velocities by the FE
  *        face interpolation N, loads back by its transpose N^T.
  */
-#pragma once
+#ifndef FSI_COUPLING_PANEL_MAP_H
+#define FSI_COUPLING_PANEL_MAP_H
 
 #include "fluid/panel_boundary.h"
 #include "structure/solid.h"
@@ -57,3 +58,5 @@ namespace fsi::coupling
     unsigned int k;
   };
 } // namespace fsi::coupling
+
+#endif

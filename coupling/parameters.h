@@ -4,7 +4,8 @@
  * @brief Section "Coupling" of a case file: which FE boundary parts are wet,
  *        how they become SPH panels and how the fluid loads are computed.
  */
-#pragma once
+#ifndef FSI_COUPLING_PARAMETERS_H
+#define FSI_COUPLING_PARAMETERS_H
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -60,3 +61,5 @@ namespace fsi::coupling
     void parse_parameters(dealii::ParameterHandler &prm);
   };
 } // namespace fsi::coupling
+
+#endif

@@ -33,4 +33,14 @@ if(FSI_FLUID_NATIVE_ARCH)
     target_compile_options(fsi_fluid PRIVATE -march=native)
   endif()
 endif()
+# With FMA units the compiler fuses a*b + c where the code's shape lets it
+# (-ffp-contract=fast, GCC's default), so a refactoring that leaves every
+# formula as it was can still move the last bits of a result. FSI_STRICT_FP
+# turns the fusion off: build the code before and after a refactoring with it
+# to prove that the two compute the same numbers (tests/regression/README.md).
+# Off by default: it costs 5-15 % of the pair throughput (bench/sph_throughput).
+option(FSI_STRICT_FP "Compile the SPH library without floating-point contraction (-ffp-contract=off)" OFF)
+if(FSI_STRICT_FP)
+  target_compile_options(fsi_fluid PRIVATE -ffp-contract=off)
+endif()
 fsi_set_warnings(fsi_fluid)

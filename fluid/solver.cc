@@ -81,22 +81,22 @@ namespace fsi::sph
   void
   Solver::initialize()
   {
-    fluid = ParticleGenerator(prm).generate();
+    state.particles = ParticleGenerator(prm).generate();
     candidates_valid = false;
-    if (fluid.n_owned() == 0)
+    if (state.particles.n_owned() == 0)
       throw InputError("Fluid blocks", "the fluid blocks contain no particle.");
-    radius_min = *std::min_element(fluid.radius.begin(), fluid.radius.end());
-    radius_max = *std::max_element(fluid.radius.begin(), fluid.radius.end());
+    radius_min = *std::min_element(state.particles.radius.begin(), state.particles.radius.end());
+    radius_max = *std::max_element(state.particles.radius.begin(), state.particles.radius.end());
     verlet_skin = verlet_skin_ratio * radius_max;
-    current_time = 0.;
-    n_steps      = 0;
-    n_pairs      = 0;
+    state.time    = 0.;
+    state.n_steps = 0;
+    state.n_pairs = 0;
     times        = PhaseTimes();
     reorder_particles();
-    for (auto &group : loads)
+    for (auto &group : state.loads)
       std::fill(group.begin(), group.end(), PanelLoad());
     const Diagnostics d = diagnostics();
-    ledger.reset(d.E_P_state, d.E_K_state);
+    state.ledger.reset(d.E_P_state, d.E_K_state);
   }
 
 
@@ -104,8 +104,8 @@ namespace fsi::sph
   unsigned int
   Solver::add_panel_group(const std::vector<PanelKinematics> &k)
   {
-    const unsigned int g = panels.add_group(k);
-    loads.emplace_back(k.size());
+    const unsigned int g = state.panels.add_group(k);
+    state.loads.emplace_back(k.size());
     return g;
   }
 
@@ -115,7 +115,7 @@ namespace fsi::sph
   Solver::set_panel_kinematics(const unsigned int                  group,
                                const std::vector<PanelKinematics> &k)
   {
-    panels.set_kinematics(group, k);
+    state.panels.set_kinematics(group, k);
   }
 
 
@@ -123,7 +123,7 @@ namespace fsi::sph
   std::vector<PanelKinematics>
   Solver::panel_kinematics(const unsigned int group) const
   {
-    return panels.group_kinematics(group);
+    return state.panels.group_kinematics(group);
   }
 
 
@@ -131,7 +131,7 @@ namespace fsi::sph
   unsigned int
   Solver::n_panel_groups() const
   {
-    return panels.n_groups();
+    return state.panels.n_groups();
   }
 
 
@@ -139,9 +139,9 @@ namespace fsi::sph
   const std::vector<PanelLoad> &
   Solver::panel_loads(const unsigned int group) const
   {
-    if (group >= loads.size())
+    if (group >= state.loads.size())
       throw RuntimeError("panel_loads: there is no panel group " + std::to_string(group));
-    return loads[group];
+    return state.loads[group];
   }
 
 
@@ -168,9 +168,9 @@ namespace fsi::sph
     // resolution zones): neighbours end up close in memory. Deterministic,
     // hence thread-count independent.
     CellList sort_cells;
-    sort_cells.build(fluid.position, fluid.n_owned(), radius_min,
-                     64 * fluid.n_owned() + 1000000);
-    fluid.reorder(sort_cells.sorted);
+    sort_cells.build(state.particles.position, state.particles.n_owned(), radius_min,
+                     64 * state.particles.n_owned() + 1000000);
+    state.particles.reorder(sort_cells.sorted);
     candidates_valid = false; // indices changed
   }
 
@@ -182,7 +182,7 @@ namespace fsi::sph
     // Exactness: a pair with r_ij < R_ij now had r_ij < R_ij + 2 max_k |x_k -
     // x_verlet_k| at the build, so the list holds every neighbour while
     // 2 max |x - x_verlet| < skin. The max is thread-count independent.
-    const std::size_t n       = fluid.n_owned();
+    const std::size_t n       = state.particles.n_owned();
     bool              rebuild = !candidates_valid || x_verlet.size() != n;
     if (!rebuild)
       {
@@ -300,110 +300,143 @@ namespace fsi::sph
 
 
   void
-  Solver::step(const Real dt, const std::function<void()> &after_first_stage,
-               const std::function<void()> &alongside)
+  Solver::step(const Real dt)
+  {
+    begin_step(dt);
+    finish_step();
+  }
+
+
+
+  void
+  Solver::begin_step(const Real dt)
   {
     if (!(dt > 0.) || !std::isfinite(dt))
       throw RuntimeError("step: the time step must be positive and finite");
-    step_dt = dt;
-    const double      t_start = omp_get_wtime();
-    const auto        phases  = [this]() {
-      return times.stage_setup + times.ghosts + times.cells + times.gradients
-             + times.interactions + times.alongside;
-    };
-    const double      t_stages = phases();
-    // Nothing left from a step that threw before its sweep took the work.
-    alongside_work  = nullptr;
-    alongside_error = nullptr;
-    const std::size_t n = fluid.n_owned();
-    x0.assign(fluid.position.begin(), fluid.position.begin() + n);
-    v0.assign(fluid.velocity.begin(), fluid.velocity.begin() + n);
-    rho0.assign(fluid.density.begin(), fluid.density.begin() + n);
-    xs = x0;
-    vs = v0;
+    if (step_open)
+      throw RuntimeError("begin_step: the step begun before was not finished");
+    step_dt           = dt;
+    step_wall_start   = omp_get_wtime();
+    step_phases_start = phase_seconds();
+    const std::size_t n = state.particles.n_owned();
+    x0.assign(state.particles.position.begin(), state.particles.position.begin() + n);
+    v0.assign(state.particles.velocity.begin(), state.particles.velocity.begin() + n);
+    rho0.assign(state.particles.density.begin(), state.particles.density.begin() + n);
+    xs   = x0;
+    vs   = v0;
     rhos = rho0;
     dx_acc.assign(n, Vec2());
     dv_acc.assign(n, Vec2());
     drho_acc.assign(n, 0.);
-    ledger.begin_step();
+    state.ledger.begin_step();
+    step_force_sum.assign(state.panels.n_panels(), Vec2());
+    step_power_sum.assign(state.panels.n_panels(), 0.);
+    run_stage(0, nullptr);
+    store_first_stage_loads();
+    step_open = true;
+  }
 
-    const std::size_t np = panels.n_panels();
-    std::vector<Vec2> force_sum(np);
-    std::vector<Real> power_sum(np, 0.);
 
-    // Classical RK4 (section 3): stage times and weights.
+
+  double
+  Solver::phase_seconds() const
+  {
+    return times.stage_setup + times.ghosts + times.cells + times.gradients + times.interactions
+           + times.alongside;
+  }
+
+
+
+  void
+  Solver::run_stage(const int s, const std::function<void()> *team_task)
+  {
+    // Classical RK4 (section 3): stage times, weights, next stage offsets.
+    const Real dt        = step_dt;
     const Real tau[4]    = {0., 0.5 * dt, 0.5 * dt, dt};
     const Real weight[4] = {1., 2., 2., 1.};
     const Real next[4]   = {0.5 * dt, 0.5 * dt, dt, 0.};
-    for (int s = 0; s < 4; ++s)
+    evaluate_stage(tau[s], s == 0, team_task);
+    state.ledger.add_stage(weight[s], stage_rates);
+    for (std::size_t k = 0; k < state.panels.n_panels(); ++k)
       {
-        evaluate_stage(tau[s], s == 0);
-        ledger.add_stage(weight[s], stage_rates);
-        for (std::size_t k = 0; k < np; ++k)
-          {
-            force_sum[k] += weight[s] * stage_force[k];
-            power_sum[k] += weight[s] * stage_power[k];
-          }
-        if (s == 0)
-          {
-            store_first_stage_loads();
-            if (after_first_stage)
-              after_first_stage();
-            if (alongside)
-              alongside_work = &alongside; // taken by the next interaction sweep
-          }
-        const Real w = weight[s];
+        step_force_sum[k] += weight[s] * stage_force[k];
+        step_power_sum[k] += weight[s] * stage_power[k];
+      }
+    const Real        w = weight[s];
+    const std::size_t n = state.particles.n_owned();
 #pragma omp parallel for schedule(dynamic, 1024)
-        for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        dx_acc[i] += w * vs[i];
+        dv_acc[i] += w * accel[i];
+        drho_acc[i] += w * drho[i];
+        if (s < 3)
           {
-            dx_acc[i] += w * vs[i];
-            dv_acc[i] += w * accel[i];
-            drho_acc[i] += w * drho[i];
-            if (s < 3)
-              {
-                // Next stage state y0 + c dt k_s, with k_s of this stage.
-                xs[i]   = x0[i] + next[s] * vs[i];
-                vs[i]   = v0[i] + next[s] * accel[i];
-                rhos[i] = rho0[i] + next[s] * drho[i];
-              }
+            // Next stage state y0 + c dt k_s, with k_s of this stage.
+            xs[i]   = x0[i] + next[s] * vs[i];
+            vs[i]   = v0[i] + next[s] * accel[i];
+            rhos[i] = rho0[i] + next[s] * drho[i];
           }
       }
+  }
 
-    alongside_work = nullptr;
-    if (alongside_error)
-      std::rethrow_exception(std::exchange(alongside_error, nullptr));
 
+
+  void
+  Solver::finish_step(const std::function<void()> &team_task)
+  {
+    if (!step_open)
+      throw RuntimeError("finish_step: no step was begun");
+    step_open = false;
+    std::exception_ptr task_error;
+    const std::function<void()> guarded = [&]() {
+      try
+        {
+          team_task();
+        }
+      catch (...)
+        {
+          task_error = std::current_exception();
+        }
+    };
+    for (int s = 1; s < 4; ++s)
+      run_stage(s, (s == 1 && team_task) ? &guarded : nullptr);
+    if (task_error)
+      std::rethrow_exception(task_error);
+
+    const Real        dt = step_dt;
+    const std::size_t n  = state.particles.n_owned();
     // Complete the step.
     const Real w6 = dt / 6.;
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n; ++i)
       {
-        fluid.position[i] = x0[i] + w6 * dx_acc[i];
-        fluid.velocity[i] = v0[i] + w6 * dv_acc[i];
-        fluid.density[i]  = rho0[i] + w6 * drho_acc[i];
-        fluid.pressure[i] = eos.pressure(fluid.density[i]);
-        fluid.volume[i]   = fluid.mass[i] / fluid.density[i];
+        state.particles.position[i] = x0[i] + w6 * dx_acc[i];
+        state.particles.velocity[i] = v0[i] + w6 * dv_acc[i];
+        state.particles.density[i]  = rho0[i] + w6 * drho_acc[i];
+        state.particles.pressure[i] = eos.pressure(state.particles.density[i]);
+        state.particles.volume[i]   = state.particles.mass[i] / state.particles.density[i];
       }
-    ledger.end_step(dt);
+    state.ledger.end_step(dt);
 
     // Panel loads of the step.
-    for (unsigned int g = 0; g < panels.n_groups(); ++g)
-      for (std::size_t k = 0; k < panels.n_panels(g); ++k)
+    for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
+      for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
         {
-          const std::size_t gk = panels.first_panel(g) + k;
-          PanelLoad        &l  = loads[g][k];
-          l.force_rk_mean      = force_sum[gk] / 6.;
-          l.power              = power_sum[gk] / 6.;
+          const std::size_t gk = state.panels.first_panel(g) + k;
+          PanelLoad        &l  = state.loads[g][k];
+          l.force_rk_mean      = step_force_sum[gk] / 6.;
+          l.power              = step_power_sum[gk] / 6.;
           l.work += dt * l.power;
         }
 
     // Move the panels with their velocity and check that nobody crossed.
     std::vector<PanelGeometry> before, after;
-    panels.geometry_at(0., before);
-    panels.advance(dt);
-    panels.geometry_at(0., after);
-    current_time += dt;
-    ++n_steps;
+    state.panels.geometry_at(0., before);
+    state.panels.advance(dt);
+    state.panels.geometry_at(0., after);
+    state.time += dt;
+    ++state.n_steps;
     bool check = true;
     if (prm.wall_bounce_tolerance > 0.)
       {
@@ -412,32 +445,32 @@ namespace fsi::sph
         bounce_slack.resize(n);
         const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
         for (std::size_t i = 0; i < n; ++i)
-          bounce_slack[i] = f * fluid.radius[i];
-        const auto b = panels.bounce_slivers(before, after, x0, fluid.position, fluid.velocity,
-                                             fluid.mass, bounce_slack, prm.gravity, n);
+          bounce_slack[i] = f * state.particles.radius[i];
+        const auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position, state.particles.velocity,
+                                             state.particles.mass, bounce_slack, prm.gravity, n);
         if (b.n_bounced > 0)
           {
-            n_wall_bounces += b.n_bounced;
-            ledger.E_K += b.dE_K;
-            ledger.E_P += b.dE_P;
-            ledger.E_bf += b.dE_K + b.dE_P;
-            E_wall_bounces += b.dE_K + b.dE_P;
-            for (unsigned int g = 0; g < panels.n_groups(); ++g)
-              for (std::size_t k = 0; k < panels.n_panels(g); ++k)
+            state.n_wall_bounces += b.n_bounced;
+            state.ledger.E_K += b.dE_K;
+            state.ledger.E_P += b.dE_P;
+            state.ledger.E_bf += b.dE_K + b.dE_P;
+            state.E_wall_bounces += b.dE_K + b.dE_P;
+            for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
+              for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
                 {
-                  const Real e = b.panel_energy[panels.first_panel(g) + k];
-                  loads[g][k].work += e;
-                  loads[g][k].bounce_work += e;
+                  const Real e = b.panel_energy[state.panels.first_panel(g) + k];
+                  state.loads[g][k].work += e;
+                  state.loads[g][k].bounce_work += e;
                 }
           }
         check = b.deeper_crossing;
       }
     if (check)
-      panels.check_crossing(before, after, x0, fluid.position, fluid.id, n, current_time);
+      state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id, n, state.time);
 
-    if (n_steps % prm.reorder_interval == 0)
+    if (state.n_steps % prm.reorder_interval == 0)
       reorder_particles();
-    times.update += (omp_get_wtime() - t_start) - (phases() - t_stages);
+    times.update += (omp_get_wtime() - step_wall_start) - (phase_seconds() - step_phases_start);
   }
 
 
@@ -445,11 +478,11 @@ namespace fsi::sph
   void
   Solver::store_first_stage_loads()
   {
-    for (unsigned int g = 0; g < panels.n_groups(); ++g)
-      for (std::size_t k = 0; k < panels.n_panels(g); ++k)
+    for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
+      for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
         {
-          const std::size_t gk = panels.first_panel(g) + k;
-          PanelLoad        &l  = loads[g][k];
+          const std::size_t gk = state.panels.first_panel(g) + k;
+          PanelLoad        &l  = state.loads[g][k];
           l.n_averaged         = pressure_count[gk];
           l.averaged_pressure  = pressure_count[gk] > 0 ? pressure_sum[gk] / pressure_count[gk] : 0.;
           l.force              = stage_force[gk];
@@ -460,16 +493,17 @@ namespace fsi::sph
 
 
   void
-  Solver::evaluate_stage(const Real tau, const bool first_stage)
+  Solver::evaluate_stage(const Real tau, const bool first_stage,
+                         const std::function<void()> *team_task)
   {
-    const std::size_t n  = fluid.n_owned();
+    const std::size_t n  = state.particles.n_owned();
     double            t0 = omp_get_wtime();
     const auto        lap = [&t0](double &phase) {
       const double t1 = omp_get_wtime();
       phase += t1 - t0;
       t0 = t1;
     };
-    panels.geometry_at(tau, geometry);
+    state.panels.geometry_at(tau, geometry);
 
     // Fluid part of the stage arrays: EOS (8), omega = m / rho.
     all_x.resize(n);
@@ -485,8 +519,8 @@ namespace fsi::sph
         all_v[i]     = vs[i];
         all_rho[i]   = rhos[i];
         all_p[i]     = eos.pressure(rhos[i]);
-        all_omega[i] = fluid.mass[i] / rhos[i];
-        all_R[i]     = fluid.radius[i];
+        all_omega[i] = state.particles.mass[i] / rhos[i];
+        all_R[i]     = state.particles.radius[i];
       }
 
     lap(times.stage_setup);
@@ -503,14 +537,14 @@ namespace fsi::sph
       opt.partner_radius = &partner_radius;
     opt.rho0         = prm.reference_density;
     opt.c0           = prm.speed_of_sound;
-    panels.build_ghosts(geometry, all_x, all_v, all_rho, all_p, all_omega, all_R, n,
+    state.panels.build_ghosts(geometry, all_x, all_v, all_rho, all_p, all_omega, all_R, n,
                         opt, ghost,
                         first_stage ? &pressure_sum : nullptr,
                         first_stage ? &pressure_count : nullptr, &ghost_scratch);
-    if (first_stage && pressure_sum.size() != panels.n_panels())
+    if (first_stage && pressure_sum.size() != state.panels.n_panels())
       {
-        pressure_sum.assign(panels.n_panels(), 0.);
-        pressure_count.assign(panels.n_panels(), 0);
+        pressure_sum.assign(state.panels.n_panels(), 0.);
+        pressure_count.assign(state.panels.n_panels(), 0);
       }
     const std::size_t ng = ghost.size();
     all_x.insert(all_x.end(), ghost.position.begin(), ghost.position.end());
@@ -541,22 +575,22 @@ namespace fsi::sph
       uniform ? neighbor_sweep<true, false, true>() : neighbor_sweep<true, false, false>();
     else
       uniform ? neighbor_sweep<false, false, true>() : neighbor_sweep<false, false, false>();
-    n_pairs += neighbors.n_pairs();
+    state.n_pairs += neighbors.n_pairs();
     lap(times.gradients);
 
     const double alongside_before = times.alongside;
     if (scheme == Scheme::delta_sph)
-      uniform ? interaction_sweep<Scheme::delta_sph, false, true>(first_stage) :
-                interaction_sweep<Scheme::delta_sph, false, false>(first_stage);
+      uniform ? interaction_sweep<Scheme::delta_sph, false, true>(first_stage, team_task) :
+                interaction_sweep<Scheme::delta_sph, false, false>(first_stage, team_task);
     else if (reconstruction == Reconstruction::muscl && limiter == Limiter::minmod)
-      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(first_stage) :
-                interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(first_stage);
+      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(first_stage, team_task) :
+                interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(first_stage, team_task);
     else if (reconstruction == Reconstruction::muscl)
-      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(first_stage) :
-                interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(first_stage);
+      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(first_stage, team_task) :
+                interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(first_stage, team_task);
     else
-      uniform ? interaction_sweep<Scheme::riemann, false, true>(first_stage) :
-                interaction_sweep<Scheme::riemann, false, false>(first_stage);
+      uniform ? interaction_sweep<Scheme::riemann, false, true>(first_stage, team_task) :
+                interaction_sweep<Scheme::riemann, false, false>(first_stage, team_task);
     // The alongside work run in the sweep is its own phase.
     t0 += times.alongside - alongside_before;
     lap(times.interactions);
@@ -568,25 +602,25 @@ namespace fsi::sph
   Solver::diagnostics() const
   {
     Diagnostics d;
-    d.time              = current_time;
-    d.E_P               = ledger.E_P;
-    d.E_K               = ledger.E_K;
-    d.E_C               = ledger.E_C;
-    d.E_V               = ledger.E_V;
-    d.E_TOT             = ledger.total();
-    d.E_M               = ledger.mechanical();
-    d.E_body_fluid      = ledger.E_bf;
-    d.closure           = ledger.closure();
-    d.n_wall_bounces    = n_wall_bounces;
-    d.E_wall_bounces    = E_wall_bounces;
-    d.boundary_force    = boundary_force_stage1;
-    d.n_particles       = fluid.n_owned();
+    d.time              = state.time;
+    d.E_P               = state.ledger.E_P;
+    d.E_K               = state.ledger.E_K;
+    d.E_C               = state.ledger.E_C;
+    d.E_V               = state.ledger.E_V;
+    d.E_TOT             = state.ledger.total();
+    d.E_M               = state.ledger.mechanical();
+    d.E_body_fluid      = state.ledger.E_bf;
+    d.closure           = state.ledger.closure();
+    d.n_wall_bounces    = state.n_wall_bounces;
+    d.E_wall_bounces    = state.E_wall_bounces;
+    d.boundary_force    = state.boundary_force;
+    d.n_particles       = state.particles.n_owned();
     d.n_ghosts          = ghost.size();
-    d.n_steps           = n_steps;
-    d.n_pair_interactions = n_pairs;
+    d.n_steps           = state.n_steps;
+    d.n_pair_interactions = state.n_pairs;
 
     // Sums over fixed blocks, added in block order (thread independent).
-    const std::size_t n  = fluid.n_owned();
+    const std::size_t n  = state.particles.n_owned();
     const std::size_t nb = n_blocks_of(n);
     std::vector<Real> ek(nb, 0.), ep(nb, 0.), m(nb, 0.);
     std::vector<Vec2> mom(nb);
@@ -597,14 +631,14 @@ namespace fsi::sph
         const std::size_t e = std::min(n, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < e; ++i)
           {
-            const Real mi = fluid.mass[i];
-            const Real v2 = norm_square(fluid.velocity[i]);
+            const Real mi = state.particles.mass[i];
+            const Real v2 = norm_square(state.particles.velocity[i]);
             ek[b] += 0.5 * mi * v2;
-            ep[b] -= mi * dot(prm.gravity, fluid.position[i] - prm.potential_datum);
+            ep[b] -= mi * dot(prm.gravity, state.particles.position[i] - prm.potential_datum);
             m[b] += mi;
-            mom[b] += mi * fluid.velocity[i];
+            mom[b] += mi * state.particles.velocity[i];
             vmax2 = std::max(vmax2, v2);
-            front = std::max(front, fluid.position[i].x);
+            front = std::max(front, state.particles.position[i].x);
           }
       }
     for (std::size_t b = 0; b < nb; ++b)
@@ -624,28 +658,19 @@ namespace fsi::sph
   Solver::State
   Solver::save_state() const
   {
-    return {fluid, panels, ledger, current_time, n_steps, n_pairs, boundary_force_stage1, loads,
-            n_wall_bounces, E_wall_bounces};
+    return state;
   }
 
 
 
   void
-  Solver::restore_state(const State &state)
+  Solver::restore_state(const State &saved)
   {
-    if (state.loads.size() != loads.size() || state.panels.n_panels() != panels.n_panels())
+    if (saved.loads.size() != state.loads.size() ||
+        saved.panels.n_panels() != state.panels.n_panels())
       throw RuntimeError("restore_state: the state has other panel groups than the solver");
-    fluid                 = state.particles;
-    panels                = state.panels;
-    ledger                = state.ledger;
-    current_time          = state.time;
-    n_steps               = state.n_steps;
-    n_pairs               = state.n_pairs;
-    boundary_force_stage1 = state.boundary_force;
-    loads                 = state.loads;
-    n_wall_bounces        = state.n_wall_bounces;
-    E_wall_bounces        = state.E_wall_bounces;
-    candidates_valid      = false; // the particle order may differ
+    state            = saved;
+    candidates_valid = false; // the particle order may differ
   }
 
 
@@ -655,14 +680,14 @@ namespace fsi::sph
   {
     // Shepard normalization over the fluid particles (serial: fixed order).
     Real num = 0., den = 0.;
-    for (std::size_t j = 0; j < fluid.n_owned(); ++j)
+    for (std::size_t j = 0; j < state.particles.n_owned(); ++j)
       {
-        const Real R = fluid.radius[j];
-        const Real r2 = norm_square(point - fluid.position[j]);
+        const Real R = state.particles.radius[j];
+        const Real r2 = norm_square(point - state.particles.position[j]);
         if (r2 >= R * R)
           continue;
-        const Real w = WendlandC2Kernel::value(std::sqrt(r2), R) * fluid.volume[j];
-        num += w * fluid.pressure[j];
+        const Real w = WendlandC2Kernel::value(std::sqrt(r2), R) * state.particles.volume[j];
+        num += w * state.particles.pressure[j];
         den += w;
       }
     return den > 0. ? num / den : 0.;
@@ -675,7 +700,53 @@ namespace fsi::sph
   {
     std::vector<std::pair<std::string, Real>> out;
     for (const auto &p : prm.probes)
-      out.emplace_back(p.name, probe_pressure(p.position + current_time * p.velocity));
+      out.emplace_back(p.name, probe_pressure(p.position + state.time * p.velocity));
     return out;
+  }
+
+
+
+  std::vector<std::pair<std::string, Real>>
+  Solver::history_columns(const Diagnostics &d, const bool wall_loads) const
+  {
+    std::vector<std::pair<std::string, Real>> c = {{"E_P", d.E_P},
+                                                   {"E_K", d.E_K},
+                                                   {"E_C", d.E_C},
+                                                   {"E_V", d.E_V},
+                                                   {"E_TOT", d.E_TOT},
+                                                   {"E_M", d.E_M},
+                                                   {"E_body_fluid", d.E_body_fluid},
+                                                   {"closure", d.closure},
+                                                   {"v_max", d.v_max},
+                                                   {"front_x", d.front_x},
+                                                   {"n_particles", Real(d.n_particles)},
+                                                   {"n_wall_bounces", Real(d.n_wall_bounces)},
+                                                   {"E_wall_bounces", d.E_wall_bounces}};
+    for (const auto &[name, p] : probe_values())
+      c.emplace_back(name + "_p", p);
+    if (!wall_loads)
+      return c;
+    // Walls are the panel groups 0, 1, ... in the order of `Walls`.
+    Vec2 force;
+    Real p_max = 0., p_max_x = 0.;
+    for (unsigned int w = 0; w < prm.walls.size(); ++w)
+      {
+        if (!(norm(prm.walls[w].velocity) > 0.))
+          continue;
+        const auto &wall_loads_w = state.loads[w];
+        const auto  panels_w     = panel_kinematics(w);
+        for (std::size_t k = 0; k < wall_loads_w.size(); ++k)
+          {
+            force += wall_loads_w[k].force_rk_mean;
+            if (wall_loads_w[k].n_averaged > 0 && wall_loads_w[k].averaged_pressure > p_max)
+              {
+                p_max   = wall_loads_w[k].averaged_pressure;
+                p_max_x = 0.5 * (panels_w[k].x_begin.x + panels_w[k].x_end.x);
+              }
+          }
+      }
+    c.insert(c.end(), {{"Fx", force.x}, {"Fy", force.y}, {"wall_p_max", p_max},
+                       {"wall_p_max_x", p_max_x}});
+    return c;
   }
 } // namespace fsi::sph

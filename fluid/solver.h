@@ -88,8 +88,8 @@ namespace fsi::sph
     double gradients    = 0.; ///< neighbour lists and renormalized gradients
     double interactions = 0.; ///< right-hand sides, energy rates, panel loads
     double update       = 0.; ///< RK4 updates, panels, crossing check, reorder
-    double alongside    = 0.; ///< the caller's work run alongside the stages (step()), not
-                              ///< in the phases above
+    double alongside    = 0.; ///< the caller's team task (finish_step()), not in the
+                              ///< phases above
     unsigned long long neighbor_list_builds = 0; ///< Verlet candidate list rebuilds
   };
 
@@ -107,7 +107,7 @@ namespace fsi::sph
    *   while (...)
    *     {
    *       fluid.set_panel_kinematics(g, panels_now);
-   *       fluid.step(fluid.stable_time_step());
+   *       fluid.step(fluid.stable_time_step()); // or begin_step(), finish_step()
    *       const auto &loads = fluid.panel_loads(g);
    *     }
    * @endcode
@@ -146,26 +146,36 @@ namespace fsi::sph
     Real
     stable_time_step() const;
 
-    /** One RK4 step of size @p dt [s]. Throws RuntimeError if a particle
-     * crosses a wall (the state is then that of the end of the step).
-     * If given, @p after_first_stage is called once the first stage has
-     * been evaluated: the first-stage fields of panel_loads()
-     * (averaged_pressure, n_averaged, force, power_first_stage) are then
-     * those of this step already, so a coupled solid can start its step
-     * while the fluid does the other three stages (CPS, section 2.3).
-     *
-     * If given, @p alongside is run once, after @p after_first_stage, by
-     * one thread of the fluid's OpenMP team while the other threads start on
-     * the interaction sweep of the second stage; that thread joins them when
-     * it is done (on one thread it simply runs first). So a coupled solid can
-     * use the second core without a thread of its own competing with the
-     * fluid's. It must not touch the fluid. An exception it throws is
-     * rethrown once the four stages are done, and the step is then not
-     * completed (the fluid stays at t^n). The fluid's results do not depend
-     * on it (each particle's sums have a fixed order). */
+    /** One RK4 step of size @p dt [s]: begin_step(dt), then finish_step().
+     * Throws RuntimeError if a particle crosses a wall (the state is then
+     * that of the end of the step). */
     void
-    step(Real dt, const std::function<void()> &after_first_stage = {},
-         const std::function<void()> &alongside = {});
+    step(Real dt);
+
+    /** The first half of a step of size @p dt [s]: the first RK4 stage
+     * (the state at t^n). Once it returns, the first-stage fields of
+     * panel_loads() (averaged_pressure, n_averaged, force,
+     * power_first_stage) are those of this step, so that a coupled solid can
+     * take its step with them (CPS, section 2.3) before or while the fluid
+     * finishes its own. */
+    void
+    begin_step(Real dt);
+
+    /** The rest of the step begun by begin_step(): RK4 stages 2-4, the
+     * update, the panels' motion and the wall checks; then time() is
+     * t^{n+1} and the other fields of panel_loads() are this step's.
+     *
+     * If given, @p team_task is run as an OpenMP task of the fluid's team
+     * during the second stage, whose pair sweep is then made of tasks of
+     * the same team: one thread takes @p team_task while the others take
+     * the sweep's blocks, and it joins them when it is done (on one thread
+     * it runs first). So a caller's work (a coupled solid's step) can use a
+     * core without a thread of its own competing with the fluid's. It must
+     * not touch the fluid, whose results do not depend on it. An exception
+     * it throws is rethrown once the stages are done, and the step is then
+     * not completed (the fluid stays at t^n). */
+    void
+    finish_step(const std::function<void()> &team_task = {});
 
     /** The number of threads of the fluid's OpenMP team. */
     unsigned int
@@ -175,7 +185,7 @@ namespace fsi::sph
     Real
     time() const
     {
-      return current_time;
+      return state.time;
     }
 
     /** Energies, closure and global quantities at the current time. */
@@ -196,12 +206,22 @@ namespace fsi::sph
     std::vector<std::pair<std::string, Real>>
     probe_values() const;
 
+    /** The fluid's history columns for the diagnostics @p d of the current
+     * time, (name, value) together: E_P, E_K, E_C, E_V, E_TOT, E_M,
+     * E_body_fluid, closure, v_max, front_x, n_particles, n_wall_bounces,
+     * E_wall_bounces, NAME_p per probe; with @p wall_loads also Fx, Fy (the
+     * RK4 mean force of the last step on the walls that move) and
+     * wall_p_max, wall_p_max_x (their largest averaged pressure, eq. 1, and
+     * the mid-point x of its panel) (doc/output.md). */
+    std::vector<std::pair<std::string, Real>>
+    history_columns(const Diagnostics &d, bool wall_loads) const;
+
     /** The particles (read access; positions, velocity, pressure, density,
      * volume, mass, radius of the owned range [0, n_owned())). */
     const ParticleSet &
     particles() const
     {
-      return fluid;
+      return state.particles;
     }
 
     /** The ghosts of the last RK stage (for output and tests). Their mother
@@ -227,21 +247,23 @@ namespace fsi::sph
       return prm;
     }
 
-    /** Everything that step() changes: particles, panels, energy ledger,
-     * time, counters and loads (for implicit coupling sub-iterations and
-     * checkpoints in memory). */
+    /** Everything that a step changes and the next one reads: particles,
+     * panels, energy ledger, time, counters and loads (for implicit coupling
+     * sub-iterations and checkpoints in memory). The solver holds its state
+     * as one such member, so that a saved state cannot miss a field. */
     struct State
     {
       ParticleSet                         particles;
       PanelBoundary                       panels;
       EnergyLedger                        ledger;
-      Real                                time = 0.;
-      unsigned long long                  n_steps = 0;
-      unsigned long long                  n_pairs = 0;
+      Real                                time    = 0.; ///< [s]
+      unsigned long long                  n_steps = 0;  ///< RK4 steps taken
+      unsigned long long                  n_pairs = 0;  ///< pair interactions, all stages
+      /** Force of the ghosts on the fluid at the first stage of the last step [N/m]. */
       Vec2                                boundary_force;
-      std::vector<std::vector<PanelLoad>> loads;
-      unsigned long long                  n_wall_bounces = 0;
-      Real                                E_wall_bounces = 0.;
+      std::vector<std::vector<PanelLoad>> loads;        ///< per panel group, per panel
+      unsigned long long                  n_wall_bounces = 0; ///< see Diagnostics
+      Real                                E_wall_bounces = 0.; ///< see Diagnostics [J/m]
     };
 
     /** A copy of the current state. */
@@ -254,16 +276,27 @@ namespace fsi::sph
     restore_state(const State &state);
 
   private:
+    /** RK4 stage @p s (0-3) of the step being taken: evaluate the rates of
+     * the stage state, add them to the step's sums, make the next stage
+     * state. @p team_task: see finish_step(). */
+    void
+    run_stage(int s, const std::function<void()> *team_task);
+
     /** Evaluate the rates of the state (xs, vs, rhos) at time offset tau. */
     void
-    evaluate_stage(Real tau, bool first_stage);
+    evaluate_stage(Real tau, bool first_stage, const std::function<void()> *team_task);
+
+    /** The wall time of the stage phases so far (PhaseTimes) [s]. */
+    double
+    phase_seconds() const;
 
     /** The interaction sweep of one stage, for one scheme (the limiter a
      * compile-time choice: a run-time one inside the vectorized pair loop
-     * evaluated both limiters and selected). */
+     * evaluated both limiters and selected). @p team_task: see
+     * finish_step(). */
     template <Scheme scheme, bool muscl, bool uniform, Limiter lim = Limiter::minmod>
     void
-    interaction_sweep(bool first_stage);
+    interaction_sweep(bool first_stage, const std::function<void()> *team_task);
 
     /** Rebuild the Verlet candidate list of the fluid particles if it is
      * invalid or a particle has moved by half the skin since it was built. */
@@ -292,19 +325,11 @@ namespace fsi::sph
     Reconstruction      reconstruction;
     Limiter             limiter;
 
-    ParticleSet   fluid;
-    PanelBoundary panels;
-    EnergyLedger  ledger;
+    State state;
 
-    Real               current_time = 0.;
-    unsigned long long n_steps      = 0;
-    unsigned long long n_pairs      = 0;
-    unsigned long long n_wall_bounces = 0;
-    Real               E_wall_bounces = 0.;
     std::vector<Real>  bounce_slack;
     Real               radius_min   = 0.;
     Real               radius_max   = 0.;
-    Vec2               boundary_force_stage1;
 
     // Runge-Kutta state: start of step, accumulated slopes, stage state.
     std::vector<Vec2> x0, v0, dx_acc, dv_acc;
@@ -334,6 +359,11 @@ namespace fsi::sph
     std::vector<Real> verlet_skin_i;
     std::vector<Real> verlet_reach;
     Real              step_dt = 0.; ///< the time step being taken [s]
+    bool              step_open = false; ///< between begin_step() and finish_step()
+    double            step_wall_start   = 0.; ///< wall clock at begin_step() [s]
+    double            step_phases_start = 0.; ///< phase_seconds() at begin_step() [s]
+    std::vector<Vec2> step_force_sum; ///< per panel, sum of RK4 weight x stage force
+    std::vector<Real> step_power_sum; ///< per panel, sum of RK4 weight x stage power
     /** Per fluid particle, the largest radius among its candidates and itself
      * (mixed radii: the reach of its ghosts). */
     std::vector<Real> partner_radius;
@@ -361,12 +391,7 @@ namespace fsi::sph
     std::vector<Real>        pressure_sum;
     std::vector<std::uint32_t> pressure_count;
 
-    std::vector<std::vector<PanelLoad>> loads;
     PhaseTimes                          times;
-
-    // step()'s alongside work, until the sweep that runs it takes it.
-    const std::function<void()> *alongside_work = nullptr;
-    std::exception_ptr           alongside_error;
   };
 } // namespace fsi::sph
 

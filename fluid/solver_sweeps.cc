@@ -10,6 +10,7 @@
  * then sums its terms and the buffers that reach it in block order. No
  * atomics, and the same sums for any number of threads.
  */
+#include "fluid/block_passes.h"
 #include "fluid/errors.h"
 #include "fluid/kernel_wendland_c2.h"
 #include "fluid/riemann_solver.h"
@@ -67,7 +68,7 @@ namespace fsi::sph
     // (fluid) and the ghosts within R_ij found in the ghost cells. With
     // gradients, the pairs are summed into the renormalized gradients in a
     // second, vectorized pass over the list just made.
-    const std::size_t n        = fluid.n_owned();
+    const std::size_t n        = state.particles.n_owned();
     const std::size_t n_all    = all_x.size();
     const std::size_t ng       = n_all - n;
     const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
@@ -299,10 +300,10 @@ namespace fsi::sph
 
   template <Scheme scheme, bool muscl, bool uniform, Limiter lim>
   void
-  Solver::interaction_sweep(const bool first_stage)
+  Solver::interaction_sweep(const bool first_stage, const std::function<void()> *team_task)
   {
-    const std::size_t n        = fluid.n_owned();
-    const std::size_t np       = panels.n_panels();
+    const std::size_t n        = state.particles.n_owned();
+    const std::size_t np       = state.panels.n_panels();
     const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
     const Vec2        g        = prm.gravity;
     const Real        c0       = prm.speed_of_sound;
@@ -420,32 +421,8 @@ namespace fsi::sph
     // that reach it, in block order: the same for any number of threads.
     PairSums *const own = own_sums.data();
 
-    // step()'s alongside work: one thread runs it while the others start on
-    // the blocks, and joins them when it is done (dynamic schedule).
-    const std::function<void()> *side = std::exchange(alongside_work, nullptr);
-    double                       side_seconds = 0.;
-#pragma omp parallel
-    {
-      if (side)
-        {
-#pragma omp single nowait
-          {
-            const double t = omp_get_wtime();
-            try
-              {
-                (*side)();
-              }
-            catch (...)
-              {
-                alongside_error = std::current_exception();
-              }
-            side_seconds = omp_get_wtime() - t;
-          }
-        }
-      // Pass 1: the pairs.
-#pragma omp for schedule(dynamic, 1)
-      for (std::size_t b = 0; b < n_blocks; ++b)
-        {
+    // Pass 1: the pairs.
+    const auto pass_pairs = [&](const std::size_t b) {
           thread_local std::vector<std::size_t> wide; // see widen()
           thread_local std::vector<Real>        jfx, jfy, jdrho, jev;
           EnergyRates       rates;
@@ -560,12 +537,10 @@ namespace fsi::sph
               rates.body_fluid += wi * ebf; // eq. (29) / (40)
             }
           block_rates[b] = rates;
-        }
+    };
 
-      // Pass 2: each particle's sums, its derivatives and energy rates.
-#pragma omp for schedule(dynamic, 1)
-      for (std::size_t b = 0; b < n_blocks; ++b)
-        {
+    // Pass 2: each particle's sums, its derivatives and energy rates.
+    const auto pass_sums = [&](const std::size_t b) {
           EnergyRates      &rates = block_rates[b];
           Vec2              boundary;
           const std::size_t base  = b * particle_block_size;
@@ -585,7 +560,7 @@ namespace fsi::sph
                   }
               const Real wi = W[i], rhoi = RHO[i];
               const Vec2 vi = V[i];
-              const Real mi = fluid.mass[i];
+              const Real mi = state.particles.mass[i];
               const Vec2 ai = Vec2(s.fx, s.fy) / rhoi + g; // eq. (13) / (33)
               accel[i]      = ai;
               drho[i]       = s.drho;
@@ -597,9 +572,9 @@ namespace fsi::sph
                 boundary += (wi * rhoi) * (ai - g);
             }
           block_boundary[b] = boundary;
-        }
-    } // omp parallel
-    times.alongside += side_seconds;
+    };
+
+    times.alongside += run_block_passes(n_blocks, pass_pairs, pass_sums, team_task);
 
     // Ordered reductions.
     stage_rates = EnergyRates();
@@ -617,15 +592,15 @@ namespace fsi::sph
           }
       }
     if (first_stage)
-      boundary_force_stage1 = boundary;
+      state.boundary_force = boundary;
   }
 
-  template void Solver::interaction_sweep<Scheme::delta_sph, false, false>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, false, false>(bool);
-  template void Solver::interaction_sweep<Scheme::delta_sph, false, true>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(bool);
-  template void Solver::interaction_sweep<Scheme::riemann, false, true>(bool);
+  template void Solver::interaction_sweep<Scheme::delta_sph, false, false>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::riemann, false, false>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::delta_sph, false, true>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(bool, const std::function<void()> *);
+  template void Solver::interaction_sweep<Scheme::riemann, false, true>(bool, const std::function<void()> *);
 } // namespace fsi::sph

@@ -9,7 +9,8 @@
  * where a band factorization costs a fraction of a general sparse LU and its
  * triangular solves need no iterative refinement.
  */
-#pragma once
+#ifndef FSI_STRUCTURE_BANDED_CHOLESKY_H
+#define FSI_STRUCTURE_BANDED_CHOLESKY_H
 
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
@@ -40,3 +41,5 @@ namespace fsi::structure
     dealii::SparseDirectUMFPACK fallback;
   };
 } // namespace fsi::structure
+
+#endif

@@ -9,7 +9,8 @@
  * together in this file pair (each is some twenty lines); see
  * doc/theory/solid.md for the formulas.
  */
-#pragma once
+#ifndef FSI_STRUCTURE_MATERIAL_H
+#define FSI_STRUCTURE_MATERIAL_H
 
 #include "structure/parameters.h"
 
@@ -140,3 +141,5 @@ namespace fsi::structure
   double
   von_mises(const Tensor2 &F, const Tensor2 &P, const double P33, const bool small_strain);
 } // namespace fsi::structure
+
+#endif

@@ -3,7 +3,8 @@
  * @file material_fit.h
  * @brief Least-squares fit of Mooney-Rivlin / neo-Hookean constants to a uniaxial curve.
  */
-#pragma once
+#ifndef FSI_STRUCTURE_MATERIAL_FIT_H
+#define FSI_STRUCTURE_MATERIAL_FIT_H
 
 #include <string>
 #include <utility>
@@ -34,3 +35,5 @@ namespace fsi::structure
   CurveFit
   fit_uniaxial_curve(const UniaxialCurve &curve, const bool mooney_rivlin);
 } // namespace fsi::structure
+
+#endif

@@ -7,7 +7,8 @@
  * (house style C5). Cross-checks that ParameterHandler patterns cannot express
  * throw structure::InputError naming the entry relative to "Structure".
  */
-#pragma once
+#ifndef FSI_STRUCTURE_PARAMETERS_H
+#define FSI_STRUCTURE_PARAMETERS_H
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
@@ -225,3 +226,5 @@ namespace fsi::structure
   std::string
   trim(const std::string &s);
 } // namespace fsi::structure
+
+#endif

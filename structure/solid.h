@@ -8,7 +8,8 @@
  * One class split by concern over solid_setup.cc, solid_assembly.cc,
  * solid_solve.cc and solid_output.cc.
  */
-#pragma once
+#ifndef FSI_STRUCTURE_SOLID_H
+#define FSI_STRUCTURE_SOLID_H
 
 #include "structure/banded_cholesky.h"
 #include "structure/material.h"
@@ -145,6 +146,12 @@ namespace fsi::structure
 
     /** Each `Monitor points/Deflections` item (name, deflection [m]). */
     std::vector<std::pair<std::string, double>> compute_monitor_deflections() const;
+
+    /** The solid's history columns now, (name, value) together: E_S_kin,
+     * E_S_el, E_S, W_ext, W_imposed, E_S_dissipated, von_mises_max, then
+     * NAME_ux, NAME_uy per monitor point and NAME_deflection per deflection
+     * (doc/output.md). */
+    std::vector<std::pair<std::string, double>> history_columns() const;
 
     /** Names of the boundary parts (all that the mesh defines). */
     std::vector<std::string> boundary_names() const;
@@ -308,3 +315,5 @@ namespace fsi::structure
     StepStatistics         stats;
   };
 } // namespace fsi::structure
+
+#endif

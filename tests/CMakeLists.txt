@@ -11,6 +11,10 @@ add_test(NAME lint.fluid_has_no_dealii
   COMMAND sh -c "! grep -rnE 'deal\\.II|dealii' ${CMAKE_SOURCE_DIR}/fluid")
 set_tests_properties(lint.fluid_has_no_dealii PROPERTIES LABELS "lint;fluid")
 
+add_test(NAME lint.header_guards
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_header_guards.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(lint.header_guards PROPERTIES LABELS "lint")
+
 if(FSI_FLUID_ONLY)
   return()
 endif()

@@ -32,7 +32,7 @@ def read(path):
     return rows[0], rows[1:]
 
 
-def compare(out, ref, rtol):
+def compare(out, ref, rtol, atol=None):
     """Returns a list of lines describing the differences (empty: agree)."""
     with open(out, "rb") as a, open(ref, "rb") as b:
         if a.read() == b.read():
@@ -44,6 +44,16 @@ def compare(out, ref, rtol):
         return [f"header differs:\n  run:       {','.join(head_o)}\n  reference: {','.join(head_r)}"]
     if len(rows_o) != len(rows_r):
         msgs.append(f"row count differs: run {len(rows_o)}, reference {len(rows_r)}")
+    # A difference is measured against the column's scale (its largest
+    # magnitude in the reference), so that a column that crosses zero is not
+    # judged by its values near zero.
+    scale = {}
+    for rr in rows_r:
+        for name, sr in zip(head_r, rr):
+            try:
+                scale[name] = max(scale.get(name, 0.), abs(float(sr)))
+            except ValueError:
+                pass
     worst = {}
     for i, (ro, rr) in enumerate(zip(rows_o, rows_r)):
         for name, so, sr in zip(head_o, ro, rr):
@@ -54,12 +64,14 @@ def compare(out, ref, rtol):
             except ValueError:
                 worst.setdefault(name, (float("inf"), i, so, sr))
                 continue
-            d = abs(vo - vr) / max(abs(vr), abs(vo), 1e-300)
+            if atol is not None and abs(vo - vr) <= atol:
+                continue
+            d = abs(vo - vr) / max(scale.get(name, 0.), 1e-300)
             if d > worst.get(name, (-1.0,))[0]:
                 worst[name] = (d, i, so, sr)
-    for name, (d, i, so, sr) in worst.items():
+    for name, (d, i, so, sr) in sorted(worst.items(), key=lambda kv: -kv[1][0]):
         if rtol is None or d > rtol:
-            msgs.append(f"{name}: largest relative difference {d:.3e} at row {i + 1} "
+            msgs.append(f"{name}: largest difference {d:.3e} of the column's scale at row {i + 1} "
                         f"(run {so}, reference {sr})")
     if rtol is None and not msgs:
         msgs.append("files differ in bytes only (formatting)")
@@ -76,6 +88,8 @@ def main():
     p.add_argument("--tolerance", type=float,
                    default=(float(os.environ["FSI_REGRESSION_TOLERANCE"])
                             if os.environ.get("FSI_REGRESSION_TOLERANCE") else None))
+    p.add_argument("--abs-tolerance", type=float,
+                   default=float(os.environ.get("FSI_REGRESSION_ABS_TOLERANCE", "1e-9")))
     a = p.parse_args()
 
     shutil.rmtree(a.out, ignore_errors=True)
@@ -95,7 +109,8 @@ def main():
     if not os.path.exists(a.reference):
         print(f"no reference {a.reference}: make it with FSI_UPDATE_REFERENCES=1")
         sys.exit(1)
-    msgs = compare(history, a.reference, a.tolerance)
+    msgs = compare(history, a.reference, a.tolerance,
+                   a.abs_tolerance if a.tolerance is not None else None)
     n_rows = len(read(history)[1])
     if msgs:
         print(f"history differs from {a.reference}:")

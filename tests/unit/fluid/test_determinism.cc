@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Diagnostics and particle data are bit-identical for 1 and 2 threads.
+#include "fluid/errors.h"
 #include "fluid/solver.h"
 
 #include "cases.h"
@@ -111,10 +112,11 @@ TEST(Determinism, RestoredStateRepeatsTheStepsBitForBit)
   EXPECT_GT(a.v_max, 0.05);
 }
 
-// step()'s alongside work (a coupled solid's step, in the driver) runs once
-// per step on a thread of the fluid's team, inside its parallel region, and
-// leaves the fluid's results bit-identical; its exception reaches the caller.
-TEST(Determinism, AlongsideWorkRunsOncePerStepInTheTeamAndChangesNothing)
+// finish_step()'s team task (a coupled solid's step, in the CPS scheme) runs
+// once per step as a task of the fluid's team, inside its parallel region,
+// after begin_step(), and leaves the fluid's results bit-identical; its
+// exception reaches the caller.
+TEST(Determinism, TeamTaskRunsOncePerStepInTheTeamAndChangesNothing)
 {
   const int saved = omp_get_max_threads();
   for (const int threads : {1, 2})
@@ -128,7 +130,6 @@ TEST(Determinism, AlongsideWorkRunsOncePerStepInTheTeamAndChangesNothing)
       bool after_first_stage_first = true;
       bool first_stage_done        = false;
       double busy                  = 0.;
-      const std::function<void()> first = [&]() { first_stage_done = true; };
       const std::function<void()> side  = [&]() {
         ++calls;
         if (omp_in_parallel() && omp_get_num_threads() == threads)
@@ -141,7 +142,9 @@ TEST(Determinism, AlongsideWorkRunsOncePerStepInTheTeamAndChangesNothing)
         {
           first_stage_done = false;
           plain.step(plain.stable_time_step());
-          with.step(with.stable_time_step(), first, side);
+          with.begin_step(with.stable_time_step());
+          first_stage_done = true;
+          with.finish_step(side);
           const Diagnostics a = plain.diagnostics(), b = with.diagnostics();
           EXPECT_EQ(a.E_K, b.E_K) << threads << " thread(s), step " << k;
           EXPECT_EQ(a.E_V, b.E_V) << threads << " thread(s), step " << k;
@@ -158,7 +161,7 @@ TEST(Determinism, AlongsideWorkRunsOncePerStepInTheTeamAndChangesNothing)
   omp_set_num_threads(saved);
 }
 
-TEST(Determinism, AnExceptionOfTheAlongsideWorkIsRethrownAndTheStepNotTaken)
+TEST(Determinism, AnExceptionOfTheTeamTaskIsRethrownAndTheStepNotTaken)
 {
   const int saved = omp_get_max_threads();
   for (const int threads : {1, 2})
@@ -172,7 +175,8 @@ TEST(Determinism, AnExceptionOfTheAlongsideWorkIsRethrownAndTheStepNotTaken)
       const std::function<void()> fail = []() { throw std::runtime_error("solid failed"); };
       try
         {
-          s.step(s.stable_time_step(), {}, fail);
+          s.begin_step(s.stable_time_step());
+          s.finish_step(fail);
           ADD_FAILURE() << "no exception, " << threads << " thread(s)";
         }
       catch (const std::runtime_error &e)
@@ -186,4 +190,24 @@ TEST(Determinism, AnExceptionOfTheAlongsideWorkIsRethrownAndTheStepNotTaken)
       EXPECT_GT(s.time(), t0);
     }
   omp_set_num_threads(saved);
+}
+
+// begin_step() and finish_step() come in pairs; step() is the two of them.
+TEST(Determinism, StageVerbsComeInPairsAndMakeTheSameStepAsStep)
+{
+  Parameters p = test::dam_break("Riemann");
+  Solver     a(p), b(p);
+  a.initialize();
+  b.initialize();
+  EXPECT_THROW(b.finish_step(), RuntimeError);
+  for (int k = 0; k < 5; ++k)
+    {
+      a.step(a.stable_time_step());
+      b.begin_step(b.stable_time_step());
+      EXPECT_THROW(b.begin_step(b.stable_time_step()), RuntimeError);
+      b.finish_step();
+    }
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.particles().position, b.particles().position);
+  EXPECT_EQ(a.diagnostics().E_V, b.diagnostics().E_V);
 }

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file cps_scheme.cc
+ * @brief The CPS step (section 2.3) and the placement of the solid's step.
+ */
+#include "coupling/cps_scheme.h"
+
+#include <chrono>
+#include <future>
+#include <thread>
+
+namespace fsi::coupling
+{
+  namespace
+  {
+    /** Adds the wall time of its scope to @p total, also when it throws. */
+    struct Stopwatch
+    {
+      double                               &total;
+      std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+      ~Stopwatch()
+      {
+        total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+    };
+  } // namespace
+
+
+
+  CpsScheme::CpsScheme(Coupler &coupler, sph::Solver &fluid, structure::Solid &solid)
+    : coupler(coupler)
+    , fluid(fluid)
+    , solid(solid)
+    , cores(std::thread::hardware_concurrency())
+  {}
+
+
+
+  CpsScheme::Placement
+  CpsScheme::placement() const
+  {
+    const unsigned int fluid_threads = fluid.n_threads();
+    if (!coupler.parameters().concurrent_solid)
+      return Placement::after_fluid;
+    if (cores > fluid_threads)
+      return Placement::own_thread;
+    return fluid_threads > 1 ? Placement::fluid_team : Placement::after_fluid;
+  }
+
+
+
+  const char *
+  CpsScheme::placement_description() const
+  {
+    switch (placement())
+      {
+        case Placement::own_thread:
+          return "solid step concurrent (own thread)";
+        case Placement::fluid_team:
+          return "solid step concurrent (on a fluid thread)";
+        case Placement::after_fluid:
+        default:
+          return "solid step after the fluid's";
+      }
+  }
+
+
+
+  void
+  CpsScheme::advance(const double dt)
+  {
+    coupler.send_panels();
+    fluid.begin_step(dt);
+    coupler.send_loads(dt);
+
+    switch (placement())
+      {
+        case Placement::after_fluid:
+          fluid.finish_step();
+          {
+            Stopwatch stopwatch{solid_time};
+            solid.advance(dt);
+          }
+          break;
+        case Placement::fluid_team:
+          fluid.finish_step([this, dt]() {
+            Stopwatch stopwatch{solid_time};
+            solid.advance(dt);
+          });
+          break;
+        case Placement::own_thread:
+          {
+            std::future<void> solid_step =
+              std::async(std::launch::async, [this, dt]() { solid.advance(dt); });
+            try
+              {
+                fluid.finish_step();
+              }
+            catch (...)
+              {
+                solid_step.wait();
+                throw;
+              }
+            Stopwatch stopwatch{solid_time};
+            solid_step.get(); // rethrows a solid failure
+          }
+          break;
+      }
+    coupler.book_step(dt);
+  }
+} // namespace fsi::coupling
