@@ -5,6 +5,7 @@
  */
 #include "app/driver.h"
 
+#include "app/fluid_prm_binding.h"
 #include "app/history.h"
 #include "app/particle_output.h"
 #include "app/progress.h"
@@ -75,12 +76,30 @@ namespace fsi::app
     : prm(parameters)
     , log(log)
   {
+    // Each solver's input errors get the path of its section.
     if (prm.simulation.has_structure())
-      solid = std::make_unique<structure::Solid>(parameters.structure, log);
+      {
+        try
+          {
+            solid = std::make_unique<structure::Solid>(parameters.structure, log);
+            solid->setup(0.);
+          }
+        catch (const InputError &e)
+          {
+            throw e.within("Structure");
+          }
+      }
     if (prm.simulation.has_fluid())
-      fluid = std::make_unique<sph::Solver>(parameters.fluid);
-    if (solid)
-      solid->setup(0.);
+      {
+        try
+          {
+            fluid = std::make_unique<sph::Solver>(parameters.fluid);
+          }
+        catch (const sph::InputError &e)
+          {
+            throw translate_fluid_error(e).within("Fluid");
+          }
+      }
     if (prm.simulation.is_coupled())
       {
         try
@@ -88,9 +107,9 @@ namespace fsi::app
             coupler = std::make_unique<coupling::Coupler>(parameters.coupling, *solid, *fluid);
             cps     = std::make_unique<coupling::CpsScheme>(*coupler, *fluid, *solid);
           }
-        catch (const coupling::InputError &e)
+        catch (const InputError &e)
           {
-            throw EntryError("Coupling/" + e.entry, e.what());
+            throw e.within("Coupling");
           }
       }
   }

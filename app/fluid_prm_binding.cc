@@ -34,7 +34,7 @@ namespace fsi::app
     {
       const auto items = split_list(s, ',');
       if (items.size() != n)
-        throw EntryError("Fluid/" + entry, "expected " + std::to_string(n) +
+        throw fsi::InputError(entry, "expected " + std::to_string(n) +
                                              " comma-separated numbers, got '" + s + "'");
       std::vector<double> out;
       for (const auto &i : items)
@@ -47,7 +47,7 @@ namespace fsi::app
           }
         catch (const std::exception &)
           {
-            throw EntryError("Fluid/" + entry, "'" + i + "' is not a number");
+            throw fsi::InputError(entry, "'" + i + "' is not a number");
           }
       return out;
     }
@@ -68,7 +68,6 @@ namespace fsi::app
   declare_fluid_parameters(ParameterHandler &prm)
   {
     const sph::Parameters d;   // the defaults live in fluid/parameters.h
-    prm.enter_subsection("Fluid");
     prm.declare_entry("Scheme", d.scheme, Patterns::Selection("Riemann|delta-SPH"),
                       "Riemann: Riemann-SPH in Leduc's mass-conserving form (paper eqs. 30-34); "
                       "delta-SPH: eqs. 11-14.");
@@ -145,7 +144,6 @@ namespace fsi::app
                       "Pressure probes (history columns NAME_p): 'NAME: x, y' separated by ';' "
                       "[m]; 'NAME: x, y, vx, vy' moves with the velocity (vx, vy) [m/s] from "
                       "(x, y) at t = 0 (a probe on a moving wall).");
-    prm.leave_subsection();
   }
 
 
@@ -154,7 +152,6 @@ namespace fsi::app
   parse_fluid_parameters(ParameterHandler &prm)
   {
     sph::Parameters p;
-    prm.enter_subsection("Fluid");
     p.scheme            = prm.get("Scheme");
     p.reconstruction    = prm.get("Reconstruction");
     p.limiter           = prm.get("Limiter");
@@ -177,14 +174,13 @@ namespace fsi::app
     const std::string wall_velocities = prm.get("Wall velocities");
     const std::string walls = prm.get("Walls"), blocks = prm.get("Fluid blocks"),
                       zones = prm.get("Resolution zones"), probes = prm.get("Probes");
-    prm.leave_subsection();
 
     const auto gv = numbers(g, "Gravity", 2);
     p.gravity     = {gv[0], gv[1]};
     const auto dv     = numbers(datum, "Potential energy datum", 2);
     p.potential_datum = {dv[0], dv[1]};
     if (reorder < 1)
-      throw EntryError("Fluid/Reorder interval", "must be at least 1");
+      throw fsi::InputError("Reorder interval", "must be at least 1");
     p.reorder_interval = static_cast<unsigned int>(reorder);
     for (const auto &line : split_list(walls, '|'))
       {
@@ -198,7 +194,7 @@ namespace fsi::app
       }
     const auto velocities = split_list(wall_velocities, '|');
     if (!velocities.empty() && velocities.size() != p.walls.size())
-      throw EntryError("Fluid/Wall velocities",
+      throw fsi::InputError("Wall velocities",
                        "expected one velocity per wall (" + std::to_string(p.walls.size())
                          + "), got " + std::to_string(velocities.size()));
     for (std::size_t w = 0; w < velocities.size(); ++w)
@@ -212,7 +208,7 @@ namespace fsi::app
       {
         const auto colon = z.find(':');
         if (colon == std::string::npos)
-          throw EntryError("Fluid/Resolution zones", "expected 'x0, y0, x1, y1: dx', got '" + z + "'");
+          throw fsi::InputError("Resolution zones", "expected 'x0, y0, x1, y1: dx', got '" + z + "'");
         sph::ResolutionZone zone;
         zone.region  = rectangle(z.substr(0, colon), "Resolution zones");
         zone.spacing = numbers(z.substr(colon + 1), "Resolution zones", 1)[0];
@@ -222,7 +218,7 @@ namespace fsi::app
       {
         const auto colon = pr.find(':');
         if (colon == std::string::npos)
-          throw EntryError("Fluid/Probes", "expected 'NAME: x, y', got '" + pr + "'");
+          throw fsi::InputError("Probes", "expected 'NAME: x, y', got '" + pr + "'");
         const std::string values = pr.substr(colon + 1);
         const auto        v = numbers(values, "Probes", split_list(values, ',').size() == 4 ? 4 : 2);
         sph::Probe probe;
@@ -238,8 +234,16 @@ namespace fsi::app
       }
     catch (const sph::InputError &e)
       {
-        throw EntryError("Fluid/" + e.entry(), e.message());
+        throw translate_fluid_error(e);
       }
     return p;
+  }
+
+
+
+  fsi::InputError
+  translate_fluid_error(const sph::InputError &e)
+  {
+    return fsi::InputError(e.entry(), e.message());
   }
 } // namespace fsi::app

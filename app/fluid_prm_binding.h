@@ -8,21 +8,30 @@
 #ifndef FSI_APP_FLUID_PRM_BINDING_H
 #define FSI_APP_FLUID_PRM_BINDING_H
 
+#include "fluid/errors.h"
 #include "fluid/parameters.h"
+#include "structure/input_error.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace fsi::app
 {
-  /** Declares subsection "Fluid" (defaults from sph::Parameters). */
+  /** Declares the entries of section "Fluid" in the current subsection
+   * (defaults from sph::Parameters). */
   void declare_fluid_parameters(dealii::ParameterHandler &prm);
 
   /**
-   * Reads subsection "Fluid" and validates it. Throws EntryError with the
-   * full path ("Fluid/Speed of sound") for a malformed list or a failed
+   * Reads the entries of section "Fluid" from the current subsection and
+   * validates them. Throws fsi::InputError with the path relative to
+   * "Fluid" ("Speed of sound") for a malformed list or a failed
    * sph::Parameters::validate().
    */
   sph::Parameters parse_fluid_parameters(dealii::ParameterHandler &prm);
+
+  /** The SPH library's input error as the driver's: the one place where
+   * sph::InputError becomes fsi::InputError (the path stays relative to
+   * "Fluid"). */
+  fsi::InputError translate_fluid_error(const sph::InputError &e);
 } // namespace fsi::app
 
 #endif

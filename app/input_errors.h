@@ -12,8 +12,11 @@
 
 namespace fsi::app
 {
-  /** A user input error, already formatted as "FILE:LINE: message" (or "--set ...: message"). */
-  class InputError : public std::runtime_error
+  /** An input error already located and formatted for the user: "FILE:LINE:
+   * Path/Entry: message" (or "--set ...: message"); main() prints it as it is
+   * and exits with status 2. The errors with an entry path that the code
+   * throws are fsi::InputError (structure/input_error.h). */
+  class LocatedInputError : public std::runtime_error
   {
   public:
     using std::runtime_error::runtime_error;

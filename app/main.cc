@@ -104,7 +104,7 @@ namespace
 
 
 
-  /** Sets "A/B/Entry" = value, entering the subsections; pattern errors become InputError. */
+  /** Sets "A/B/Entry" = value, entering the subsections; pattern errors become LocatedInputError. */
   void
   apply_override(dealii::ParameterHandler &prm, const std::string &path, const std::string &value,
                  const std::string &text)
@@ -134,9 +134,9 @@ namespace
         e.print_info(info);
         const std::string msg = app::one_line(info.str());
         if (msg.find("pattern") != std::string::npos)
-          throw app::InputError("--set '" + text + "': the value '" + value +
+          throw app::LocatedInputError("--set '" + text + "': the value '" + value +
                                 "' does not match the allowed pattern of '" + path + "'");
-        throw app::InputError("--set '" + text + "': there is no entry '" + path + "'");
+        throw app::LocatedInputError("--set '" + text + "': there is no entry '" + path + "'");
       }
     for (; entered > 0; --entered)
       prm.leave_subsection();
@@ -153,10 +153,10 @@ namespace
     if (fs::exists(p, ec))
       {
         if (!fs::is_directory(p, ec))
-          throw app::InputError(where.where("Output/Directory") + "Output/Directory: '" + dir +
+          throw app::LocatedInputError(where.where("Output/Directory") + "Output/Directory: '" + dir +
                                 "' exists and is not a directory");
         if (access(p.c_str(), W_OK | X_OK) != 0)
-          throw app::InputError(where.where("Output/Directory") + "Output/Directory: '" + dir +
+          throw app::LocatedInputError(where.where("Output/Directory") + "Output/Directory: '" + dir +
                                 "' is not writable");
         return;
       }
@@ -170,7 +170,7 @@ namespace
     if (ok)
       fs::remove(probe, ec);
     if (!ok)
-      throw app::InputError(where.where("Output/Directory") + "Output/Directory: cannot create '" +
+      throw app::LocatedInputError(where.where("Output/Directory") + "Output/Directory: cannot create '" +
                             dir + "' ('" + parent.string() + "' is not a writable directory)");
   }
 
@@ -206,7 +206,7 @@ namespace
     app::EntryLocations where;
     where.scan(args.case_file);
     if (!std::ifstream(args.case_file))
-      throw app::InputError(args.case_file + ": cannot open the case file");
+      throw app::LocatedInputError(args.case_file + ": cannot open the case file");
     try
       {
         prm.parse_input(args.case_file);
@@ -215,7 +215,7 @@ namespace
       {
         std::ostringstream info;
         e.print_info(info);
-        throw app::InputError(app::format_parameter_handler_message(info.str(), args.case_file));
+        throw app::LocatedInputError(app::format_parameter_handler_message(info.str(), args.case_file));
       }
     for (unsigned int k = 0; k < args.overrides.size(); ++k)
       {
@@ -240,19 +240,9 @@ namespace
         parameters.parse_parameters(prm, input_dir);
         driver = std::make_unique<app::Driver>(parameters, log);
       }
-    catch (const app::EntryError &e)
+    catch (const fsi::InputError &e)
       {
-        throw app::InputError(where.where(e.path) + e.path + ": " + e.what());
-      }
-    catch (const structure::InputError &e)
-      {
-        const std::string path = "Structure/" + e.entry;
-        throw app::InputError(where.where(path) + path + ": " + e.what());
-      }
-    catch (const sph::InputError &e)
-      {
-        const std::string path = "Fluid/" + e.entry();
-        throw app::InputError(where.where(path) + path + ": " + e.message());
+        throw app::LocatedInputError(where.where(e.path()) + e.path() + ": " + e.what());
       }
     check_output_directory(parameters.output.directory, where);
 
@@ -308,7 +298,7 @@ main(int argc, char **argv)
           std::cerr << "fsi: error: " << e.what() << "\n" << usage;
           return 2;
         }
-      catch (const app::InputError &e)
+      catch (const app::LocatedInputError &e)
         {
           std::cerr << "fsi: error: " << e.what() << "\n";
           return 2;

@@ -48,8 +48,13 @@ namespace fsi::app
     structure::Parameters::declare_parameters(prm);
     prm.leave_subsection();
 
+    prm.enter_subsection("Fluid");
     declare_fluid_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Coupling");
     coupling::Parameters::declare_parameters(prm);
+    prm.leave_subsection();
   }
 
 
@@ -63,9 +68,9 @@ namespace fsi::app
     simulation.solvers   = prm.get("Solvers");
     prm.leave_subsection();
     if (!(simulation.end_time > 0.))
-      throw EntryError("Simulation/End time", "must be positive");
+      throw InputError("Simulation/End time", "must be positive");
     if (!(simulation.time_step > 0.))
-      throw EntryError("Simulation/Time step", "must be positive");
+      throw InputError("Simulation/Time step", "must be positive");
 
     prm.enter_subsection("Output");
     output.directory         = prm.get("Directory");
@@ -76,7 +81,7 @@ namespace fsi::app
     output.progress_interval = prm.get_double("Progress interval");
     prm.leave_subsection();
     if (output.directory.empty())
-      throw EntryError("Output/Directory", "must not be empty");
+      throw InputError("Output/Directory", "must not be empty");
 
     if (simulation.has_structure())
       {
@@ -85,15 +90,27 @@ namespace fsi::app
           {
             structure.parse_parameters(prm, input_dir);
           }
-        catch (const structure::InputError &e)
+        catch (const InputError &e)
           {
             prm.leave_subsection();
-            throw EntryError("Structure/" + e.entry, e.what());
+            throw e.within("Structure");
           }
         prm.leave_subsection();
       }
     if (simulation.has_fluid())
-      fluid = parse_fluid_parameters(prm);
+      {
+        prm.enter_subsection("Fluid");
+        try
+          {
+            fluid = parse_fluid_parameters(prm);
+          }
+        catch (const InputError &e)
+          {
+            prm.leave_subsection();
+            throw e.within("Fluid");
+          }
+        prm.leave_subsection();
+      }
     if (simulation.is_coupled())
       {
         prm.enter_subsection("Coupling");
@@ -101,10 +118,10 @@ namespace fsi::app
           {
             coupling.parse_parameters(prm);
           }
-        catch (const coupling::InputError &e)
+        catch (const InputError &e)
           {
             prm.leave_subsection();
-            throw EntryError("Coupling/" + e.entry, e.what());
+            throw e.within("Coupling");
           }
         prm.leave_subsection();
       }

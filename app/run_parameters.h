@@ -47,20 +47,13 @@ namespace fsi::app
     coupling::Parameters        coupling;   ///< read only for Simulation/Solvers = coupled
 
     static void declare_parameters(dealii::ParameterHandler &prm);
-    /** Throws structure::InputError (entry relative to "Structure") or std::invalid_argument. */
+    /** Throws fsi::InputError with the entry's full path. */
     void parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
   };
 
-  /** An input error on a top-level entry: full path and message. */
-  class EntryError : public std::runtime_error
-  {
-  public:
-    EntryError(const std::string &path, const std::string &message)
-      : std::runtime_error(message)
-      , path(path)
-    {}
-    std::string path;
-  };
+  /** Input errors of the driver's sections: fsi::InputError with the full
+   * path (structure/input_error.h). */
+  using fsi::InputError;
 } // namespace fsi::app
 
 #endif

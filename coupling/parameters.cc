@@ -16,7 +16,6 @@ namespace fsi::coupling
   void
   Parameters::declare_parameters(dealii::ParameterHandler &prm)
   {
-    prm.enter_subsection("Coupling");
     prm.declare_entry("Wet boundaries", "", Patterns::Anything(),
                       "Comma-separated boundary parts of the structure mesh that the fluid "
                       "wets (each FE face becomes SPH panels).");
@@ -39,7 +38,6 @@ namespace fsi::coupling
                       "'NAME: x, y' items separated by ';', (x, y) a point of a wet face in the "
                       "reference configuration [m]; each moves with the face it lies on, and "
                       "reads the fluid's pressure there (Shepard-normalized, as Fluid/Probes).");
-    prm.leave_subsection();
   }
 
 

@@ -7,6 +7,8 @@
 #ifndef FSI_COUPLING_PARAMETERS_H
 #define FSI_COUPLING_PARAMETERS_H
 
+#include "structure/input_error.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <stdexcept>
@@ -15,16 +17,9 @@
 
 namespace fsi::coupling
 {
-  /** An input error on entry @p entry (relative to "Coupling"). */
-  class InputError : public std::runtime_error
-  {
-  public:
-    InputError(const std::string &entry, const std::string &message)
-      : std::runtime_error(message)
-      , entry(entry)
-    {}
-    std::string entry;
-  };
+  /** Input errors of the coupling: fsi::InputError, the path relative to
+   * the "Coupling" section (structure/input_error.h). */
+  using fsi::InputError;
 
   /** The three load transfers of the paper. */
   enum class LoadMethod
@@ -51,13 +46,16 @@ namespace fsi::coupling
     std::string  load_method_name = "force conservative";
     /** |epsilon| bound of eq. (49). */
     double epsilon_limit = 0.15;
-    /** Advance the solid while the fluid does RK stages 2-4 (Coupler::advance). */
+    /** Advance the solid while the fluid does RK stages 2-4 (CpsScheme::advance). */
     bool concurrent_solid = true;
     /** `Probes`: pressure probes on the wet faces, moving with them. */
     std::vector<BodyProbe> probes;
 
+    /** Declares the entries of section "Coupling" in the current subsection
+     * (the caller enters it, as for reading). */
     static void declare_parameters(dealii::ParameterHandler &prm);
-    /** Reads the entered subsection "Coupling"; throws InputError. */
+    /** Reads the entered subsection "Coupling"; throws InputError (path
+     * relative to "Coupling"). */
     void parse_parameters(dealii::ParameterHandler &prm);
   };
 } // namespace fsi::coupling

@@ -5,10 +5,12 @@
  *
  * One struct per concern, each declared relative to the current subsection
  * (house style C5). Cross-checks that ParameterHandler patterns cannot express
- * throw structure::InputError naming the entry relative to "Structure".
+ * throw fsi::InputError naming the entry relative to "Structure".
  */
 #ifndef FSI_STRUCTURE_PARAMETERS_H
 #define FSI_STRUCTURE_PARAMETERS_H
+
+#include "structure/input_error.h"
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
@@ -19,22 +21,9 @@
 
 namespace fsi::structure
 {
-  /**
-   * An input error found after the ParameterHandler accepted the file: names
-   * the entry path relative to the "Structure" section ("Material/Poisson's
-   * ratio") so that the driver can report the file line where it was set.
-   */
-  class InputError : public std::runtime_error
-  {
-  public:
-    InputError(const std::string &entry, const std::string &message)
-      : std::runtime_error(message)
-      , entry(entry)
-    {}
-
-    /** Entry path relative to the "Structure" section, "/"-separated. */
-    std::string entry;
-  };
+  /** Input errors of the structure: fsi::InputError, the path relative to
+   * the "Structure" section (structure/input_error.h). */
+  using fsi::InputError;
 
 
 
