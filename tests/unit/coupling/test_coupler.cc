@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file test_coupler.cc
+ * @brief The Coupler's load methods on a small coupled case: what the solid
+ *        receives is the fluid's first-stage load by the chosen method
+ *        (eq. 1, eq. 44, eqs. 45-49 with the clamp of eq. 49).
+ */
+#include "coupling/coupler.h"
+#include "fluid/solver.h"
+#include "structure/parameters.h"
+#include "structure/solid.h"
+#include "common/solid_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+using namespace fsi;
+
+namespace
+{
+  /** Water at rest against the left face (x = 0.1) of the coarse gate of
+   * the fixtures (x in [0.1, 0.105], y in [0.121, 0.2]) and above it, in a
+   * tank 0.3 m wide. */
+  sph::Parameters
+  water_against_gate()
+  {
+    sph::Parameters p;
+    p.scheme              = "Riemann";
+    p.reference_density   = 1000.;
+    p.speed_of_sound      = 20.;
+    p.gravity             = sph::Vec2(0., -9.81);
+    p.particle_spacing    = 0.005;
+    p.kernel_radius_ratio = 3.;
+    sph::WallPolyline w;
+    w.points = {sph::Vec2(0., 0.3), sph::Vec2(0., 0.), sph::Vec2(0.3, 0.), sph::Vec2(0.3, 0.3)};
+    p.walls  = {w};
+    sph::FluidBlock b;
+    b.region       = {sph::Vec2(0., 0.), sph::Vec2(0.1, 0.25)};
+    p.fluid_blocks = {b};
+    return p;
+  }
+
+  /** One coupled case with load method @p method; takes @p steps CPS-like
+   * steps and, in the last, returns after the loads are sent. */
+  struct CoupledCase
+  {
+    std::ostringstream                 log;
+    structure::Solid                   solid;
+    sph::Solver                        fluid;
+    std::unique_ptr<coupling::Coupler> coupler_ptr;
+    coupling::Coupler                 &coupler;
+
+    CoupledCase(const coupling::LoadMethod method, const double epsilon_limit = 0.15)
+      : solid(structure::Parameters::from_string(structure::testing::gate_with_linear_velocity),
+              log)
+      , fluid(water_against_gate())
+      , coupler_ptr(make_coupler(solid, fluid, method, epsilon_limit))
+      , coupler(*coupler_ptr)
+    {
+      fluid.initialize();
+      coupler.initialize();
+    }
+
+    /** The coupler (after the solid's setup, which it needs). */
+    static std::unique_ptr<coupling::Coupler>
+    make_coupler(structure::Solid &solid, sph::Solver &fluid, const coupling::LoadMethod method,
+                 const double epsilon_limit)
+    {
+      solid.setup();
+      return std::make_unique<coupling::Coupler>(make_parameters(method, epsilon_limit), solid,
+                                                 fluid);
+    }
+
+    static coupling::Parameters
+    make_parameters(const coupling::LoadMethod method, const double epsilon_limit)
+    {
+      coupling::Parameters c;
+      c.wet_boundaries = {"bottom", "top", "left", "right"};
+      c.load_method    = method;
+      c.epsilon_limit  = epsilon_limit;
+      return c;
+    }
+
+    /** Steps of the CPS order (solid after the fluid); the last stops after
+     * send_loads(). */
+    void
+    run(const unsigned int steps)
+    {
+      for (unsigned int k = 0; k < steps; ++k)
+        {
+          const double dt = fluid.stable_time_step();
+          coupler.send_panels();
+          fluid.begin_step(dt);
+          coupler.send_loads(dt);
+          if (k + 1 == steps)
+            return;
+          fluid.finish_step();
+          solid.advance(dt);
+          coupler.book_step(dt);
+        }
+    }
+
+    /** The fluid's panel group of wet part @p p (walls come first). */
+    unsigned int
+    group(const unsigned int p) const
+    {
+      return static_cast<unsigned int>(fluid.parameters().walls.size()) + p;
+    }
+  };
+} // namespace
+
+
+
+// Force-conservative loads (eq. 44): the solid receives the fluid's
+// first-stage ghost force on each panel, unchanged; epsilon is 0.
+TEST(Coupler, ForceConservativeLoadsAreTheFluidsFirstStageForces)
+{
+  CoupledCase c(coupling::LoadMethod::force_conservative);
+  c.run(20);
+  double total = 0.;
+  for (unsigned int p = 0; p < c.coupler.n_parts(); ++p)
+    {
+      const auto &loads = c.fluid.panel_loads(c.group(p));
+      const auto &F     = c.coupler.loads(p);
+      ASSERT_EQ(F.size(), loads.size());
+      for (std::size_t j = 0; j < F.size(); ++j)
+        {
+          EXPECT_EQ(F[j].x, loads[j].force.x);
+          EXPECT_EQ(F[j].y, loads[j].force.y);
+          total += std::abs(F[j].x) + std::abs(F[j].y);
+        }
+    }
+  EXPECT_GT(total, 1.); // the water does push on the gate [N/m]
+  EXPECT_EQ(c.coupler.energies(c.fluid.diagnostics()).epsilon, 0.);
+}
+
+// Averaged-pressure loads (eq. 1): -P_k S_k n_k, the panel vector turned to
+// the body's side, with P_k the fluid's averaged pressure of the panel.
+TEST(Coupler, AveragedPressureLoadsArePressureTimesTheTurnedPanel)
+{
+  CoupledCase c(coupling::LoadMethod::averaged_pressure);
+  c.run(20);
+  double total = 0.;
+  for (unsigned int p = 0; p < c.coupler.n_parts(); ++p)
+    {
+      const auto &loads  = c.fluid.panel_loads(c.group(p));
+      const auto &panels = c.coupler.panels(p);
+      const auto &F      = c.coupler.loads(p);
+      for (std::size_t j = 0; j < F.size(); ++j)
+        {
+          const sph::Vec2 t = panels[j].x_end - panels[j].x_begin;
+          EXPECT_EQ(F[j].x, loads[j].averaged_pressure * t.y);
+          EXPECT_EQ(F[j].y, loads[j].averaged_pressure * -t.x);
+          total += std::abs(F[j].x) + std::abs(F[j].y);
+        }
+    }
+  EXPECT_GT(total, 1.);
+}
+
+// Energy-conservative loads (eqs. 45-49): the force-conservative forces
+// scaled by 1 + epsilon, with |epsilon| held at the limit of eq. (49) when
+// the correction would exceed it, and the total load the sum of the panels'.
+TEST(Coupler, EnergyConservativeLoadsScaleTheForcesByOnePlusAClampedEpsilon)
+{
+  for (const double limit : {0.15, 1e-9})
+    {
+      CoupledCase c(coupling::LoadMethod::energy_conservative, limit);
+      c.run(20);
+      const auto   e       = c.coupler.energies(c.fluid.diagnostics());
+      const double epsilon = e.epsilon;
+      EXPECT_LE(std::abs(epsilon), limit) << "limit " << limit;
+      sph::Vec2 sum;
+      for (unsigned int p = 0; p < c.coupler.n_parts(); ++p)
+        {
+          const auto &loads = c.fluid.panel_loads(c.group(p));
+          const auto &F     = c.coupler.loads(p);
+          for (std::size_t j = 0; j < F.size(); ++j)
+            {
+              EXPECT_EQ(F[j].x, (1. + epsilon) * loads[j].force.x);
+              EXPECT_EQ(F[j].y, (1. + epsilon) * loads[j].force.y);
+              sum += F[j];
+            }
+        }
+      EXPECT_EQ(sum.x, e.force.x);
+      EXPECT_EQ(sum.y, e.force.y);
+      if (limit < 1e-6)
+        {
+          EXPECT_EQ(std::abs(epsilon), limit) << "the tiny limit clamps";
+        }
+    }
+}
