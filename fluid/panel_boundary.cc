@@ -260,15 +260,194 @@ namespace fsi::sph
 
 
 
+  namespace
+  {
+    /** The panels that can reach a particle of [i0, i1): those whose box,
+     * grown by the range's largest reach, meets the range's box (particles
+     * are stored in spatial order, so ranges are compact), taken from
+     * @p from (m -> panel index, m < n_from) in its ascending order. */
+    template <class From>
+    void
+    panels_near(const std::vector<PanelGeometry>  &geometry,
+                const ParticleView                &particles,
+                const PanelBoundary::GhostOptions &options,
+                const std::size_t                  i0,
+                const std::size_t                  i1,
+                const From                        &from,
+                const std::size_t                  n_from,
+                std::vector<std::uint32_t>        &out)
+    {
+      const Vec2 *const x  = particles.x;
+      const Real *const R  = particles.R;
+      Vec2              lo = x[i0], hi = x[i0];
+      Real              reach = 0.;
+      for (std::size_t i = i0; i < i1; ++i)
+        {
+          lo.x               = std::min(lo.x, x[i].x);
+          lo.y               = std::min(lo.y, x[i].y);
+          hi.x               = std::max(hi.x, x[i].x);
+          hi.y               = std::max(hi.y, x[i].y);
+          const Real partner = options.partner_radius ? (*options.partner_radius)[i] :
+                                                        options.cutoff_extra;
+          reach              = std::max(reach, std::max(0.5 * (R[i] + partner), R[i]));
+        }
+      out.clear();
+      for (std::size_t m = 0; m < n_from; ++m)
+        {
+          const std::uint32_t  k  = from(m);
+          const PanelGeometry &pg = geometry[k];
+          if (std::min(pg.a.x, pg.b.x) - reach <= hi.x && std::max(pg.a.x, pg.b.x) + reach >= lo.x
+              && std::min(pg.a.y, pg.b.y) - reach <= hi.y
+              && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
+            out.push_back(k);
+        }
+    }
+
+
+
+    /** The panels of @p near that particle @p i is mirrored across (into
+     * @p cand): on their wet side at 0 <= d < cutoff with its projection on
+     * the panel; of two less than 45 degrees apart (joints of a polyline)
+     * only the closer one (ties: the lower index). With @p psum, also the
+     * sums of eq. (1) over the panels within R_i. */
+    void
+    mirror_panels(const std::vector<PanelGeometry> &geometry,
+                  const ParticleView               &particles,
+                  const std::size_t                 i,
+                  const Real                        cutoff,
+                  const std::vector<std::uint32_t> &near,
+                  Real *const                       psum,
+                  std::uint32_t *const              pcount,
+                  std::vector<Candidate>           &cand)
+    {
+      const Vec2 xi = particles.x[i];
+      const Real Ri = particles.R[i];
+      cand.clear();
+      for (const std::uint32_t k : near)
+        {
+          const PanelGeometry &pg  = geometry[k];
+          const Vec2           rel = xi - pg.a;
+          const Real           d   = dot(rel, pg.normal);
+          if (d < 0. || d >= std::max(cutoff, Ri))
+            continue;
+          const Real s = dot(rel, pg.tangent);
+          if (s < 0. || s > pg.length)
+            continue;
+          if (psum && d < Ri) // eq. (1): within R on the wet side
+            {
+              psum[k] += particles.p[i];
+              ++pcount[k];
+            }
+          if (d >= cutoff || s >= pg.length)
+            continue;
+          const Real f = s / pg.length;
+          cand.push_back({static_cast<std::int32_t>(k), d, (1. - f) * pg.va + f * pg.vb});
+        }
+      for (std::size_t a = 0; a < cand.size(); ++a)
+        for (std::size_t b = a + 1; b < cand.size(); ++b)
+          if (cand[a].panel >= 0 && cand[b].panel >= 0
+              && dot(geometry[cand[a].panel].normal, geometry[cand[b].panel].normal) > cos_45)
+            {
+              if (cand[b].d < cand[a].d)
+                cand[a].panel = -1;
+              else
+                cand[b].panel = -1;
+            }
+      cand.erase(std::remove_if(cand.begin(), cand.end(),
+                                [](const Candidate &c) { return c.panel < 0; }),
+                 cand.end());
+    }
+
+
+
+    /** The ghosts of particle @p i across the panels @p cand: single mirror
+     * images, eqs. (16)-(17), and at a corner (two panels between 45 and
+     * 120 degrees apart) the double mirror image across both. */
+    void
+    push_ghosts_of(const std::vector<PanelGeometry> &geometry,
+                   const ParticleView               &particles,
+                   const std::size_t                 i,
+                   const std::vector<Candidate>     &cand,
+                   const Vec2                       &gravity,
+                   const TaitEquationOfState        &eos,
+                   GhostSet                         &gs)
+    {
+      const Vec2          xi     = particles.x[i];
+      const Vec2          vi     = particles.v[i];
+      const Real          pi     = particles.p[i];
+      const Real          rhoi   = particles.rho[i];
+      const Real          wi     = particles.omega[i];
+      const Real          Ri     = particles.R[i];
+      const ParticleIndex mother = static_cast<ParticleIndex>(i);
+      for (const Candidate &c : cand)
+        {
+          const Vec2 nrm = geometry[c.panel].normal;
+          const Vec2 xg  = xi - 2. * c.d * nrm;
+          const Mat2 M   = reflection(nrm);
+          const Vec2 wa  = 2. * dot(c.wall, nrm) * nrm;
+          const Vec2 vg  = M * vi + wa; // = v_i + 2 (V.n - v_i.n) n
+          const Real pg  = pi + rhoi * dot(gravity, xg - xi);
+          push_ghost(gs, xg, vg, pg, eos.density(pg), wi, Ri, mother, c.panel, -1, M, wa, Vec2());
+        }
+      for (std::size_t a = 0; a < cand.size(); ++a)
+        for (std::size_t b = a + 1; b < cand.size(); ++b)
+          {
+            const Vec2 na = geometry[cand[a].panel].normal;
+            const Vec2 nb = geometry[cand[b].panel].normal;
+            const Real c  = dot(na, nb);
+            if (c <= cos_120 || c > cos_45)
+              continue;
+            const Vec2 x1 = xi - 2. * cand[a].d * na;
+            const Real db = dot(x1 - geometry[cand[b].panel].a, nb);
+            const Vec2 xg = x1 - 2. * db * nb;
+            const Mat2 Ra = reflection(na), Rb = reflection(nb);
+            const Vec2 wa = Rb * (2. * dot(cand[a].wall, na) * na);
+            const Vec2 wb = 2. * dot(cand[b].wall, nb) * nb;
+            const Vec2 vg = Rb * (Ra * vi) + wa + wb;
+            const Real pg = pi + rhoi * dot(gravity, xg - xi);
+            push_ghost(gs, xg, vg, pg, eos.density(pg), wi, Ri, mother, cand[a].panel,
+                       cand[b].panel, Rb * Ra, wa, wb);
+          }
+    }
+
+
+
+    /** @p ghosts = the blocks' ghosts in block order (the same ghosts for
+     * any number of threads), each block copied in parallel to its offset. */
+    void
+    concatenate(const std::vector<GhostSet> &block_ghosts, const std::size_t n_blocks,
+                GhostSet &ghosts)
+    {
+      std::vector<std::size_t> offset(n_blocks + 1, 0);
+      for (std::size_t blk = 0; blk < n_blocks; ++blk)
+        offset[blk + 1] = offset[blk] + block_ghosts[blk].size();
+      ghosts.resize(offset[n_blocks]);
+#pragma omp parallel for schedule(dynamic, 1)
+      for (std::size_t blk = 0; blk < n_blocks; ++blk)
+        {
+          const GhostSet   &gs = block_ghosts[blk];
+          const std::size_t o  = offset[blk];
+          copy_to(ghosts.position, gs.position, o);
+          copy_to(ghosts.velocity, gs.velocity, o);
+          copy_to(ghosts.pressure, gs.pressure, o);
+          copy_to(ghosts.density, gs.density, o);
+          copy_to(ghosts.volume, gs.volume, o);
+          copy_to(ghosts.radius, gs.radius, o);
+          copy_to(ghosts.mother, gs.mother, o);
+          copy_to(ghosts.panel_a, gs.panel_a, o);
+          copy_to(ghosts.panel_b, gs.panel_b, o);
+          copy_to(ghosts.mirror, gs.mirror, o);
+          copy_to(ghosts.wall_a, gs.wall_a, o);
+          copy_to(ghosts.wall_b, gs.wall_b, o);
+        }
+    }
+  } // namespace
+
+
+
   void
   PanelBoundary::build_ghosts(const std::vector<PanelGeometry> &geometry,
-                              const std::vector<Vec2>          &x,
-                              const std::vector<Vec2>          &v,
-                              const std::vector<Real>          &rho,
-                              const std::vector<Real>          &p,
-                              const std::vector<Real>          &omega,
-                              const std::vector<Real>          &R,
-                              const std::size_t                 n,
+                              const ParticleView               &particles,
                               const GhostOptions               &options,
                               GhostSet                         &ghosts,
                               std::vector<Real>                *pressure_sum,
@@ -276,179 +455,62 @@ namespace fsi::sph
                               std::vector<GhostSet>            *scratch) const
   {
     const TaitEquationOfState eos(options.rho0, options.c0);
-    const std::size_t         n_panels_total = geometry.size();
+    const std::size_t         n        = particles.n;
+    const std::size_t         n_panels = geometry.size();
     const std::size_t         n_blocks = (n + particle_block_size - 1) / particle_block_size;
     std::vector<GhostSet>     local_blocks;
     std::vector<GhostSet>    &block_ghosts = scratch ? *scratch : local_blocks;
     if (block_ghosts.size() < n_blocks)
       block_ghosts.resize(n_blocks);
-    const bool                average = (pressure_sum != nullptr);
-    std::vector<Real>         block_psum(average ? n_blocks * n_panels_total : 0, 0.);
-    std::vector<std::uint32_t> block_pcount(average ? n_blocks * n_panels_total : 0, 0);
+    const bool                 average = (pressure_sum != nullptr);
+    std::vector<Real>          block_psum(average ? n_blocks * n_panels : 0, 0.);
+    std::vector<std::uint32_t> block_pcount(average ? n_blocks * n_panels : 0, 0);
 
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t blk = 0; blk < n_blocks; ++blk)
       {
-        GhostSet              &gs = block_ghosts[blk];
-        thread_local std::vector<Candidate> cand;
+        GhostSet                               &gs = block_ghosts[blk];
+        thread_local std::vector<Candidate>     cand;
         thread_local std::vector<std::uint32_t> near, near_block;
         gs.clear();
-        const std::size_t      i_begin = blk * particle_block_size;
-        const std::size_t      i_end   = std::min(n, (blk + 1) * particle_block_size);
-        // The panels that can reach a particle of [i0, i1): those whose box,
-        // grown by the range's largest reach, meets the range's box
-        // (particles are stored in spatial order, so ranges are compact),
-        // taken from @p from in its (ascending) order. First for the block,
-        // then for each run of 32 of its particles (a block of cells in
-        // row-major order is a long strip: along a plate of 1 mm panels its
-        // box meets some 90 of them, a run's a sixth of that). The same
-        // panels in the same order as a test of every panel.
-        const auto panels_near = [&](const std::size_t i0, const std::size_t i1,
-                                     const auto &from, const std::size_t n_from,
-                                     std::vector<std::uint32_t> &out) {
-          Vec2 lo = x[i0], hi = x[i0];
-          Real reach = 0.;
-          for (std::size_t i = i0; i < i1; ++i)
-            {
-              lo.x  = std::min(lo.x, x[i].x);
-              lo.y  = std::min(lo.y, x[i].y);
-              hi.x  = std::max(hi.x, x[i].x);
-              hi.y  = std::max(hi.y, x[i].y);
-              const Real partner = options.partner_radius ? (*options.partner_radius)[i]
-                                                          : options.cutoff_extra;
-              reach = std::max(reach, std::max(0.5 * (R[i] + partner), R[i]));
-            }
-          out.clear();
-          for (std::size_t m = 0; m < n_from; ++m)
-            {
-              const std::uint32_t  k  = from(m);
-              const PanelGeometry &pg = geometry[k];
-              if (std::min(pg.a.x, pg.b.x) - reach <= hi.x && std::max(pg.a.x, pg.b.x) + reach >= lo.x
-                  && std::min(pg.a.y, pg.b.y) - reach <= hi.y
-                  && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
-                out.push_back(k);
-            }
-        };
-        panels_near(i_begin, i_end, [](const std::size_t m) { return static_cast<std::uint32_t>(m); },
-                    n_panels_total, near_block);
+        const std::size_t i_begin = blk * particle_block_size;
+        const std::size_t i_end   = std::min(n, (blk + 1) * particle_block_size);
+        // The panels near the block, then near each run of 32 of its
+        // particles (a block of cells in row-major order is a long strip:
+        // along a plate of 1 mm panels its box meets some 90 of them, a
+        // run's a sixth of that). The same panels in the same order as a
+        // test of every panel.
+        panels_near(geometry, particles, options, i_begin, i_end,
+                    [](const std::size_t m) { return static_cast<std::uint32_t>(m); }, n_panels,
+                    near_block);
         constexpr std::size_t run = 32;
         for (std::size_t i = i_begin; i < i_end; ++i)
           {
             if ((i - i_begin) % run == 0)
-              panels_near(i, std::min(i_end, i + run),
-                          [](const std::size_t m) { return near_block[m]; }, near_block.size(), near);
-            const Vec2 xi     = x[i];
-            const Real cutoff = 0.5 * (R[i] + (options.partner_radius ? (*options.partner_radius)[i]
-                                                                     : options.cutoff_extra));
-            cand.clear();
-            for (const std::uint32_t k : near)
-              {
-                const PanelGeometry &pg  = geometry[k];
-                const Vec2           rel = xi - pg.a;
-                const Real           d   = dot(rel, pg.normal);
-                if (d < 0. || d >= std::max(cutoff, R[i]))
-                  continue;
-                const Real s = dot(rel, pg.tangent);
-                if (s < 0. || s > pg.length)
-                  continue;
-                if (average && d < R[i]) // eq. (1): within R on the wet side
-                  {
-                    block_psum[blk * n_panels_total + k] += p[i];
-                    ++block_pcount[blk * n_panels_total + k];
-                  }
-                if (d >= cutoff || s >= pg.length)
-                  continue;
-                const Real f = s / pg.length;
-                cand.push_back({static_cast<std::int32_t>(k), d,
-                                (1. - f) * pg.va + f * pg.vb});
-              }
-            // Joints of a polyline: of two panels less than 45 degrees apart
-            // keep only the closer one (ties: the lower index).
-            for (std::size_t a = 0; a < cand.size(); ++a)
-              for (std::size_t b = a + 1; b < cand.size(); ++b)
-                if (cand[a].panel >= 0 && cand[b].panel >= 0
-                    && dot(geometry[cand[a].panel].normal,
-                           geometry[cand[b].panel].normal) > cos_45)
-                  {
-                    if (cand[b].d < cand[a].d)
-                      cand[a].panel = -1;
-                    else
-                      cand[b].panel = -1;
-                  }
-            cand.erase(std::remove_if(cand.begin(), cand.end(),
-                                      [](const Candidate &c) { return c.panel < 0; }),
-                       cand.end());
-
-            // Single mirror images, eqs. (16)-(17).
-            for (const Candidate &c : cand)
-              {
-                const Vec2 nrm = geometry[c.panel].normal;
-                const Vec2 xg  = xi - 2. * c.d * nrm;
-                const Mat2 M   = reflection(nrm);
-                const Vec2 wa  = 2. * dot(c.wall, nrm) * nrm;
-                const Vec2 vg  = M * v[i] + wa; // = v_i + 2 (V.n - v_i.n) n
-                const Real pg  = p[i] + rho[i] * dot(options.gravity, xg - xi);
-                push_ghost(gs, xg, vg, pg, eos.density(pg), omega[i], R[i],
-                           static_cast<ParticleIndex>(i), c.panel, -1, M, wa, Vec2());
-              }
-            // Corners: the double mirror image across two panels between 45
-            // and 120 degrees apart.
-            for (std::size_t a = 0; a < cand.size(); ++a)
-              for (std::size_t b = a + 1; b < cand.size(); ++b)
-                {
-                  const Vec2 na = geometry[cand[a].panel].normal;
-                  const Vec2 nb = geometry[cand[b].panel].normal;
-                  const Real c  = dot(na, nb);
-                  if (c <= cos_120 || c > cos_45)
-                    continue;
-                  const Vec2 x1 = xi - 2. * cand[a].d * na;
-                  const Real db = dot(x1 - geometry[cand[b].panel].a, nb);
-                  const Vec2 xg = x1 - 2. * db * nb;
-                  const Mat2 Ra = reflection(na), Rb = reflection(nb);
-                  const Vec2 wa = Rb * (2. * dot(cand[a].wall, na) * na);
-                  const Vec2 wb = 2. * dot(cand[b].wall, nb) * nb;
-                  const Vec2 vg = Rb * (Ra * v[i]) + wa + wb;
-                  const Real pg = p[i] + rho[i] * dot(options.gravity, xg - xi);
-                  push_ghost(gs, xg, vg, pg, eos.density(pg), omega[i], R[i],
-                             static_cast<ParticleIndex>(i), cand[a].panel,
-                             cand[b].panel, Rb * Ra, wa, wb);
-                }
+              panels_near(geometry, particles, options, i, std::min(i_end, i + run),
+                          [](const std::size_t m) { return near_block[m]; }, near_block.size(),
+                          near);
+            const Real cutoff =
+              0.5 * (particles.R[i]
+                     + (options.partner_radius ? (*options.partner_radius)[i] :
+                                                 options.cutoff_extra));
+            mirror_panels(geometry, particles, i, cutoff, near,
+                          average ? block_psum.data() + blk * n_panels : nullptr,
+                          average ? block_pcount.data() + blk * n_panels : nullptr, cand);
+            push_ghosts_of(geometry, particles, i, cand, options.gravity, eos, gs);
           }
       }
 
-    // Concatenate in block order (the same ghosts for any number of
-    // threads), each block copied in parallel to its offset.
-    std::vector<std::size_t> offset(n_blocks + 1, 0);
-    for (std::size_t blk = 0; blk < n_blocks; ++blk)
-      offset[blk + 1] = offset[blk] + block_ghosts[blk].size();
-    ghosts.resize(offset[n_blocks]);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::size_t blk = 0; blk < n_blocks; ++blk)
-      {
-        const GhostSet   &gs = block_ghosts[blk];
-        const std::size_t o  = offset[blk];
-        copy_to(ghosts.position, gs.position, o);
-        copy_to(ghosts.velocity, gs.velocity, o);
-        copy_to(ghosts.pressure, gs.pressure, o);
-        copy_to(ghosts.density, gs.density, o);
-        copy_to(ghosts.volume, gs.volume, o);
-        copy_to(ghosts.radius, gs.radius, o);
-        copy_to(ghosts.mother, gs.mother, o);
-        copy_to(ghosts.panel_a, gs.panel_a, o);
-        copy_to(ghosts.panel_b, gs.panel_b, o);
-        copy_to(ghosts.mirror, gs.mirror, o);
-        copy_to(ghosts.wall_a, gs.wall_a, o);
-        copy_to(ghosts.wall_b, gs.wall_b, o);
-      }
+    concatenate(block_ghosts, n_blocks, ghosts);
     if (average)
       {
-        pressure_sum->assign(n_panels_total, 0.);
-        pressure_count->assign(n_panels_total, 0);
+        pressure_sum->assign(n_panels, 0.);
+        pressure_count->assign(n_panels, 0);
         for (std::size_t blk = 0; blk < n_blocks; ++blk)
-          for (std::size_t k = 0; k < n_panels_total; ++k)
+          for (std::size_t k = 0; k < n_panels; ++k)
             {
-              (*pressure_sum)[k] += block_psum[blk * n_panels_total + k];
-              (*pressure_count)[k] += block_pcount[blk * n_panels_total + k];
+              (*pressure_sum)[k] += block_psum[blk * n_panels + k];
+              (*pressure_count)[k] += block_pcount[blk * n_panels + k];
             }
       }
   }

@@ -149,7 +149,8 @@ namespace fsi::sph
     };
 
     /**
-     * Mirror the fluid particles [0, n) across the panels @p geometry.
+     * Mirror the fluid particles [0, particles.n) across the panels
+     * @p geometry.
      * A particle gets a ghost across every panel whose wet half-plane it is
      * in, at a distance 0 <= d < (R_i + cutoff_extra)/2, with its projection
      * on the panel (end points: first included, second excluded); of two
@@ -168,13 +169,7 @@ namespace fsi::sph
      */
     void
     build_ghosts(const std::vector<PanelGeometry> &geometry,
-                 const std::vector<Vec2>          &x,
-                 const std::vector<Vec2>          &v,
-                 const std::vector<Real>          &rho,
-                 const std::vector<Real>          &p,
-                 const std::vector<Real>          &omega,
-                 const std::vector<Real>          &R,
-                 std::size_t                       n,
+                 const ParticleView               &particles,
                  const GhostOptions               &options,
                  GhostSet                         &ghosts,
                  std::vector<Real>                *pressure_sum,

@@ -179,66 +179,85 @@ namespace fsi::sph
   void
   Solver::update_candidates()
   {
+    if (candidates_valid && x_verlet.size() == state.particles.n_owned() && candidates_hold())
+      return;
+    build_candidates();
+    set_partner_radius();
+    set_mirror_layout();
+    x_verlet.assign(all_x.begin(), all_x.begin() + state.particles.n_owned());
+    candidates_valid = true;
+    ++times.neighbor_list_builds;
+  }
+
+
+
+  bool
+  Solver::candidates_hold() const
+  {
     // Exactness: a pair with r_ij < R_ij now had r_ij < R_ij + 2 max_k |x_k -
     // x_verlet_k| at the build, so the list holds every neighbour while
     // 2 max |x - x_verlet| < skin. The max is thread-count independent.
-    const std::size_t n       = state.particles.n_owned();
-    bool              rebuild = !candidates_valid || x_verlet.size() != n;
-    if (!rebuild)
+    const std::size_t n = state.particles.n_owned();
+    if (radius_min == radius_max)
       {
-        if (radius_min == radius_max)
-          {
-            Real d2 = 0.;
+        Real d2 = 0.;
 #pragma omp parallel for schedule(dynamic, 1024) reduction(max : d2)
-            for (std::size_t i = 0; i < n; ++i)
-              d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
-            rebuild = !(4. * d2 < verlet_skin * verlet_skin);
-          }
-        else
-          {
-            // Mixed radii: particle i has its own skin s_i (verlet_skin_i,
-            // set at the build), a pair the sum of its two, so a pair with
-            // r_ij < R_ij now had r_ij < R_ij + s_i + s_j at the build while
-            // every particle has moved by less than its own skin.
-            bool moved = false;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(|| : moved)
-            for (std::size_t i = 0; i < n; ++i)
-              if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
-                moved = true;
-            rebuild = moved;
-          }
+        for (std::size_t i = 0; i < n; ++i)
+          d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
+        return 4. * d2 < verlet_skin * verlet_skin;
       }
-    if (!rebuild)
-      return;
+    // Mixed radii: particle i has its own skin s_i (verlet_skin_i, set at
+    // the build), a pair the sum of its two, so a pair with r_ij < R_ij now
+    // had r_ij < R_ij + s_i + s_j at the build while every particle has
+    // moved by less than its own skin.
+    bool moved = false;
+#pragma omp parallel for schedule(dynamic, 1024) reduction(|| : moved)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
+        moved = true;
+    return !moved;
+  }
+
+
+
+  void
+  Solver::build_candidates()
+  {
+    const std::size_t n = state.particles.n_owned();
     if (radius_min == radius_max)
       {
         cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
         candidates.build(cells, all_x, all_R, n, verlet_skin);
+        return;
       }
-    else
-      {
-        // Cells of the finest radius; a particle visits only the cells that
-        // can hold a candidate (its own radius and theirs): the fine
-        // particles do not scan cells sized for the coarsest.
-        // Skins s_i = max(verlet_skin_ratio R_i / 2, verlet_skin_steps dt
-        // |v_i|), at most R_i; the candidates are the pairs with
-        // r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
-        verlet_skin_i.resize(n);
-        verlet_reach.resize(n);
+    // Cells of the finest radius; a particle visits only the cells that can
+    // hold a candidate (its own radius and theirs): the fine particles do
+    // not scan cells sized for the coarsest. Skins s_i = max(verlet_skin_ratio
+    // R_i / 2, verlet_skin_steps dt |v_i|), at most R_i; the candidates are
+    // the pairs with r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
+    verlet_skin_i.resize(n);
+    verlet_reach.resize(n);
 #pragma omp parallel for schedule(dynamic, 1024)
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            const Real s = std::min(all_R[i], std::max(0.5 * verlet_skin_ratio * all_R[i],
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const Real s     = std::min(all_R[i], std::max(0.5 * verlet_skin_ratio * all_R[i],
                                                        verlet_skin_steps * step_dt * norm(all_v[i])));
-            verlet_skin_i[i] = s;
-            verlet_reach[i]  = all_R[i] + 2. * s;
-          }
-        cells.build_graded(all_x, verlet_reach, n, radius_min, 64 * n + 1000000);
-        candidates.build(cells, all_x, verlet_reach, n);
+        verlet_skin_i[i] = s;
+        verlet_reach[i]  = all_R[i] + 2. * s;
       }
+    cells.build_graded(all_x, verlet_reach, n, radius_min, 64 * n + 1000000);
+    candidates.build(cells, all_x, verlet_reach, n);
+  }
+
+
+
+  void
+  Solver::set_partner_radius()
+  {
     // The largest radius among each particle's candidates and itself: no
     // particle of a larger radius is within reach of it, nor of its ghosts
     // (a ghost is never closer to a particle on the wet side than its mother).
+    const std::size_t n = state.particles.n_owned();
     partner_radius.resize(n);
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n; ++i)
@@ -248,11 +267,19 @@ namespace fsi::sph
           r = std::max(r, all_R[*j]);
         partner_radius[i] = r;
       }
+  }
+
+
+
+  void
+  Solver::set_mirror_layout()
+  {
     // The buffers of the symmetric interaction sweep, which depend on the
     // candidates only. Per block, one past the largest candidate j > i of
     // its particles (at least past the block): the particles its share of
     // the sweep can reach while the candidates hold; the buffer's offset;
     // the first block whose buffer reaches it.
+    const std::size_t n        = state.particles.n_owned();
     const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
     mirror_end.resize(n_blocks);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -277,10 +304,8 @@ namespace fsi::sph
           reach = std::max(reach, mirror_end[p++]);
         mirror_first_block[b] = p - 1;
       }
-    x_verlet.assign(all_x.begin(), all_x.begin() + n);
-    candidates_valid = true;
-    ++times.neighbor_list_builds;
   }
+
 
 
 
@@ -537,10 +562,10 @@ namespace fsi::sph
       opt.partner_radius = &partner_radius;
     opt.rho0         = prm.reference_density;
     opt.c0           = prm.speed_of_sound;
-    state.panels.build_ghosts(geometry, all_x, all_v, all_rho, all_p, all_omega, all_R, n,
-                        opt, ghost,
-                        first_stage ? &pressure_sum : nullptr,
-                        first_stage ? &pressure_count : nullptr, &ghost_scratch);
+    const ParticleView fluid{all_x.data(),     all_v.data(), all_rho.data(), all_p.data(),
+                             all_omega.data(), all_R.data(), n};
+    state.panels.build_ghosts(geometry, fluid, opt, ghost, first_stage ? &pressure_sum : nullptr,
+                              first_stage ? &pressure_count : nullptr, &ghost_scratch);
     if (first_stage && pressure_sum.size() != state.panels.n_panels())
       {
         pressure_sum.assign(state.panels.n_panels(), 0.);
@@ -579,18 +604,7 @@ namespace fsi::sph
     lap(times.gradients);
 
     const double alongside_before = times.alongside;
-    if (scheme == Scheme::delta_sph)
-      uniform ? interaction_sweep<Scheme::delta_sph, false, true>(first_stage, team_task) :
-                interaction_sweep<Scheme::delta_sph, false, false>(first_stage, team_task);
-    else if (reconstruction == Reconstruction::muscl && limiter == Limiter::minmod)
-      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::minmod>(first_stage, team_task) :
-                interaction_sweep<Scheme::riemann, true, false, Limiter::minmod>(first_stage, team_task);
-    else if (reconstruction == Reconstruction::muscl)
-      uniform ? interaction_sweep<Scheme::riemann, true, true, Limiter::van_leer>(first_stage, team_task) :
-                interaction_sweep<Scheme::riemann, true, false, Limiter::van_leer>(first_stage, team_task);
-    else
-      uniform ? interaction_sweep<Scheme::riemann, false, true>(first_stage, team_task) :
-                interaction_sweep<Scheme::riemann, false, false>(first_stage, team_task);
+    interactions(first_stage, team_task);
     // The alongside work run in the sweep is its own phase.
     t0 += times.alongside - alongside_before;
     lap(times.interactions);

@@ -9,6 +9,7 @@
 #include "fluid/cell_list.h"
 #include "fluid/energy_ledger.h"
 #include "fluid/equation_of_state.h"
+#include "fluid/pair_physics.h"
 #include "fluid/panel_boundary.h"
 #include "fluid/parameters.h"
 #include "fluid/particle_set.h"
@@ -290,18 +291,84 @@ namespace fsi::sph
     double
     phase_seconds() const;
 
-    /** The interaction sweep of one stage, for one scheme (the limiter a
-     * compile-time choice: a run-time one inside the vectorized pair loop
-     * evaluated both limiters and selected). @p team_task: see
-     * finish_step(). */
-    template <Scheme scheme, bool muscl, bool uniform, Limiter lim = Limiter::minmod>
+    /** Each particle's own sums of the pair terms (and, for the fluid pairs
+     * j > i, j's terms in its block's buffer): force, drho/dt and
+     * dissipation. */
+    struct PairSums
+    {
+      Real fx = 0., fy = 0., drho = 0., dissipation = 0.;
+    };
+
+    /** The stage arrays and constants the pair functors read. */
+    PairFields
+    pair_fields() const;
+
+    /** The right-hand sides, energy rates and panel loads of the stage:
+     * the symmetric sweep with the pair functor of the scheme. */
     void
-    interaction_sweep(bool first_stage, const std::function<void()> *team_task);
+    interactions(bool first_stage, const std::function<void()> *team_task);
+
+    /** The symmetric sweep with @p pair (a DeltaSphPair or RiemannPair):
+     * pair_pass() then sum_pass() over the blocks, then the ordered
+     * reductions. @p team_task: see finish_step(). */
+    template <class Pair>
+    void
+    interaction_sweep(const Pair &pair, bool first_stage, const std::function<void()> *team_task);
+
+    /** Pass 1 over block @p b: the pairs of its particles. */
+    template <class Pair>
+    void
+    pair_pass(const Pair &pair, std::size_t b);
+
+    /** The fluid pairs (i, j > i) of particle @p i: its sums, and j's terms
+     * into @p buffer (its block's, which starts at particle @p base). */
+    template <class Pair>
+    PairSums
+    fluid_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, std::size_t base,
+                PairSums *buffer, Real alpha) const;
+
+    /** The ghost pairs of particle @p i, added to @p sums, with the fluid's
+     * force and power on each panel of the block (@p panel_force,
+     * @p panel_power; corner ghosts split between their two panels).
+     * Returns dE_body/fluid/dt / omega_i. */
+    template <class Pair>
+    Real
+    ghost_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, Vec2 *panel_force,
+                Real *panel_power, Real alpha_w, PairSums &sums) const;
+
+    /** Pass 2 over block @p b: each particle's sums, its derivatives and
+     * energy rates. */
+    void
+    sum_pass(std::size_t b, bool first_stage);
+
+    /** The stage's energy rates, panel forces and powers and the boundary
+     * force from the blocks' partial sums, in block order. */
+    void
+    reduce_stage_sums(bool first_stage);
 
     /** Rebuild the Verlet candidate list of the fluid particles if it is
      * invalid or a particle has moved by half the skin since it was built. */
     void
     update_candidates();
+
+    /** Whether the candidates still hold every neighbour (no particle has
+     * moved by half the skin, or by its own skin, since the build). */
+    bool
+    candidates_hold() const;
+
+    /** The Verlet candidates at today's positions (uniform or graded cells). */
+    void
+    build_candidates();
+
+    /** partner_radius: the largest radius among each particle's candidates
+     * and itself. */
+    void
+    set_partner_radius();
+
+    /** The layout of the symmetric sweep's buffers (mirror_end,
+     * mirror_offset, mirror_first_block), which depends on the candidates. */
+    void
+    set_mirror_layout();
 
     /** Neighbour lists of the fluid particles (the Verlet candidates within
      * R_ij, then the ghosts within R_ij) and, if @p gradients, their
@@ -310,6 +377,30 @@ namespace fsi::sph
     template <bool gradients, bool density_gradient, bool uniform>
     void
     neighbor_sweep();
+
+    /** The fluid neighbours of particle @p i within R_ij, appended to
+     * @p list: first those j < i, then those j > i; returns how many are
+     * j < i. */
+    template <bool uniform>
+    std::size_t
+    fluid_neighbors(std::size_t i, std::vector<ParticleIndex> &list) const;
+
+    /** The ghosts within R_ij that particle @p i sees, appended to @p list
+     * in cell order. */
+    void
+    ghost_neighbors(std::size_t i, std::vector<ParticleIndex> &list) const;
+
+    /** The renormalized gradient of the density (@p density_gradient) or of
+     * pressure and velocity of particle @p i over its @p n_list neighbours
+     * @p list. */
+    template <bool density_gradient, bool uniform>
+    void
+    renormalized_gradient(std::size_t i, const ParticleIndex *list, std::size_t n_list);
+
+    /** The ghosts' gradients, mirrored from their mothers'. */
+    template <bool density_gradient>
+    void
+    ghost_gradients();
 
     /** Copy the first-stage panel loads of this step into `loads`. */
     void
@@ -373,10 +464,6 @@ namespace fsi::sph
     // the largest index its half lists reach, its buffer's offset, and the
     // first block whose buffer reaches it; the buffers; each particle's own
     // sums.
-    struct PairSums
-    {
-      Real fx = 0., fy = 0., drho = 0., ev = 0.;
-    };
     std::vector<std::size_t> mirror_end, mirror_offset, mirror_first_block;
     std::vector<PairSums>    mirror_sums, own_sums;
 

@@ -8,6 +8,7 @@
 #define FSI_FLUID_TYPES_H
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace fsi::sph
@@ -170,6 +171,16 @@ namespace fsi::sph
             -2. * n.y * n.x,
             1. - 2. * n.y * n.y};
   }
+
+  /** A read-only view of the fields of particles [0, n) in structure-of-arrays
+   * form (the solver's stage arrays, or a ParticleSet's): what the ghost pass
+   * reads. It owns nothing. */
+  struct ParticleView
+  {
+    const Vec2 *x = nullptr, *v = nullptr;
+    const Real *rho = nullptr, *p = nullptr, *omega = nullptr, *R = nullptr;
+    std::size_t n = 0;
+  };
 } // namespace fsi::sph
 
 #endif

@@ -40,7 +40,9 @@ namespace
     opt.gravity      = g;
     opt.cutoff_extra = q.R[0];
     GhostSet gs;
-    pb.build_ghosts(geo, q.x, q.v, q.rho, q.p, q.omega, q.R, 1, opt, gs, psum, pcount);
+    const ParticleView one{q.x.data(), q.v.data(), q.rho.data(), q.p.data(),
+                           q.omega.data(), q.R.data(), 1};
+    pb.build_ghosts(geo, one, opt, gs, psum, pcount);
     return gs;
   }
 
