@@ -7,7 +7,9 @@ add_library(fsi_structure
   solid_setup.cc
   solid_assembly.cc
   solid_solve.cc
-  solid_output.cc)
+  solid_output.cc
+  time_integrator.cc
+  newton_solver.cc)
 target_include_directories(fsi_structure PUBLIC ${CMAKE_SOURCE_DIR})
 deal_ii_setup_target(fsi_structure)
 

@@ -404,36 +404,6 @@ namespace fsi::structure
     if (rho_infinity < 0. || rho_infinity > 1.)
       throw InputError("Time integration/Spectral radius at infinity",
                        "must lie in [0, 1], but is " + dealii::Utilities::to_string(rho_infinity));
-    compute_coefficients();
-  }
-
-
-
-  void
-  TimeIntegrationParameters::compute_coefficients()
-  {
-    // doc/theory/time_integration.md, eqs. (3)-(5)
-    switch (scheme)
-      {
-        case Scheme::newmark:
-          alpha_m = 0.;
-          alpha_f = 0.;
-          gamma   = 0.5 - alpha_s;
-          beta    = 0.25 * (1. - alpha_s) * (1. - alpha_s);
-          break;
-        case Scheme::hht:
-          alpha_m = 0.;
-          alpha_f = -alpha_s;
-          gamma   = 0.5 - alpha_s;
-          beta    = 0.25 * (1. - alpha_s) * (1. - alpha_s);
-          break;
-        case Scheme::generalized_alpha:
-          alpha_m = (2. * rho_infinity - 1.) / (rho_infinity + 1.);
-          alpha_f = rho_infinity / (rho_infinity + 1.);
-          gamma   = 0.5 - alpha_m + alpha_f;
-          beta    = 0.25 * (1. - alpha_m + alpha_f) * (1. - alpha_m + alpha_f);
-          break;
-      }
   }
 
 

@@ -114,13 +114,8 @@ namespace fsi::structure
     double rho_infinity;   ///< generalized-alpha spectral radius at infinity in [0, 1]
     bool   quasi_static;   ///< drop inertia: solve f_int(u) = f_ext(t) at each step
 
-    // Derived in parse_parameters() (or set_coefficients()).
-    double alpha_m, alpha_f, beta, gamma;
-
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);
-    /** Computes alpha_m, alpha_f, beta, gamma from scheme, alpha_s, rho_infinity. */
-    void compute_coefficients();
   };
 
 

@@ -13,7 +13,9 @@
 
 #include "structure/banded_cholesky.h"
 #include "structure/material.h"
+#include "structure/newton_solver.h"
 #include "structure/parameters.h"
+#include "structure/time_integrator.h"
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -37,15 +39,6 @@ namespace fsi::structure
 {
   using dealii::Point;
   using Vec = dealii::Tensor<1, 2>;
-
-  /** Thrown when Newton-Raphson does not converge; the state is the last converged one. */
-  class NewtonFailure : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
-
-
 
   /** Thrown by the assembly when a deformation gradient has J <= 0. */
   class InvertedElement : public std::runtime_error
@@ -209,6 +202,11 @@ namespace fsi::structure
     void external_force(const double t, dealii::Vector<double> &f) const;
     void imposed_velocity(const double t, std::vector<double> &values) const;
     void factorize(const dealii::SparseMatrix<double> &matrix);
+    /** Factorizes the effective matrix (1 - alpha_m) / (beta dt^2) M
+     * + (1 - alpha_f) K of the step @p dt, with the Dirichlet rows. */
+    void factorize_effective_matrix(double dt);
+    /** @p x = A^{-1} x with the factorized matrix, 0 on constrained dofs. */
+    void solve_constrained(dealii::Vector<double> &x);
     void apply_dirichlet_to_matrix(dealii::SparseMatrix<double> &m) const;
     /**
      * Internal force (and, if @p with_tangent, the tangent into stiffness)
@@ -232,6 +230,8 @@ namespace fsi::structure
                      const dealii::Vector<double> &f_ext_new);
 
     const Parameters          prm;
+    const GeneralizedAlpha    integrator; ///< of prm.time_integration
+    const NewtonSolver        newton;     ///< with prm.nonlinear_solver
     std::ostream             &log;
     std::unique_ptr<Material> material;
 
@@ -253,16 +253,10 @@ namespace fsi::structure
     dealii::SparseMatrix<double> stiffness;   ///< linear law: K; else the last tangent
     dealii::SparseMatrix<double> system;      ///< effective matrix with Dirichlet rows
     BandedCholesky               solver;
-    /** dt of the effective matrix in the factorization (K once per dt for the
-     * linear law, the kept tangent of modified Newton), -1 when it holds
-     * another matrix (factorize() resets it). */
-    double                       factorized_dt = -1.;
-    bool                         linear_stiffness_ready = false;
-    bool tangent_is_current = false;   ///< stiffness is the tangent at u
-    bool force_is_current   = false;   ///< f_int and energy.elastic are those at u
-    /** Modified Newton rebuilds the tangent when an iteration reduces the
-     * residual by less than this factor. */
-    static constexpr double modified_newton_contraction = 0.1;
+    /** What stiffness, f_int and the factorization hold (factorize() sets
+     * cache.factorized_dt to -1: the caller says when it holds an effective
+     * matrix of a dt). */
+    TangentCache                 cache;
 
     std::vector<unsigned int> constrained;          ///< Dirichlet dofs
     std::vector<bool>         is_constrained;

@@ -27,6 +27,8 @@ namespace fsi::structure
 
   Solid::Solid(const Parameters &parameters, std::ostream &log)
     : prm(parameters)
+    , integrator(prm.time_integration)
+    , newton(prm.nonlinear_solver)
     , log(log)
     , material(create_material(parameters.material))
     , quadrature(parameters.fe_degree + 1)

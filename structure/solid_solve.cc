@@ -4,7 +4,8 @@
  * @brief Solid: Newmark / HHT / generalized-alpha steps with Newton-Raphson,
  *        quasi-static load steps, and the energy ledger.
  *
- * All dynamic schemes are one residual (doc/theory/time_integration.md eq. (1)):
+ * All dynamic schemes are one residual (doc/theory/time_integration.md eq. (1);
+ * structure/time_integrator.h), solved by NewtonSolver (newton_solver.h):
  *   r(u) = (1-am) M a(u) + am M a_n + (1-af) f_int(u) + af f_int,n
  *          - (1-af) f_ext,n+1 - af f_ext,n
  * with the Newmark relations a(u), v(u) of eq. (2). The linear law converges
@@ -40,8 +41,7 @@ namespace fsi::structure
                 // Give up: back to the start of the step (the tangent is stale).
                 u                  = u_old;
                 f_int              = f_int_old;
-                tangent_is_current = false;
-                force_is_current   = false;
+                cache.forget_iterate();
                 throw NewtonFailure(std::string(e.what()) + " at t = " +
                                     Utilities::to_string(current_time) +
                                     " s; reduce the time step or load increment");
@@ -89,7 +89,7 @@ namespace fsi::structure
   Solid::factorize(const SparseMatrix<double> &matrix)
   {
     solver.factorize(matrix);
-    factorized_dt = -1.;   // the caller says when it holds an effective matrix of a dt
+    cache.factorized_dt = -1.;   // the caller says when it holds an effective matrix of a dt
   }
 
 
@@ -154,7 +154,7 @@ namespace fsi::structure
   {
     AssertThrow(dt > 0., ExcMessage("time step must be positive"));
     if (prm.time_integration.quasi_static)
-      tangent_is_current = force_is_current = false;
+      cache.forget_iterate();
     if (prm.time_integration.quasi_static)
       advance_quasi_static_with_cutting(dt, 0);
     else
@@ -166,21 +166,17 @@ namespace fsi::structure
   void
   Solid::advance_dynamic(const double dt)
   {
-    const auto        &ti = prm.time_integration;
-    const double       am = ti.alpha_m, af = ti.alpha_f, beta = ti.beta, gamma = ti.gamma;
-    const unsigned int n  = dof_handler.n_dofs();
-    const double       t1 = current_time + dt;
-    const bool         linear = material->is_linear();
+    const GeneralizedAlpha &ti     = integrator;
+    const unsigned int      n      = dof_handler.n_dofs();
+    const double            t1     = current_time + dt;
+    const bool              linear = material->is_linear();
 
     // Known parts at t^n.
     Vector<double> u_old(u), v_old(v), a_old(a), f_int_old(f_int), f_ext_old(f_ext);
     Vector<double> f_ext_new(n);
     external_force(t1, f_ext_new);
-
-    // a(u) = (u - u_hat)/(beta dt^2), u_hat = u_n + dt v_n + dt^2 (1/2 - beta) a_n
-    Vector<double> u_hat(u_old);
-    u_hat.add(dt, v_old, dt * dt * (0.5 - beta), a_old);
-    const double c_a = 1. / (beta * dt * dt);
+    Vector<double> u_hat(n);
+    ti.displacement_predictor(u_old, v_old, a_old, dt, u_hat);
 
     // Predictor: u^{n+1} = u^n on free dofs. (Extrapolating with a^n pushes
     // a nearly incompressible solid far from J = 1 when dt is large against
@@ -190,144 +186,129 @@ namespace fsi::structure
     imposed_velocity(t1, vd);
     Vector<double> a_pred(n);
     for (const unsigned int i : constrained)
-      a_pred[i] = -(v_old[i] + dt * (1. - gamma) * a_old[i]) / (gamma * dt);   // V = 0
+      a_pred[i] = ti.rest_acceleration(v_old[i], a_old[i], dt);
     for (unsigned int k = 0; k < imposed.size(); ++k)
       {
         const unsigned int i = imposed[k];
-        a_pred[i] = (vd[k] - v_old[i] - dt * (1. - gamma) * a_old[i]) / (gamma * dt);
+        a_pred[i]            = ti.acceleration_for_velocity(vd[k], v_old[i], a_old[i], dt);
       }
     u = u_old;
     for (const unsigned int i : constrained)
-      u[i] = u_hat[i] + beta * dt * dt * a_pred[i];
+      u[i] = u_hat[i] + ti.beta * dt * dt * a_pred[i];
 
-    // Constant part of the residual.
-    Vector<double> r_const(n), tmp(n);
-    r_const.add(am, Ma, af, f_int_old);   // Ma = M a^n, kept from the last step
-    r_const.add(-(1. - af), f_ext_new, -af, f_ext_old);
-
-    const double c_tangent = (1. - am) * c_a;
+    Vector<double> r_known(n);
+    ti.add_known_residual(Ma, f_int_old, f_ext_new, f_ext_old, r_known); // Ma = M a^n
     unsigned int factorizations = 0;
-    if (linear && factorized_dt != dt)
+    if (linear && cache.factorized_dt != dt)
       {
         // K is constant: assemble it once, and the effective matrix once per dt.
-        if (!linear_stiffness_ready)
+        if (!cache.linear_stiffness_ready)
           {
+            Vector<double> tmp(n);
             compute_internal_force(u_old, tmp, &stiffness, nullptr);
-            linear_stiffness_ready = true;
+            cache.linear_stiffness_ready = true;
           }
-        system.copy_from(mass);
-        system *= c_tangent;
-        system.add(1. - af, stiffness);
-        apply_dirichlet_to_matrix(system);
-        factorize(system);
-        factorized_dt = dt;
-        factorizations = 1;
+        factorize_effective_matrix(dt);
+        cache.factorized_dt = dt;
+        factorizations      = 1;
       }
 
     // Modified Newton keeps the factorized effective tangent (of this dt)
     // across iterations and steps and rebuilds it at the current iterate
     // only when an iteration reduces the residual by less than
-    // modified_newton_contraction; the iterates then evaluate the residual
+    // NewtonSolver::contraction; the iterates then evaluate the residual
     // alone.
-    const bool modified = !linear && prm.nonlinear_solver.modified_newton;
-    Vector<double> residual(n), du(n), acc(n), Macc(n);
-    double         r0 = 0., rnorm = 0., r_last = 0.;
-    unsigned int   it = 0;
-    double         strain_energy = 0.;
-    bool           stiffness_at_u = false;   // stiffness is the tangent at the iterate u
-    for (;; ++it)
-      {
-        // residual at the current iterate
-        acc = u;
-        acc -= u_hat;
-        acc *= c_a;
-        mass.vmult(Macc, acc);
-        if (linear)
-          stiffness.vmult(f_int, u);
-        else if (it == 0 && imposed.empty() && force_is_current)
-          {
-            // The predictor is u^n on every dof: f_int (and the tangent, if
-            // it was assembled) of the last converged evaluation are those of
-            // this iterate.
-            strain_energy  = energy.elastic;
-            stiffness_at_u = tangent_is_current;
-          }
-        else
-          {
-            evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, !modified);
-            stiffness_at_u = !modified;
-          }
-        residual = r_const;
-        residual.add(1. - am, Macc, 1. - af, f_int);
-        for (const unsigned int i : constrained)
-          residual[i] = 0.;
-        rnorm = residual.l2_norm();
-        // Relative to the step's first residual, or to the size of the forces
-        // in balance when that is larger: the round-off floor of a nearly
-        // incompressible law scales with |f_int|, not with a small first residual.
-        r0 = std::max({r0, rnorm, force_scale(f_int, f_ext_new)});
-        const bool converged =
-          (linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
-          rnorm <= prm.nonlinear_solver.relative_tolerance * r0 ||
-          (it > 1 && du.linfty_norm() <= prm.nonlinear_solver.displacement_tolerance);
-        if (converged)
-          break;
-        if (it >= prm.nonlinear_solver.max_iterations)
-          {
-            std::ostringstream msg;
-            msg << "Newton-Raphson did not converge in " << it << " iterations in the step to t = "
-                << t1 << " s (dt = " << dt << " s): residual " << rnorm << " N/m, reference "
-                << r0 << " N/m, tolerances "
-                << prm.nonlinear_solver.relative_tolerance << " (relative) and "
-                << prm.nonlinear_solver.absolute_tolerance << " N/m (absolute)";
-            u = u_old;
-            v = v_old;
-            a = a_old;
-            f_int = f_int_old;
-            tangent_is_current = false;
-            force_is_current   = false;
-            throw NewtonFailure(msg.str());
-          }
-        const bool rebuild = !modified || factorized_dt != dt ||
-                             (it > 0 && rnorm > modified_newton_contraction * r_last);
-        if (!linear && rebuild)
-          {
-            if (!stiffness_at_u)
-              compute_internal_force(u, f_int, &stiffness, nullptr);
-            stiffness_at_u = true;
-            system.copy_from(mass);
-            system *= c_tangent;
-            system.add(1. - af, stiffness);
-            apply_dirichlet_to_matrix(system);
-            factorize(system);
-            if (modified)
-              factorized_dt = dt;
-            ++factorizations;
-          }
-        r_last = rnorm;
-        du = residual;
-        du *= -1.;
-        solver.solve(du);
-        for (const unsigned int i : constrained)
-          du[i] = 0.;
-        u += du;
-      }
-    stats.newton_iterations = it;
-    stats.residual          = rnorm;
-    stats.refactorized      = factorizations > 0;
-    stats.factorizations    = factorizations;
-    tangent_is_current = !linear && stiffness_at_u;
-    force_is_current   = !linear;
+    const bool     modified = !linear && prm.nonlinear_solver.modified_newton;
+    Vector<double> du(n), acc(n), Macc(n);
+    double         strain_energy  = 0.;
+    bool           stiffness_at_u = false; // stiffness is the tangent at the iterate u
+    NewtonSolver::Problem step;
+    step.residual = [&](const unsigned int it, Vector<double> &r) {
+      ti.acceleration(u, u_hat, dt, acc);
+      mass.vmult(Macc, acc);
+      if (linear)
+        stiffness.vmult(f_int, u);
+      else if (it == 0 && imposed.empty() && cache.force_at_u)
+        {
+          // The predictor is u^n on every dof: f_int (and the tangent, if it
+          // was assembled) of the last converged evaluation are those of
+          // this iterate.
+          strain_energy  = energy.elastic;
+          stiffness_at_u = cache.tangent_at_u;
+        }
+      else
+        {
+          evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, !modified);
+          stiffness_at_u = !modified;
+        }
+      r = r_known;
+      r.add(ti.inertia_weight(), Macc, ti.force_weight(), f_int);
+      for (const unsigned int i : constrained)
+        r[i] = 0.;
+      return force_scale(f_int, f_ext_new);
+    };
+    step.jacobian_is_stale = [&](const unsigned int it, const double rnorm, const double r_last) {
+      return !linear
+             && (!modified || NewtonSolver::tangent_is_stale(cache, dt, it, rnorm, r_last));
+    };
+    step.setup_jacobian = [&]() {
+      if (!stiffness_at_u)
+        compute_internal_force(u, f_int, &stiffness, nullptr);
+      stiffness_at_u = true;
+      factorize_effective_matrix(dt);
+      if (modified)
+        cache.factorized_dt = dt;
+      ++factorizations;
+    };
+    step.solve_with_jacobian = [&](Vector<double> &x) { solve_constrained(x); };
+    step.restore             = [&]() {
+      u     = u_old;
+      v     = v_old;
+      a     = a_old;
+      f_int = f_int_old;
+      cache.forget_iterate();
+    };
+    std::ostringstream name;
+    name << "the step to t = " << t1 << " s (dt = " << dt << " s)";
+    const NewtonSolver::Result result = newton.solve(step, u, du, linear, name.str());
+    stats.newton_iterations           = result.iterations;
+    stats.residual                    = result.residual;
+    stats.refactorized                = factorizations > 0;
+    stats.factorizations              = factorizations;
+    cache.tangent_at_u                = !linear && stiffness_at_u;
+    cache.force_at_u                  = !linear;
 
     // Newmark updates, eq. (2).
     a  = acc;
     Ma = Macc;
-    v = v_old;
-    v.add(dt * (1. - gamma), a_old, dt * gamma, a);
+    ti.velocity(v_old, a_old, a, dt, v);
     energy.elastic        = strain_energy;
     strain_energy_current = !linear;
     current_time          = t1;
     finish_step(u_old, f_ext_new);
+  }
+
+
+
+  void
+  Solid::factorize_effective_matrix(const double dt)
+  {
+    // (1 - alpha_m) / (beta dt^2) M + (1 - alpha_f) K, with the Dirichlet rows.
+    system.copy_from(mass);
+    system *= integrator.inertia_weight() * integrator.acceleration_factor(dt);
+    system.add(integrator.force_weight(), stiffness);
+    apply_dirichlet_to_matrix(system);
+    factorize(system);
+  }
+
+
+
+  void
+  Solid::solve_constrained(Vector<double> &x)
+  {
+    solver.solve(x);
+    for (const unsigned int i : constrained)
+      x[i] = 0.;
   }
 
 
@@ -375,55 +356,45 @@ namespace fsi::structure
     for (unsigned int k = 0; k < imposed.size(); ++k)
       u[imposed[k]] += 0.5 * dt * (vd0[k] + vd1[k]);
 
-    Vector<double> residual(n), du(n);
-    double         r0 = 0., rnorm = 0., strain_energy = 0.;
-    unsigned int   it = 0;
-    for (;; ++it)
-      {
-        evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, true);
-        residual = f_int;
-        residual -= f_ext_new;
-        for (const unsigned int i : constrained)
-          residual[i] = 0.;
-        rnorm = residual.l2_norm();
-        r0    = std::max({r0, rnorm, force_scale(f_int, f_ext_new)});
-        if ((linear && it == 1) || rnorm <= prm.nonlinear_solver.absolute_tolerance ||
-            rnorm <= prm.nonlinear_solver.relative_tolerance * r0 ||
-            (it > 1 && du.linfty_norm() <= prm.nonlinear_solver.displacement_tolerance))
-          break;
-        if (it >= prm.nonlinear_solver.max_iterations)
-          {
-            std::ostringstream msg;
-            msg << "Newton-Raphson did not converge in " << it
-                << " iterations in the quasi-static step to t = " << t1 << " s: residual "
-                << rnorm << " N/m (reference " << r0 << " N/m)";
-            u     = u_old;
-            f_int = f_int_old;
-            throw NewtonFailure(msg.str());
-          }
-        system.copy_from(stiffness);
-        apply_dirichlet_to_matrix(system);
-        factorize(system);
-        du = residual;
-        du *= -1.;
-        solver.solve(du);
-        for (const unsigned int i : constrained)
-          du[i] = 0.;
-        u += du;
-      }
-    stats.newton_iterations = it;
-    stats.residual          = rnorm;
-    stats.refactorized      = it > 0;   // one factorization per iteration
-    stats.factorizations    = it;
-    last_quasi_static_increment = u;
+    // Full Newton: the tangent at every iterate.
+    Vector<double>        du(n);
+    double                strain_energy = 0.;
+    NewtonSolver::Problem step;
+    step.residual = [&](const unsigned int, Vector<double> &r) {
+      evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, true);
+      r = f_int;
+      r -= f_ext_new;
+      for (const unsigned int i : constrained)
+        r[i] = 0.;
+      return force_scale(f_int, f_ext_new);
+    };
+    step.jacobian_is_stale = [](unsigned int, double, double) { return true; };
+    step.setup_jacobian    = [&]() {
+      system.copy_from(stiffness);
+      apply_dirichlet_to_matrix(system);
+      factorize(system);
+    };
+    step.solve_with_jacobian = [&](Vector<double> &x) { solve_constrained(x); };
+    step.restore             = [&]() {
+      u     = u_old;
+      f_int = f_int_old;
+    };
+    std::ostringstream name;
+    name << "the quasi-static step to t = " << t1 << " s";
+    const NewtonSolver::Result result = newton.solve(step, u, du, linear, name.str());
+    stats.newton_iterations           = result.iterations;
+    stats.residual                    = result.residual;
+    stats.refactorized                = result.iterations > 0; // one factorization per iteration
+    stats.factorizations              = result.iterations;
+    last_quasi_static_increment       = u;
     last_quasi_static_increment -= u_old;
-    last_quasi_static_dt = dt;
-    v                       = 0.;
-    a                       = 0.;
-    Ma                      = 0.;
-    energy.elastic          = strain_energy;
-    strain_energy_current   = true;
-    current_time            = t1;
+    last_quasi_static_dt  = dt;
+    v                     = 0.;
+    a                     = 0.;
+    Ma                    = 0.;
+    energy.elastic        = strain_energy;
+    strain_energy_current = true;
+    current_time          = t1;
     finish_step(u_old, f_ext_new);
   }
 

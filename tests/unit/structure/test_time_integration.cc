@@ -69,8 +69,9 @@ namespace
 
   /** Amplification matrix of the generalized-alpha family for u'' + w^2 u = 0. */
   dealii::FullMatrix<double>
-  amplification(const TimeIntegrationParameters &ti, const double omega, const double dt)
+  amplification(const TimeIntegrationParameters &prm, const double omega, const double dt)
   {
+    const GeneralizedAlpha ti(prm);
     const double am = ti.alpha_m, af = ti.alpha_f, b = ti.beta, g = ti.gamma, w2 = omega * omega;
     // Unknowns (u1, v1, a1): L x1 = R x0 from the equation of motion and eqs. (2).
     dealii::FullMatrix<double> L(3, 3), R(3, 3), Li(3, 3), A(3, 3);
