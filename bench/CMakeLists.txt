@@ -9,6 +9,12 @@ if(TARGET fsi_structure AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure_step.cc
   deal_ii_setup_target(structure_step)
   fsi_set_warnings(structure_step)
 
+  # The element condensation by hand against FullMatrix::triple_product.
+  add_executable(condensation condensation.cc)
+  target_link_libraries(condensation fsi_structure)
+  deal_ii_setup_target(condensation)
+  fsi_set_warnings(condensation)
+
   # The band Cholesky against the system LAPACK's dpbtrf (and UMFPACK).
   find_package(LAPACK REQUIRED)
   add_executable(band_cholesky band_cholesky.cc)

@@ -9,7 +9,8 @@ add_library(fsi_structure
   solid_solve.cc
   solid_output.cc
   time_integrator.cc
-  newton_solver.cc)
+  newton_solver.cc
+  static_condensation.cc)
 target_include_directories(fsi_structure PUBLIC ${CMAKE_SOURCE_DIR})
 deal_ii_setup_target(fsi_structure)
 

@@ -22,6 +22,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
@@ -185,6 +186,29 @@ namespace fsi::structure
     const dealii::SparseMatrix<double> &mass_matrix() const { return mass; }
 
   private:
+    /** Work arrays of the three-field projection of one cell (m pressure
+     * modes, nq quadrature points). */
+    struct ThreeFieldScratch
+    {
+      ThreeFieldScratch(unsigned int m, unsigned int nq)
+        : Mloc(m, m), Minv(m, m), bJ(m), bp(m), cJ(m), cp(m), Jt(nq)
+      {}
+      dealii::FullMatrix<double> Mloc, Minv; ///< the modes' mass matrix and its inverse
+      dealii::Vector<double>     bJ, bp, cJ, cp;
+      std::vector<double>        Jt;
+    };
+
+    /** The three-field projection of cell @p c (doc/theory/solid.md eqs.
+     * (10)-(12)): with @p Nl the modes at the quadrature points and @p Jq,
+     * @p JxW the cell's J and weights, the projected pressure @p pt and
+     * U''(J~) @p d2U at the quadrature points, @p s.Minv the inverse of the
+     * modes' mass matrix; adds the volumetric energy to @p energy. Throws
+     * InvertedElement if J~ <= 0. */
+    void project_dilatation(unsigned int c, const std::vector<std::vector<double>> &Nl,
+                            const std::vector<double> &Jq, const std::vector<double> &JxW,
+                            ThreeFieldScratch &s, std::vector<double> &pt,
+                            std::vector<double> &d2U, double &energy) const;
+
     struct FaceRef
     {
       unsigned int cell;   ///< active cell index

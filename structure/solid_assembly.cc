@@ -5,6 +5,7 @@
  *        form for nearly incompressible laws), external and interface loads.
  */
 #include "structure/solid.h"
+#include "structure/static_condensation.h"
 
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
@@ -44,6 +45,55 @@ namespace fsi::structure
 
 
   void
+  Solid::project_dilatation(const unsigned int c, const std::vector<std::vector<double>> &Nl,
+                            const std::vector<double> &Jq, const std::vector<double> &JxW,
+                            ThreeFieldScratch &s, std::vector<double> &pt,
+                            std::vector<double> &d2U, double &energy) const
+  {
+    // doc/theory/solid.md eqs. (10)-(12): J~ = P(J), p~ = P(U'(J~)) with the
+    // L2 projection P onto the element's P_{k-1}; adds the cell's
+    // volumetric energy to @p energy.
+    const unsigned int  nq = Jq.size(), nl = s.Mloc.m();
+    FullMatrix<double> &Mloc = s.Mloc, &Minv = s.Minv;
+    Vector<double>     &bJ = s.bJ, &bp = s.bp, &cJ = s.cJ, &cp = s.cp;
+    std::vector<double> &Jt = s.Jt;
+    Mloc = 0.;
+    bJ   = 0.;
+    for (unsigned int q = 0; q < nq; ++q)
+      for (unsigned int a_ = 0; a_ < nl; ++a_)
+        {
+          bJ(a_) += Jq[q] * Nl[q][a_] * JxW[q];
+          for (unsigned int b = 0; b < nl; ++b)
+            Mloc(a_, b) += Nl[q][a_] * Nl[q][b] * JxW[q];
+        }
+    Minv.invert(Mloc);
+    Minv.vmult(cJ, bJ);
+    bp = 0.;
+    for (unsigned int q = 0; q < nq; ++q)
+      {
+        Jt[q] = 0.;
+        for (unsigned int a_ = 0; a_ < nl; ++a_)
+          Jt[q] += cJ(a_) * Nl[q][a_];
+        if (!(Jt[q] > 0.))
+          throw InvertedElement("non-positive element dilatation in cell " + std::to_string(c));
+        double U, dU;
+        material->volumetric(Jt[q], U, dU, d2U[q]);
+        energy += U * JxW[q];
+        for (unsigned int a_ = 0; a_ < nl; ++a_)
+          bp(a_) += dU * Nl[q][a_] * JxW[q];
+      }
+    Minv.vmult(cp, bp);
+    for (unsigned int q = 0; q < nq; ++q)
+      {
+        pt[q] = 0.;
+        for (unsigned int a_ = 0; a_ < nl; ++a_)
+          pt[q] += cp(a_) * Nl[q][a_];
+      }
+  }
+
+
+
+  void
   Solid::compute_internal_force(const Vector<double> &u_eval, Vector<double> &f_out,
                                 SparseMatrix<double> *tangent, double *strain_energy) const
   {
@@ -64,14 +114,15 @@ namespace fsi::structure
         local_modes(prm.fe_degree, quadrature.point(q), Nl[q]);
 
     AssertThrow(nl <= 6, ExcMessage("element pressure space too large"));
-    FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), Minv(nl, nl), Mloc(nl, nl), KJJ(nl, nl),
-      T1(dpc, nl);
-    Vector<double>       r(dpc), bJ(nl), bp(nl), cJ(nl), cp(nl);
+    FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), KJJ(nl, nl), T1(dpc, nl);
+    ThreeFieldScratch  three_field(nl, nq);
+    const FullMatrix<double> &Minv = three_field.Minv;
+    Vector<double>       r(dpc);
     std::vector<Tensor2> F(nq);
     std::vector<Tensor<1, 2>> grad(dpc);
     std::vector<double>       gx(dpc), gy(dpc), Kl(dpc * dpc);
     MaterialResponse     resp;
-    std::vector<double>  Jq(nq), JxW(nq), Jt(nq), pt(nq), d2U(nq);
+    std::vector<double>  Jq(nq), JxW(nq), pt(nq), d2U(nq);
 
     f_out.reinit(dof_handler.n_dofs());
     if (tangent)
@@ -105,43 +156,9 @@ namespace fsi::structure
                                     ") in cell " + std::to_string(c));
           }
 
-        // Three-field form: project J and U'(J~) onto P_{k-1}; doc/theory/solid.md eqs. (10)-(12).
+        // Three-field form: J and U'(J~) projected onto P_{k-1}.
         if (mixed)
-          {
-            Mloc = 0.;
-            bJ   = 0.;
-            for (unsigned int q = 0; q < nq; ++q)
-              for (unsigned int a_ = 0; a_ < nl; ++a_)
-                {
-                  bJ(a_) += Jq[q] * Nl[q][a_] * JxW[q];
-                  for (unsigned int b = 0; b < nl; ++b)
-                    Mloc(a_, b) += Nl[q][a_] * Nl[q][b] * JxW[q];
-                }
-            Minv.invert(Mloc);
-            Minv.vmult(cJ, bJ);
-            bp = 0.;
-            for (unsigned int q = 0; q < nq; ++q)
-              {
-                Jt[q] = 0.;
-                for (unsigned int a_ = 0; a_ < nl; ++a_)
-                  Jt[q] += cJ(a_) * Nl[q][a_];
-                if (!(Jt[q] > 0.))
-                  throw InvertedElement("non-positive element dilatation in cell " +
-                                        std::to_string(c));
-                double U, dU;
-                material->volumetric(Jt[q], U, dU, d2U[q]);
-                energy_sum += U * JxW[q];
-                for (unsigned int a_ = 0; a_ < nl; ++a_)
-                  bp(a_) += dU * Nl[q][a_] * JxW[q];
-              }
-            Minv.vmult(cp, bp);
-            for (unsigned int q = 0; q < nq; ++q)
-              {
-                pt[q] = 0.;
-                for (unsigned int a_ = 0; a_ < nl; ++a_)
-                  pt[q] += cp(a_) * Nl[q][a_];
-              }
-          }
+          project_dilatation(c, Nl, Jq, JxW, three_field, pt, d2U, energy_sum);
 
         r = 0.;
         if (need_tangent)
@@ -211,40 +228,7 @@ namespace fsi::structure
             for (unsigned int j = 0; j < dpc; ++j)
               K(i, j) = j >= i ? Kl[i * dpc + j] : Kl[j * dpc + i];
         if (need_tangent && mixed)
-          {
-            // Static condensation: K += Kup M^-1 KJJ M^-1 Kup^T (doc/theory/solid.md eq. (13)).
-            // Small dense products by hand: BLAS calls cost more than they save here.
-            double MKM[6][6], tmp[6][6];
-            for (unsigned int a_ = 0; a_ < nl; ++a_)
-              for (unsigned int b = 0; b < nl; ++b)
-                {
-                  tmp[a_][b] = 0.;
-                  for (unsigned int c = 0; c < nl; ++c)
-                    tmp[a_][b] += Minv(a_, c) * KJJ(c, b);
-                }
-            for (unsigned int a_ = 0; a_ < nl; ++a_)
-              for (unsigned int b = 0; b < nl; ++b)
-                {
-                  MKM[a_][b] = 0.;
-                  for (unsigned int c = 0; c < nl; ++c)
-                    MKM[a_][b] += tmp[a_][c] * Minv(c, b);
-                }
-            for (unsigned int i = 0; i < dpc; ++i)
-              for (unsigned int b = 0; b < nl; ++b)
-                {
-                  T1(i, b) = 0.;
-                  for (unsigned int c = 0; c < nl; ++c)
-                    T1(i, b) += Kup(i, c) * MKM[c][b];
-                }
-            for (unsigned int i = 0; i < dpc; ++i)
-              for (unsigned int j = 0; j < dpc; ++j)
-                {
-                  double sum = 0.;
-                  for (unsigned int b = 0; b < nl; ++b)
-                    sum += T1(i, b) * Kup(j, b);
-                  K(i, j) += sum;
-                }
-          }
+          condense_pressure(Kup, Minv, KJJ, T1, K); // doc/theory/solid.md eq. (13)
 
         for (unsigned int i = 0; i < dpc; ++i)
           f_out(dofs[i]) += r(i);

@@ -5,6 +5,7 @@ add_executable(test_structure
   test_interface.cc
   test_material.cc
   test_modified_newton.cc
+  test_static_condensation.cc
   test_tangent.cc
   test_time_integration.cc)
 target_include_directories(test_structure PRIVATE ${CMAKE_SOURCE_DIR}/tests)
