@@ -2,9 +2,9 @@
 /**
  * @file condensation.cc
  * @brief Benchmark: the condensation of the element pressure (eq. (13) of
- *        doc/theory/solid.md) by hand loops against deal.II's
- *        FullMatrix::triple_product, per element, for the element sizes of
- *        Q1, Q2 and Q3 (8 x 1, 18 x 3, 32 x 6).
+ *        doc/theory/solid.md) with deal.II's FullMatrix::triple_product (the
+ *        solid's) against the hand loops it replaced, per element, for the
+ *        element sizes of Q1, Q2 and Q3 (8 x 1, 18 x 3, 32 x 6).
  *
  * Usage: condensation [--repeats N]
  */
@@ -19,6 +19,47 @@
 #include <random>
 
 using dealii::FullMatrix;
+
+namespace
+{
+  /** The hand loops the solid used until 2026-12-17. */
+  void
+  condense_by_hand(const FullMatrix<double> &Kup, const FullMatrix<double> &Minv,
+                   const FullMatrix<double> &KJJ, FullMatrix<double> &T, FullMatrix<double> &K)
+  {
+    const unsigned int n = Kup.m(), m = Kup.n();
+    double             MKM[6][6], tmp[6][6];
+    for (unsigned int a = 0; a < m; ++a)
+      for (unsigned int b = 0; b < m; ++b)
+        {
+          tmp[a][b] = 0.;
+          for (unsigned int c = 0; c < m; ++c)
+            tmp[a][b] += Minv(a, c) * KJJ(c, b);
+        }
+    for (unsigned int a = 0; a < m; ++a)
+      for (unsigned int b = 0; b < m; ++b)
+        {
+          MKM[a][b] = 0.;
+          for (unsigned int c = 0; c < m; ++c)
+            MKM[a][b] += tmp[a][c] * Minv(c, b);
+        }
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int b = 0; b < m; ++b)
+        {
+          T(i, b) = 0.;
+          for (unsigned int c = 0; c < m; ++c)
+            T(i, b) += Kup(i, c) * MKM[c][b];
+        }
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        {
+          double sum = 0.;
+          for (unsigned int b = 0; b < m; ++b)
+            sum += T(i, b) * Kup(j, b);
+          K(i, j) += sum;
+        }
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -47,16 +88,16 @@ main(int argc, char **argv)
           const auto t0  = std::chrono::steady_clock::now();
           for (unsigned int r = 0; r < repeats; ++r)
             if (variant == 0)
-              fsi::structure::condense_pressure(Kup, Minv, KJJ, T, K);
+              condense_by_hand(Kup, Minv, KJJ, T, K);
             else
-              fsi::structure::condense_pressure_full_matrix(Kup, Minv, KJJ, K);
+              fsi::structure::condense_pressure(Kup, Minv, KJJ, K);
           seconds[variant] =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           if (K(0, 0) == 12345.) // keep the work
             std::puts("");
         }
       std::printf("case=condensation n=%u m=%u repeats=%u ns_per_element_hand=%.1f "
-                  "ns_per_element_full_matrix=%.1f\n",
+                  "ns_per_element_triple_product=%.1f\n",
                   n, m, repeats, 1e9 * seconds[0] / repeats, 1e9 * seconds[1] / repeats);
     }
 }

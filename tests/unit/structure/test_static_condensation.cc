@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 /**
  * @file test_static_condensation.cc
- * @brief The hand-written condensation of the element pressure against
- *        deal.II's FullMatrix::triple_product, on random element blocks of
- *        the sizes the solid uses (Q1: 8 x 1, Q2: 18 x 3, Q3: 32 x 6).
+ * @brief The condensation of the element pressure (FullMatrix::triple_product)
+ *        against the sums written out, on random element blocks of the sizes
+ *        the solid uses (Q1: 8 x 1, Q2: 18 x 3, Q3: 32 x 6), and its
+ *        symmetry and sign.
  */
 #include "structure/static_condensation.h"
 
@@ -42,11 +43,28 @@ namespace
       S(i, i) += m;
     return S;
   }
+
+  /** K + Kup M^-1 KJJ M^-1 Kup^T, every sum written out. */
+  FullMatrix<double>
+  condensed_by_sums(const FullMatrix<double> &Kup, const FullMatrix<double> &Minv,
+                    const FullMatrix<double> &KJJ, const FullMatrix<double> &K)
+  {
+    const unsigned int n = Kup.m(), m = Kup.n();
+    FullMatrix<double> result(K);
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        for (unsigned int a = 0; a < m; ++a)
+          for (unsigned int b = 0; b < m; ++b)
+            for (unsigned int c = 0; c < m; ++c)
+              for (unsigned int d = 0; d < m; ++d)
+                result(i, j) += Kup(i, a) * Minv(a, b) * KJJ(b, c) * Minv(c, d) * Kup(j, d);
+    return result;
+  }
 } // namespace
 
 
 
-TEST(StaticCondensation, HandLoopsEqualTripleProduct)
+TEST(StaticCondensation, EqualsTheSumsWrittenOut)
 {
   std::mt19937 rng(7);
   for (const auto &[n, m] : {std::pair{8u, 1u}, std::pair{18u, 3u}, std::pair{32u, 6u}})
@@ -57,15 +75,15 @@ TEST(StaticCondensation, HandLoopsEqualTripleProduct)
       const FullMatrix<double> KJJ = random_spd(m, rng);
       const FullMatrix<double> K0  = random_matrix(n, n, rng);
 
-      FullMatrix<double> by_hand(K0), reference(K0), T(n, m);
-      condense_pressure(Kup, Minv, KJJ, T, by_hand);
-      condense_pressure_full_matrix(Kup, Minv, KJJ, reference);
+      FullMatrix<double>       condensed(K0);
+      condense_pressure(Kup, Minv, KJJ, condensed);
+      const FullMatrix<double> reference = condensed_by_sums(Kup, Minv, KJJ, K0);
       double scale = 0., error = 0.;
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = 0; j < n; ++j)
           {
             scale = std::max(scale, std::abs(reference(i, j) - K0(i, j)));
-            error = std::max(error, std::abs(by_hand(i, j) - reference(i, j)));
+            error = std::max(error, std::abs(condensed(i, j) - reference(i, j)));
           }
       EXPECT_GT(scale, 0.1) << n << " x " << m; // the condensed part is not empty
       EXPECT_LE(error, 1e-13 * scale) << n << " x " << m;
@@ -83,8 +101,8 @@ TEST(StaticCondensation, CondensedPartIsSymmetricPositive)
   FullMatrix<double>       Minv(m, m);
   Minv.invert(random_spd(m, rng));
   const FullMatrix<double> KJJ = random_spd(m, rng);
-  FullMatrix<double>       K(n, n), T(n, m);
-  condense_pressure(Kup, Minv, KJJ, T, K);
+  FullMatrix<double>       K(n, n);
+  condense_pressure(Kup, Minv, KJJ, K);
   for (unsigned int i = 0; i < n; ++i)
     for (unsigned int j = 0; j < n; ++j)
       EXPECT_NEAR(K(i, j), K(j, i), 1e-13 * std::abs(K(i, i)));
