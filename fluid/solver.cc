@@ -429,8 +429,22 @@ namespace fsi::sph
     if (task_error)
       std::rethrow_exception(task_error);
 
-    const Real        dt = step_dt;
-    const std::size_t n  = state.particles.n_owned();
+    const Real dt = step_dt;
+    complete_rk_step(dt);
+    state.ledger.end_step(dt);
+    book_panel_loads(dt);
+    move_panels(dt);
+    if (state.n_steps % prm.reorder_interval == 0)
+      reorder_particles();
+    times.update += (omp_get_wtime() - step_wall_start) - (phase_seconds() - step_phases_start);
+  }
+
+
+
+  void
+  Solver::complete_rk_step(const Real dt)
+  {
+    const std::size_t n = state.particles.n_owned();
     // Complete the step.
     const Real w6 = dt / 6.;
 #pragma omp parallel for schedule(dynamic, 1024)
@@ -442,8 +456,13 @@ namespace fsi::sph
         state.particles.pressure[i] = eos.pressure(state.particles.density[i]);
         state.particles.volume[i]   = state.particles.mass[i] / state.particles.density[i];
       }
-    state.ledger.end_step(dt);
+  }
 
+
+
+  void
+  Solver::book_panel_loads(const Real dt)
+  {
     // Panel loads of the step.
     for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
       for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
@@ -454,7 +473,14 @@ namespace fsi::sph
           l.power              = step_power_sum[gk] / 6.;
           l.work += dt * l.power;
         }
+  }
 
+
+
+  void
+  Solver::move_panels(const Real dt)
+  {
+    const std::size_t n = state.particles.n_owned();
     // Move the panels with their velocity and check that nobody crossed.
     std::vector<PanelGeometry> before, after;
     state.panels.geometry_at(0., before);
@@ -492,10 +518,6 @@ namespace fsi::sph
       }
     if (check)
       state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id, n, state.time);
-
-    if (state.n_steps % prm.reorder_interval == 0)
-      reorder_particles();
-    times.update += (omp_get_wtime() - step_wall_start) - (phase_seconds() - step_phases_start);
   }
 
 
@@ -518,18 +540,9 @@ namespace fsi::sph
 
 
   void
-  Solver::evaluate_stage(const Real tau, const bool first_stage,
-                         const std::function<void()> *team_task)
+  Solver::fill_fluid_stage_arrays()
   {
-    const std::size_t n  = state.particles.n_owned();
-    double            t0 = omp_get_wtime();
-    const auto        lap = [&t0](double &phase) {
-      const double t1 = omp_get_wtime();
-      phase += t1 - t0;
-      t0 = t1;
-    };
-    state.panels.geometry_at(tau, geometry);
-
+    const std::size_t n = state.particles.n_owned();
     // Fluid part of the stage arrays: EOS (8), omega = m / rho.
     all_x.resize(n);
     all_v.resize(n);
@@ -547,13 +560,14 @@ namespace fsi::sph
         all_omega[i] = state.particles.mass[i] / rhos[i];
         all_R[i]     = state.particles.radius[i];
       }
+  }
 
-    lap(times.stage_setup);
 
-    // Verlet candidates of the fluid (cells of size max R_i + skin).
-    update_candidates();
-    lap(times.cells);
 
+  void
+  Solver::add_ghosts(const bool first_stage)
+  {
+    const std::size_t n = state.particles.n_owned();
     // Ghost particles, rebuilt at every stage (eqs. 16-17).
     PanelBoundary::GhostOptions opt;
     opt.gravity      = prm.gravity;
@@ -571,7 +585,6 @@ namespace fsi::sph
         pressure_sum.assign(state.panels.n_panels(), 0.);
         pressure_count.assign(state.panels.n_panels(), 0);
       }
-    const std::size_t ng = ghost.size();
     all_x.insert(all_x.end(), ghost.position.begin(), ghost.position.end());
     all_v.insert(all_v.end(), ghost.velocity.begin(), ghost.velocity.end());
     all_rho.insert(all_rho.end(), ghost.density.begin(), ghost.density.end());
@@ -582,10 +595,35 @@ namespace fsi::sph
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t k = 0; k < all_R.size(); ++k)
       all_inv_R[k] = 1. / all_R[k];
+  }
 
+
+
+  void
+  Solver::evaluate_stage(const Real tau, const bool first_stage,
+                         const std::function<void()> *team_task)
+  {
+    const std::size_t n  = state.particles.n_owned();
+    double            t0 = omp_get_wtime();
+    const auto        lap = [&t0](double &phase) {
+      const double t1 = omp_get_wtime();
+      phase += t1 - t0;
+      t0 = t1;
+    };
+    state.panels.geometry_at(tau, geometry);
+
+    fill_fluid_stage_arrays();
+    lap(times.stage_setup);
+
+    // Verlet candidates of the fluid (cells of size max R_i + skin).
+    update_candidates();
+    lap(times.cells);
+
+    add_ghosts(first_stage);
     lap(times.ghosts);
 
     // The ghosts in cells of size max R_i (mixed radii).
+    const std::size_t ng = ghost.size();
     if (radius_min == radius_max)
       ghost_cells.build(ghost.position, ng, radius_max, 64 * (n + ng) + 1000000, 1);
     else

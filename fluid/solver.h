@@ -348,6 +348,29 @@ namespace fsi::sph
 
     /** Rebuild the Verlet candidate list of the fluid particles if it is
      * invalid or a particle has moved by half the skin since it was built. */
+    /** x, v, rho, P, omega, R of the fluid at the stage (EOS (8), omega = m / rho):
+     * the first n entries of the stage arrays. */
+    void
+    fill_fluid_stage_arrays();
+
+    /** The ghosts of the stage (eqs. 16-17; with @p first_stage the sums of
+     * the averaged pressure, eq. (1)), appended to the stage arrays. */
+    void
+    add_ghosts(bool first_stage);
+
+    /** The end of the RK4 step: x, v, rho of the weighted stage sums, P, omega. */
+    void
+    complete_rk_step(Real dt);
+
+    /** The panels' RK-mean force, power and work of the step. */
+    void
+    book_panel_loads(Real dt);
+
+    /** Moves the panels by their velocity over @p dt, bounces the particles a
+     * sliver beyond a wall and checks that none crossed one. */
+    void
+    move_panels(Real dt);
+
     void
     update_candidates();
 
