@@ -72,7 +72,7 @@ main(int argc, char **argv)
   std::uniform_real_distribution<double> value(-1., 1.);
   for (const auto &[n, m] : {std::pair{8u, 1u}, std::pair{18u, 3u}, std::pair{32u, 6u}})
     {
-      FullMatrix<double> Kup(n, m), Minv(m, m), KJJ(m, m), K(n, n), T(n, m);
+      FullMatrix<double> Kup(n, m), Minv(m, m), KJJ(m, m), K(n, n), T(n, m), MKM_scratch(m, m);
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = 0; j < m; ++j)
           Kup(i, j) = value(rng);
@@ -90,7 +90,7 @@ main(int argc, char **argv)
             if (variant == 0)
               condense_by_hand(Kup, Minv, KJJ, T, K);
             else
-              fsi::structure::condense_pressure(Kup, Minv, KJJ, K);
+              fsi::structure::condense_pressure(Kup, Minv, KJJ, MKM_scratch, K);
           seconds[variant] =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           if (K(0, 0) == 12345.) // keep the work

@@ -114,7 +114,7 @@ namespace fsi::structure
         local_modes(prm.fe_degree, quadrature.point(q), Nl[q]);
 
     AssertThrow(nl <= 6, ExcMessage("element pressure space too large"));
-    FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), KJJ(nl, nl);
+    FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), KJJ(nl, nl), MKM(nl, nl);
     ThreeFieldScratch  three_field(nl, nq);
     const FullMatrix<double> &Minv = three_field.Minv;
     Vector<double>       r(dpc);
@@ -228,7 +228,7 @@ namespace fsi::structure
             for (unsigned int j = 0; j < dpc; ++j)
               K(i, j) = j >= i ? Kl[i * dpc + j] : Kl[j * dpc + i];
         if (need_tangent && mixed)
-          condense_pressure(Kup, Minv, KJJ, K); // doc/theory/solid.md eq. (13)
+          condense_pressure(Kup, Minv, KJJ, MKM, K); // doc/theory/solid.md eq. (13)
 
         for (unsigned int i = 0; i < dpc; ++i)
           f_out(dofs[i]) += r(i);

@@ -9,9 +9,10 @@ namespace fsi::structure
 {
   void
   condense_pressure(const dealii::FullMatrix<double> &Kup, const dealii::FullMatrix<double> &Minv,
-                    const dealii::FullMatrix<double> &KJJ, dealii::FullMatrix<double> &K)
+                    const dealii::FullMatrix<double> &KJJ, dealii::FullMatrix<double> &MKM,
+                    dealii::FullMatrix<double> &K)
   {
-    dealii::FullMatrix<double> MKM(Kup.n(), Kup.n());
+    MKM.reinit(Kup.n(), Kup.n()); // triple_product adds to it
     MKM.triple_product(KJJ, Minv, Minv);          // M^-1 KJJ M^-1
     K.triple_product(MKM, Kup, Kup, false, true); // K += Kup MKM Kup^T
   }

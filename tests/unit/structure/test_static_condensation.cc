@@ -76,7 +76,8 @@ TEST(StaticCondensation, EqualsTheSumsWrittenOut)
       const FullMatrix<double> K0  = random_matrix(n, n, rng);
 
       FullMatrix<double>       condensed(K0);
-      condense_pressure(Kup, Minv, KJJ, condensed);
+      FullMatrix<double>       MKM_scratch;
+      condense_pressure(Kup, Minv, KJJ, MKM_scratch, condensed);
       const FullMatrix<double> reference = condensed_by_sums(Kup, Minv, KJJ, K0);
       double scale = 0., error = 0.;
       for (unsigned int i = 0; i < n; ++i)
@@ -102,7 +103,8 @@ TEST(StaticCondensation, CondensedPartIsSymmetricPositive)
   Minv.invert(random_spd(m, rng));
   const FullMatrix<double> KJJ = random_spd(m, rng);
   FullMatrix<double>       K(n, n);
-  condense_pressure(Kup, Minv, KJJ, K);
+  FullMatrix<double> MKM_scratch;
+  condense_pressure(Kup, Minv, KJJ, MKM_scratch, K);
   for (unsigned int i = 0; i < n; ++i)
     for (unsigned int j = 0; j < n; ++j)
       EXPECT_NEAR(K(i, j), K(j, i), 1e-13 * std::abs(K(i, i)));
