@@ -22,6 +22,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
@@ -231,7 +232,6 @@ namespace fsi::structure
     void factorize_effective_matrix(double dt);
     /** @p x = A^{-1} x with the factorized matrix, 0 on constrained dofs. */
     void solve_constrained(dealii::Vector<double> &x);
-    void apply_dirichlet_to_matrix(dealii::SparseMatrix<double> &m) const;
     /**
      * Internal force (and, if @p with_tangent, the tangent into stiffness)
      * at u; if an element inverts, backtracks
@@ -282,8 +282,12 @@ namespace fsi::structure
      * matrix of a dt). */
     TangentCache                 cache;
 
-    std::vector<unsigned int> constrained;          ///< Dirichlet dofs
-    std::vector<bool>         is_constrained;
+    /** The Dirichlet conditions of the Newton increment (homogeneous: the
+     * clamped dofs, and the imposed-velocity dofs whose value the predictor
+     * sets), applied to the matrices by condense() and to residuals and
+     * increments by set_zero(). */
+    dealii::AffineConstraints<double> increment_constraints;
+    std::vector<unsigned int> constrained;          ///< its lines, in increasing order
     std::vector<unsigned int> imposed;              ///< subset with an imposed velocity
     std::unique_ptr<dealii::FunctionParser<2>> imposed_velocity_function;
     std::unique_ptr<dealii::FunctionParser<2>> traction_function;

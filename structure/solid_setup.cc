@@ -338,8 +338,7 @@ namespace fsi::structure
     }
     std::vector<double> vd;
     imposed_velocity(t0, vd);
-    for (const unsigned int i : constrained)
-      v[i] = 0.;
+    increment_constraints.set_zero(v);
     for (unsigned int k = 0; k < imposed.size(); ++k)
       v[imposed[k]] = vd[k];
 
@@ -363,32 +362,25 @@ namespace fsi::structure
   void
   Solid::setup_constraints()
   {
-    const unsigned int n = dof_handler.n_dofs();
-    is_constrained.assign(n, false);
-    std::vector<bool> is_imposed(n, false);
-    const auto mark = [&](const std::vector<std::string> &parts, std::vector<bool> &mask) {
-      if (parts.empty())
-        return;
+    const auto dofs_on = [&](const std::vector<std::string> &parts) {
+      if (parts.empty())   // (an empty id set would mean every boundary)
+        return IndexSet(dof_handler.n_dofs());
       std::set<types::boundary_id> ids;
       for (const auto &name : parts)
         ids.insert(boundary_id(name));
-      const IndexSet dofs = DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), ids);
-      for (const auto i : dofs)
-        mask[i] = true;
+      return DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), ids);
     };
-    mark(prm.boundary.clamped, is_constrained);
-    mark(prm.boundary.imposed_velocity_parts, is_imposed);
-    constrained.clear();
-    imposed.clear();
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        if (is_imposed[i] && !is_constrained[i])
-          imposed.push_back(i);
-        if (is_imposed[i])
-          is_constrained[i] = true;
-        if (is_constrained[i])
-          constrained.push_back(i);
-      }
+    const IndexSet clamped = dofs_on(prm.boundary.clamped);
+    IndexSet       dirichlet = dofs_on(prm.boundary.imposed_velocity_parts);
+    IndexSet       free_imposed = dirichlet;   // a dof both clamped and imposed is clamped
+    free_imposed.subtract_set(clamped);
+    dirichlet.add_indices(clamped);
+
+    increment_constraints.clear();
+    increment_constraints.add_lines(dirichlet);
+    increment_constraints.close();
+    constrained.assign(dirichlet.begin(), dirichlet.end());
+    imposed.assign(free_imposed.begin(), free_imposed.end());
 
     imposed_velocity_function = std::make_unique<FunctionParser<2>>(2);
     imposed_velocity_function->initialize("x,y,t", prm.boundary.imposed_velocity, {}, true);

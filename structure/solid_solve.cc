@@ -59,28 +59,12 @@ namespace fsi::structure
   {
     double a = 0., b = 0.;
     for (unsigned int i = 0; i < f_internal.size(); ++i)
-      if (!is_constrained[i])
+      if (!increment_constraints.is_constrained(i))
         {
           a += f_internal[i] * f_internal[i];
           b += f_external[i] * f_external[i];
         }
     return std::sqrt(std::max(a, b));
-  }
-
-
-
-  void
-  Solid::apply_dirichlet_to_matrix(SparseMatrix<double> &m) const
-  {
-    // Homogeneous Dirichlet on the Newton increment: zero the rows and columns
-    // of constrained dofs, keep a unit-scaled diagonal. Symmetry is preserved.
-    double diag = 0.;
-    for (unsigned int i = 0; i < m.m(); ++i)
-      diag = std::max(diag, std::abs(m.diag_element(i)));
-    for (unsigned int i = 0; i < m.m(); ++i)
-      for (auto e = m.begin(i); e != m.end(i); ++e)
-        if (is_constrained[i] || is_constrained[e->column()])
-          e->value() = (e->column() == i) ? diag : 0.;
   }
 
 
@@ -111,10 +95,9 @@ namespace fsi::structure
     Vector<double> Mad(n);
     mass.vmult(Mad, a_d);
     rhs -= Mad;
-    for (const unsigned int i : constrained)
-      rhs[i] = 0.;
+    increment_constraints.set_zero(rhs);
     system.copy_from(mass);
-    apply_dirichlet_to_matrix(system);
+    increment_constraints.condense(system);
     factorize(system);   // M, not an effective matrix
     a = rhs;
     solver.solve(a);
@@ -243,8 +226,7 @@ namespace fsi::structure
         }
       r = r_known;
       r.add(ti.inertia_weight(), Macc, ti.force_weight(), f_int);
-      for (const unsigned int i : constrained)
-        r[i] = 0.;
+      increment_constraints.set_zero(r);
       return force_scale(f_int, f_ext_new);
     };
     step.jacobian_is_stale = [&](const unsigned int it, const double rnorm, const double r_last) {
@@ -297,7 +279,7 @@ namespace fsi::structure
     system.copy_from(mass);
     system *= integrator.inertia_weight() * integrator.acceleration_factor(dt);
     system.add(integrator.force_weight(), stiffness);
-    apply_dirichlet_to_matrix(system);
+    increment_constraints.condense(system);
     factorize(system);
   }
 
@@ -307,8 +289,7 @@ namespace fsi::structure
   Solid::solve_constrained(Vector<double> &x)
   {
     solver.solve(x);
-    for (const unsigned int i : constrained)
-      x[i] = 0.;
+    increment_constraints.set_zero(x);
   }
 
 
@@ -364,14 +345,13 @@ namespace fsi::structure
       evaluate_with_backtracking(du, strain_energy, u_old, f_int_old, true);
       r = f_int;
       r -= f_ext_new;
-      for (const unsigned int i : constrained)
-        r[i] = 0.;
+      increment_constraints.set_zero(r);
       return force_scale(f_int, f_ext_new);
     };
     step.jacobian_is_stale = [](unsigned int, double, double) { return true; };
     step.setup_jacobian    = [&]() {
       system.copy_from(stiffness);
-      apply_dirichlet_to_matrix(system);
+      increment_constraints.condense(system);
       factorize(system);
     };
     step.solve_with_jacobian = [&](Vector<double> &x) { solve_constrained(x); };
