@@ -5,7 +5,12 @@
  */
 #include "structure/material.h"
 
+#include "structure/input_error.h"
+
+#include <deal.II/base/utilities.h>
+
 #include <cmath>
+#include <fstream>
 
 namespace fsi::structure
 {
@@ -97,6 +102,29 @@ namespace fsi::structure
 
 
 
+  MooneyRivlin::MooneyRivlin(const double c10, const double c01, const double kappa,
+                             const CurveFit &fit, const std::string &curve_file)
+    : c10(c10)
+    , c01(c01)
+    , kappa(kappa)
+    , fit(fit)
+    , curve_file(curve_file)
+  {}
+
+
+
+  void
+  MooneyRivlin::describe(std::ostream &log) const
+  {
+    log << "  C10 = " << c10 << " Pa, C01 = " << c01 << " Pa, mu = " << 2. * (c10 + c01)
+        << " Pa, kappa = " << kappa << " Pa\n";
+    if (fit)
+      log << "  fitted to '" << curve_file << "': rms error " << fit->rms_error << " Pa ("
+          << 100. * fit->relative_error << " % of the largest stress)\n";
+  }
+
+
+
   void
   MooneyRivlin::volumetric(const double J, double &U, double &dU, double &d2U) const
   {
@@ -154,6 +182,61 @@ namespace fsi::structure
 
 
 
+  namespace
+  {
+    /** Bulk modulus [Pa] of shear modulus @p mu and Poisson's ratio @p nu. */
+    double
+    bulk_modulus(const double mu, const double nu)
+    {
+      return 2. * mu * (1. + nu) / (3. * (1. - 2. * nu));
+    }
+
+
+
+    std::unique_ptr<Material>
+    create_rubber(const MaterialParameters &p)
+    {
+      using Model = MaterialParameters::Model;
+      double                  c10 = p.c10, c01 = p.c01;
+      std::optional<CurveFit> fit;
+      switch (p.constants_from)
+        {
+          case MaterialParameters::ConstantsFrom::young_modulus:
+            c10 = p.young_modulus / (4. * (1. + p.poisson_ratio));
+            c01 = 0.;
+            break;
+          case MaterialParameters::ConstantsFrom::curve:
+            try
+              {
+                fit = fit_uniaxial_curve(read_uniaxial_curve(p.curve_file),
+                                         p.model == Model::mooney_rivlin);
+              }
+            catch (const std::runtime_error &e)
+              {
+                throw InputError("Material/Curve file", "'" + p.curve_file + "': " + e.what());
+              }
+            c10 = fit->c10;
+            c01 = fit->c01;
+            break;
+          case MaterialParameters::ConstantsFrom::coefficients:
+            break;
+        }
+      if (p.model == Model::neo_hookean && c01 != 0.)
+        throw InputError("Material/C01", "must be 0 for neo-Hookean; use Mooney-Rivlin");
+      if (!(c10 + c01 > 0.) || c10 < 0. || c01 < 0.)
+        throw InputError("Material/C10",
+                         "C10 and C01 must be non-negative with C10 + C01 > 0 (got C10 = " +
+                           dealii::Utilities::to_string(c10) + ", C01 = " +
+                           dealii::Utilities::to_string(c01) + ")");
+      const double kappa = bulk_modulus(2. * (c10 + c01), p.poisson_ratio);
+      if (fit)
+        return std::make_unique<MooneyRivlin>(c10, c01, kappa, *fit, p.curve_file);
+      return std::make_unique<MooneyRivlin>(c10, c01, kappa);
+    }
+  } // namespace
+
+
+
   std::unique_ptr<Material>
   create_material(const MaterialParameters &p)
   {
@@ -166,7 +249,7 @@ namespace fsi::structure
           return std::make_unique<StVenantKirchhoff>(p.young_modulus, p.poisson_ratio);
         case Model::neo_hookean:
         case Model::mooney_rivlin:
-          return std::make_unique<MooneyRivlin>(p.c10, p.c01, p.bulk_modulus());
+          return create_rubber(p);
       }
     return nullptr;
   }

@@ -12,11 +12,14 @@
 #ifndef FSI_STRUCTURE_MATERIAL_H
 #define FSI_STRUCTURE_MATERIAL_H
 
+#include "structure/material_fit.h"
 #include "structure/parameters.h"
 
 #include <deal.II/base/tensor.h>
 
 #include <memory>
+#include <optional>
+#include <ostream>
 
 namespace fsi::structure
 {
@@ -68,6 +71,11 @@ namespace fsi::structure
     {
       U = dU = d2U = 0.;
     }
+
+    /** Writes the law's constants (one line each, indented) to the log. */
+    virtual void
+    describe(std::ostream & /*log*/) const
+    {}
   };
 
 
@@ -114,6 +122,9 @@ namespace fsi::structure
   {
   public:
     MooneyRivlin(const double c10, const double c01, const double kappa);
+    /** With the least-squares fit the constants came from, for describe(). */
+    MooneyRivlin(const double c10, const double c01, const double kappa, const CurveFit &fit,
+                 const std::string &curve_file);
     bool
     is_mixed() const override
     {
@@ -123,14 +134,24 @@ namespace fsi::structure
     evaluate(const Tensor2 &F, MaterialResponse &out, const bool tangent) const override;
     void
     volumetric(const double J, double &U, double &dU, double &d2U) const override;
+    void
+    describe(std::ostream &log) const override;
 
   private:
-    double c10, c01, kappa;
+    double                  c10, c01, kappa;
+    std::optional<CurveFit> fit;          ///< when fitted to a uniaxial curve
+    std::string             curve_file;   ///< the curve fitted
   };
 
 
 
-  /** Builds the law named in the parameters. */
+  /**
+   * Builds the law named in the parameters. A rubber's C10 and C01 are those
+   * given, those of E and nu (neo-Hookean, C10 = E / (4 (1 + nu))), or the
+   * least-squares fit to the curve file; its bulk modulus follows from the
+   * shear modulus 2 (C10 + C01) and nu. Throws InputError ("Material/...")
+   * for a curve that cannot be read or constants that are not admissible.
+   */
   std::unique_ptr<Material>
   create_material(const MaterialParameters &p);
 

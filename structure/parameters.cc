@@ -5,7 +5,6 @@
  */
 #include "structure/parameters.h"
 
-#include "structure/material_fit.h"
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
@@ -313,50 +312,13 @@ namespace fsi::structure
           throw InputError("Material/Young's modulus",
                            "must be positive, but is " + dealii::Utilities::to_string(young_modulus));
       }
-    if (is_rubber())
+    if (is_rubber() && constants_from == ConstantsFrom::curve)
       {
-        if (constants_from == ConstantsFrom::young_modulus)
-          {
-            c10 = young_modulus / (4. * (1. + poisson_ratio));
-            c01 = 0.;
-          }
-        else if (constants_from == ConstantsFrom::curve)
-          {
-            if (curve_file.empty())
-              throw InputError("Material/Curve file", "'Constants from = curve' needs a file");
-            if (!std::ifstream(curve_file))
-              throw InputError("Material/Curve file", "cannot open '" + curve_file + "'");
-            const auto fit = fit_uniaxial_curve(read_uniaxial_curve(curve_file),
-                                                model == Model::mooney_rivlin);
-            c10 = fit.c10;
-            c01 = fit.c01;
-          }
-        if (model == Model::neo_hookean && c01 != 0.)
-          throw InputError("Material/C01", "must be 0 for neo-Hookean; use Mooney-Rivlin");
-        if (!(c10 + c01 > 0.) || c10 < 0. || c01 < 0.)
-          throw InputError("Material/C10",
-                           "C10 and C01 must be non-negative with C10 + C01 > 0 (got C10 = " +
-                             dealii::Utilities::to_string(c10) + ", C01 = " +
-                             dealii::Utilities::to_string(c01) + ")");
+        if (curve_file.empty())
+          throw InputError("Material/Curve file", "'Constants from = curve' needs a file");
+        if (!std::ifstream(curve_file))
+          throw InputError("Material/Curve file", "cannot open '" + curve_file + "'");
       }
-  }
-
-
-
-  double
-  MaterialParameters::shear_modulus() const
-  {
-    if (is_rubber())
-      return 2. * (c10 + c01);
-    return young_modulus / (2. * (1. + poisson_ratio));
-  }
-
-
-
-  double
-  MaterialParameters::bulk_modulus() const
-  {
-    return 2. * shear_modulus() * (1. + poisson_ratio) / (3. * (1. - 2. * poisson_ratio));
   }
 
 

@@ -75,18 +75,14 @@ namespace fsi::structure
     double        density;          ///< [kg/m^3]
     double        young_modulus;    ///< [Pa]
     double        poisson_ratio;    ///< [-], < 0.5; for rubbers sets the bulk modulus
-    ConstantsFrom constants_from;   ///< rubbers: how C10, C01 are obtained
-    double        c10;              ///< [Pa] Mooney-Rivlin / neo-Hookean coefficient
-    double        c01;              ///< [Pa] Mooney-Rivlin coefficient (0 for neo-Hookean)
+    ConstantsFrom constants_from;   ///< rubbers: how C10, C01 are obtained (create_material)
+    double        c10;              ///< [Pa] Mooney-Rivlin / neo-Hookean coefficient, as entered
+    double        c01;              ///< [Pa] Mooney-Rivlin coefficient (0 for neo-Hookean), as entered
     std::string   curve_file;       ///< CSV: stretch, nominal stress [Pa] (uniaxial)
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
 
-    /** Small-strain shear modulus [Pa] of the law as parsed (after a curve fit). */
-    double shear_modulus() const;
-    /** Bulk modulus [Pa] from the shear modulus and Poisson's ratio. */
-    double bulk_modulus() const;
     bool   is_rubber() const
     {
       return model == Model::neo_hookean || model == Model::mooney_rivlin;

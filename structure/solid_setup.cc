@@ -5,7 +5,6 @@
  */
 #include "structure/solid.h"
 
-#include "structure/material_fit.h"
 
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -274,19 +273,7 @@ namespace fsi::structure
             mp.model == MaterialParameters::Model::neo_hookean         ? "neo-Hookean" :
                                                                          "Mooney-Rivlin")
         << "'\n";
-    if (mp.is_rubber())
-      {
-        log << "  C10 = " << mp.c10 << " Pa, C01 = " << mp.c01
-            << " Pa, mu = " << mp.shear_modulus() << " Pa, kappa = " << mp.bulk_modulus()
-            << " Pa\n";
-        if (mp.constants_from == MaterialParameters::ConstantsFrom::curve)
-          {
-            const auto fit = fit_uniaxial_curve(read_uniaxial_curve(mp.curve_file),
-                                                mp.model == MaterialParameters::Model::mooney_rivlin);
-            log << "  fitted to '" << mp.curve_file << "': rms error " << fit.rms_error
-                << " Pa (" << 100. * fit.relative_error << " % of the largest stress)\n";
-          }
-      }
+    material->describe(log);
 
     setup_constraints();
     assemble_mass();
