@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """The PVD/VTU series of a run is well-formed XML that ParaView can read:
 the .pvd lists increasing times and existing files; each .vtu is a VTK
-UnstructuredGrid with points, cells and the named point/cell arrays.
+UnstructuredGrid with points, cells and the named point/cell arrays, whose
+(compressed, base64) payload meshio decodes into finite values, one per point
+or cell.
 
     check_vtu.py OUTPUT_DIR SERIES.pvd ARRAY [ARRAY...] [--same-times-as OTHER.pvd]
 
@@ -11,6 +13,31 @@ times (a coupled run's solid and particle series, shown together in ParaView).
 import os
 import sys
 import xml.etree.ElementTree as ET
+
+import meshio
+import numpy as np
+
+
+def decoded_problems(f, arrays, n_pts, n_cells):
+    """What is wrong with the named arrays as meshio decodes them (empty if nothing)."""
+    try:
+        m = meshio.read(f)
+    except Exception as e:  # meshio raises several types for a bad payload
+        return [f"meshio cannot read it: {e}"]
+    problems = []
+    if len(m.points) != n_pts or not np.all(np.isfinite(m.points)):
+        problems.append(f"points: {len(m.points)} decoded, finite {np.all(np.isfinite(m.points))}")
+    for a in arrays:
+        if a in m.point_data:
+            values, n = m.point_data[a], n_pts
+        elif a in m.cell_data and len(m.cell_data[a]) > 0:
+            values, n = np.concatenate(m.cell_data[a]), n_cells
+        else:
+            problems.append(f"{a}: not decoded")
+            continue
+        if len(values) != n or not np.all(np.isfinite(values)):
+            problems.append(f"{a}: {len(values)} values for {n}, finite {np.all(np.isfinite(values))}")
+    return problems
 
 
 def main():
@@ -37,6 +64,11 @@ def main():
         missing = [a for a in arrays if a not in names]
         if v.get("type") != "UnstructuredGrid" or n_pts == 0 or n_cells == 0 or missing:
             print(f"{f}: type {v.get('type')}, {n_pts} points, {n_cells} cells, missing {missing}")
+            ok = False
+            continue
+        problems = decoded_problems(f, arrays, n_pts, n_cells)
+        if problems:
+            print(f"{f}: " + "; ".join(problems))
             ok = False
     if other is not None:
         o = ET.parse(os.path.join(out, other)).getroot().find("Collection").findall("DataSet")
