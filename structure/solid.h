@@ -210,6 +210,35 @@ namespace fsi::structure
                             ThreeFieldScratch &s, std::vector<double> &pt,
                             std::vector<double> &d2U, double &energy) const;
 
+    /** Work arrays of compute_internal_force for one cell. */
+    struct CellScratch
+    {
+      CellScratch(const dealii::FiniteElement<2> &fe, const dealii::Quadrature<2> &quadrature,
+                  unsigned int degree, bool mixed);
+      const bool         mixed;          ///< three-field form (nearly incompressible law)
+      const unsigned int dpc, nq, nl;    ///< dofs per cell, quadrature points, pressure modes
+      std::vector<dealii::types::global_dof_index> dofs;
+      std::vector<unsigned int>                    comp;   ///< component of each cell dof
+      std::vector<std::vector<double>>             Nl;     ///< pressure modes at each point
+      dealii::FullMatrix<double> K, Kup, KJJ, MKM;   ///< tangent, its u-J and J-J blocks
+      ThreeFieldScratch          three_field;
+      dealii::Vector<double>     r;                  ///< the cell's internal force
+      std::vector<Tensor2>       F;                  ///< in-plane F at each point
+      std::vector<dealii::Tensor<1, 2>> grad;
+      std::vector<double>        gx, gy, Kl;         ///< Kl: upper triangle of K, by rows
+      MaterialResponse           resp;
+      std::vector<double>        Jq, JxW, pt, d2U;   ///< J, weight, pressure, U''(J~)
+      std::vector<double>        u_local;
+    };
+    /** s.dofs, s.F, s.Jq and s.JxW of cell @p c at @p u_eval; throws
+     * InvertedElement if J <= 0 at a point. */
+    void deformation_at_points(unsigned int c, const dealii::Vector<double> &u_eval,
+                               CellScratch &s) const;
+    /** Adds quadrature point @p q of cell @p c to s.r (and, if
+     * @p need_tangent, to the tangent blocks); its strain energy to @p energy_sum. */
+    void add_point_to_cell(unsigned int c, unsigned int q, bool need_tangent, CellScratch &s,
+                           double &energy_sum) const;
+
     struct FaceRef
     {
       unsigned int cell;   ///< active cell index
@@ -221,7 +250,17 @@ namespace fsi::structure
                                       bool &swapped) const;
     void check_boundary_names() const;
     dealii::types::boundary_id boundary_id(const std::string &name) const;
+    /** Dofs numbered along the principal axis of the vertices (narrowest band). */
+    void number_dofs_along_long_axis();
+    /** cell_dofs, cell_JxW, cell_grads: what compute_internal_force reads per cell. */
+    void store_cell_geometry();
     void setup_constraints();
+    /** faces_of: the faces of every named boundary part, in a fixed order. */
+    void collect_boundary_faces();
+    /** monitors: shape-function weights at each monitor point, computed once. */
+    void locate_monitor_points();
+    /** u = 0, v from the prm and the imposed velocities, a from M a = f (eq. of motion at t0). */
+    void set_initial_state(double t0);
     void assemble_mass();
     void assemble_dead_loads(const double t, dealii::Vector<double> &f) const;
     void external_force(const double t, dealii::Vector<double> &f) const;
@@ -248,6 +287,16 @@ namespace fsi::structure
                        const dealii::Vector<double> &f_external) const;
     void solve_initial_acceleration();
     void advance_dynamic(const double dt);
+    /** The predictor of the Dirichlet dofs of the step to @p t1: u = u_hat
+     * + beta dt^2 a with the acceleration that brings clamped dofs to rest
+     * and imposed ones to V(t1). */
+    void predict_dirichlet_dofs(double t1, double dt, const dealii::Vector<double> &v_old,
+                                const dealii::Vector<double> &a_old,
+                                const dealii::Vector<double> &u_hat);
+    /** Linear law: factorizes the effective matrix of @p dt unless it holds
+     * it (K assembled once, at any displacement @p u_any); returns the
+     * number of factorizations (0 or 1). */
+    unsigned int factorize_linear_effective_matrix(double dt, const dealii::Vector<double> &u_any);
     void advance_quasi_static(const double dt);
     void advance_quasi_static_with_cutting(const double dt, const unsigned int depth);
     void finish_step(const dealii::Vector<double> &u_old,

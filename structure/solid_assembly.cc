@@ -93,150 +93,181 @@ namespace fsi::structure
 
 
 
+  Solid::CellScratch::CellScratch(const FiniteElement<2> &fe, const Quadrature<2> &quadrature,
+                                  const unsigned int degree, const bool mixed)
+    : mixed(mixed)
+    , dpc(fe.n_dofs_per_cell())
+    , nq(quadrature.size())
+    , nl(mixed ? n_local_modes(degree) : 0)
+    , dofs(dpc)
+    , comp(dpc)
+    , Nl(nq)
+    , K(dpc, dpc)
+    , Kup(dpc, nl)
+    , KJJ(nl, nl)
+    , MKM(nl, nl)
+    , three_field(nl, nq)
+    , r(dpc)
+    , F(nq)
+    , grad(dpc)
+    , gx(dpc)
+    , gy(dpc)
+    , Kl(dpc * dpc)
+    , Jq(nq)
+    , JxW(nq)
+    , pt(nq)
+    , d2U(nq)
+    , u_local(dpc)
+  {
+    AssertThrow(nl <= 6, ExcMessage("element pressure space too large"));
+    for (unsigned int i = 0; i < dpc; ++i)
+      comp[i] = fe.system_to_component_index(i).first;
+    // Local modes at the quadrature points (same on every cell: reference coordinates).
+    for (unsigned int q = 0; q < nq; ++q)
+      if (mixed)
+        local_modes(degree, quadrature.point(q), Nl[q]);
+  }
+
+
+
   void
   Solid::compute_internal_force(const Vector<double> &u_eval, Vector<double> &f_out,
                                 SparseMatrix<double> *tangent, double *strain_energy) const
   {
-    const bool         mixed = material->is_mixed();
-    const unsigned int dpc   = fe->n_dofs_per_cell();
-    const unsigned int nq  = quadrature.size();
-    const unsigned int nl  = mixed ? n_local_modes(prm.fe_degree) : 0;
-
-    std::vector<types::global_dof_index> dofs(dpc);
-    std::vector<unsigned int>            comp(dpc);
-    for (unsigned int i = 0; i < dpc; ++i)
-      comp[i] = fe->system_to_component_index(i).first;
-
-    // Local modes at the quadrature points (same on every cell: reference coordinates).
-    std::vector<std::vector<double>> Nl(nq);
-    for (unsigned int q = 0; q < nq; ++q)
-      if (mixed)
-        local_modes(prm.fe_degree, quadrature.point(q), Nl[q]);
-
-    AssertThrow(nl <= 6, ExcMessage("element pressure space too large"));
-    FullMatrix<double> K(dpc, dpc), Kup(dpc, nl), KJJ(nl, nl), MKM(nl, nl);
-    ThreeFieldScratch  three_field(nl, nq);
-    const FullMatrix<double> &Minv = three_field.Minv;
-    Vector<double>       r(dpc);
-    std::vector<Tensor2> F(nq);
-    std::vector<Tensor<1, 2>> grad(dpc);
-    std::vector<double>       gx(dpc), gy(dpc), Kl(dpc * dpc);
-    MaterialResponse     resp;
-    std::vector<double>  Jq(nq), JxW(nq), pt(nq), d2U(nq);
-
+    CellScratch s(*fe, quadrature, prm.fe_degree, material->is_mixed());
     f_out.reinit(dof_handler.n_dofs());
     if (tangent)
       *tangent = 0.;
-    double energy_sum = 0.;
+    double     energy_sum   = 0.;
     const bool need_tangent = tangent != nullptr;
 
     const unsigned int n_cells = triangulation.n_active_cells();
-    std::vector<double> u_local(dpc);
     for (unsigned int c = 0; c < n_cells; ++c)
       {
-        for (unsigned int i = 0; i < dpc; ++i)
-          {
-            dofs[i]    = cell_dofs[c * dpc + i];
-            u_local[i] = u_eval(dofs[i]);
-          }
-        const Tensor<1, 2> *const cg = &cell_grads[c * nq * dpc];
-        for (unsigned int q = 0; q < nq; ++q)
-          {
-            F[q] = unit_symmetric_tensor<2>();
-            for (unsigned int i = 0; i < dpc; ++i)
-              {
-                const Tensor<1, 2> &g = cg[q * dpc + i];
-                F[q][comp[i]][0] += u_local[i] * g[0];
-                F[q][comp[i]][1] += u_local[i] * g[1];
-              }
-            Jq[q]  = determinant(F[q]);
-            JxW[q] = cell_JxW[c * nq + q];
-            if (!(Jq[q] > 0.))
-              throw InvertedElement("inverted element (J = " + Utilities::to_string(Jq[q]) +
-                                    ") in cell " + std::to_string(c));
-          }
-
+        deformation_at_points(c, u_eval, s);
         // Three-field form: J and U'(J~) projected onto P_{k-1}.
-        if (mixed)
-          project_dilatation(c, Nl, Jq, JxW, three_field, pt, d2U, energy_sum);
+        if (s.mixed)
+          project_dilatation(c, s.Nl, s.Jq, s.JxW, s.three_field, s.pt, s.d2U, energy_sum);
 
-        r = 0.;
+        s.r = 0.;
         if (need_tangent)
           {
-            std::fill(Kl.begin(), Kl.end(), 0.);
-            K   = 0.;
-            Kup = 0.;
-            KJJ = 0.;
+            std::fill(s.Kl.begin(), s.Kl.end(), 0.);
+            s.K   = 0.;
+            s.Kup = 0.;
+            s.KJJ = 0.;
           }
-        for (unsigned int q = 0; q < nq; ++q)
-          {
-            material->evaluate(F[q], resp, need_tangent);
-            energy_sum += resp.energy * JxW[q];
-            Tensor2 P = resp.P;
-            Tensor2 G;
-            if (mixed)
-              {
-                G = transpose(invert(F[q]));
-                P += pt[q] * Jq[q] * G;
-                if (need_tangent)
-                  // d(J G)_ij/dF_kl = J (G_kl G_ij - G_il G_kj)
-                  for (unsigned int i = 0; i < 2; ++i)
-                    for (unsigned int j = 0; j < 2; ++j)
-                      for (unsigned int k = 0; k < 2; ++k)
-                        for (unsigned int l = 0; l < 2; ++l)
-                          resp.A[i][j][k][l] +=
-                            pt[q] * Jq[q] * (G[k][l] * G[i][j] - G[i][l] * G[k][j]);
-              }
-            for (unsigned int i = 0; i < dpc; ++i)
-              {
-                grad[i] = cg[q * dpc + i];
-                gx[i]   = grad[i][0];
-                gy[i]   = grad[i][1];
-              }
-            for (unsigned int i = 0; i < dpc; ++i)
-              {
-                const unsigned int ci = comp[i];
-                r(i) += (P[ci][0] * grad[i][0] + P[ci][1] * grad[i][1]) * JxW[q];
-                if (!need_tangent)
-                  continue;
-                // w[k][l] = sum_J dN_i/dX_J A_{ci J k l}
-                double w[2][2];
-                for (unsigned int k = 0; k < 2; ++k)
-                  for (unsigned int l = 0; l < 2; ++l)
-                    w[k][l] = (grad[i][0] * resp.A[ci][0][k][l] + grad[i][1] * resp.A[ci][1][k][l]) *
-                              JxW[q];
-                // Upper triangle only: every law here is hyperelastic, so A has
-                // major symmetry and the element tangent is symmetric.
-                double *const Ki = &Kl[i * dpc];
-                for (unsigned int j = i; j < dpc; ++j)
-                  Ki[j] += w[comp[j]][0] * gx[j] + w[comp[j]][1] * gy[j];
-                if (mixed)
-                  {
-                    const double JG_grad = Jq[q] * (G[ci][0] * grad[i][0] + G[ci][1] * grad[i][1]);
-                    for (unsigned int a_ = 0; a_ < nl; ++a_)
-                      Kup(i, a_) += JG_grad * Nl[q][a_] * JxW[q];
-                  }
-              }
-            if (need_tangent && mixed)
-              for (unsigned int a_ = 0; a_ < nl; ++a_)
-                for (unsigned int b = 0; b < nl; ++b)
-                  KJJ(a_, b) += d2U[q] * Nl[q][a_] * Nl[q][b] * JxW[q];
-          }
+        for (unsigned int q = 0; q < s.nq; ++q)
+          add_point_to_cell(c, q, need_tangent, s, energy_sum);
 
         if (need_tangent)
-          for (unsigned int i = 0; i < dpc; ++i)
-            for (unsigned int j = 0; j < dpc; ++j)
-              K(i, j) = j >= i ? Kl[i * dpc + j] : Kl[j * dpc + i];
-        if (need_tangent && mixed)
-          condense_pressure(Kup, Minv, KJJ, MKM, K); // doc/theory/solid.md eq. (13)
+          for (unsigned int i = 0; i < s.dpc; ++i)
+            for (unsigned int j = 0; j < s.dpc; ++j)
+              s.K(i, j) = j >= i ? s.Kl[i * s.dpc + j] : s.Kl[j * s.dpc + i];
+        if (need_tangent && s.mixed)   // doc/theory/solid.md eq. (13)
+          condense_pressure(s.Kup, s.three_field.Minv, s.KJJ, s.MKM, s.K);
 
-        for (unsigned int i = 0; i < dpc; ++i)
-          f_out(dofs[i]) += r(i);
+        for (unsigned int i = 0; i < s.dpc; ++i)
+          f_out(s.dofs[i]) += s.r(i);
         if (need_tangent)
-          tangent->add(dofs, K);
+          tangent->add(s.dofs, s.K);
       }
     if (strain_energy)
       *strain_energy = energy_sum;
+  }
+
+
+
+  void
+  Solid::deformation_at_points(const unsigned int c, const Vector<double> &u_eval,
+                               CellScratch &s) const
+  {
+    const unsigned int dpc = s.dpc, nq = s.nq;
+    for (unsigned int i = 0; i < dpc; ++i)
+      {
+        s.dofs[i]    = cell_dofs[c * dpc + i];
+        s.u_local[i] = u_eval(s.dofs[i]);
+      }
+    const Tensor<1, 2> *const cg = &cell_grads[c * nq * dpc];
+    for (unsigned int q = 0; q < nq; ++q)
+      {
+        Tensor2 &F = s.F[q];
+        F          = unit_symmetric_tensor<2>();
+        for (unsigned int i = 0; i < dpc; ++i)
+          {
+            const Tensor<1, 2> &g = cg[q * dpc + i];
+            F[s.comp[i]][0] += s.u_local[i] * g[0];
+            F[s.comp[i]][1] += s.u_local[i] * g[1];
+          }
+        s.Jq[q]  = determinant(F);
+        s.JxW[q] = cell_JxW[c * nq + q];
+        if (!(s.Jq[q] > 0.))
+          throw InvertedElement("inverted element (J = " + Utilities::to_string(s.Jq[q]) +
+                                ") in cell " + std::to_string(c));
+      }
+  }
+
+
+
+  void
+  Solid::add_point_to_cell(const unsigned int c, const unsigned int q, const bool need_tangent,
+                           CellScratch &s, double &energy_sum) const
+  {
+    const unsigned int        dpc = s.dpc, nl = s.nl;
+    const Tensor<1, 2> *const cg  = &cell_grads[c * s.nq * dpc];
+    const double              JxW = s.JxW[q], J = s.Jq[q];
+    const std::vector<double> &Nl = s.Nl[q];
+    MaterialResponse          &resp = s.resp;
+    material->evaluate(s.F[q], resp, need_tangent);
+    energy_sum += resp.energy * JxW;
+    Tensor2 P = resp.P;
+    Tensor2 G;
+    if (s.mixed)
+      {
+        G = transpose(invert(s.F[q]));
+        P += s.pt[q] * J * G;
+        if (need_tangent)
+          // d(J G)_ij/dF_kl = J (G_kl G_ij - G_il G_kj)
+          for (unsigned int i = 0; i < 2; ++i)
+            for (unsigned int j = 0; j < 2; ++j)
+              for (unsigned int k = 0; k < 2; ++k)
+                for (unsigned int l = 0; l < 2; ++l)
+                  resp.A[i][j][k][l] += s.pt[q] * J * (G[k][l] * G[i][j] - G[i][l] * G[k][j]);
+      }
+    for (unsigned int i = 0; i < dpc; ++i)
+      {
+        s.grad[i] = cg[q * dpc + i];
+        s.gx[i]   = s.grad[i][0];
+        s.gy[i]   = s.grad[i][1];
+      }
+    for (unsigned int i = 0; i < dpc; ++i)
+      {
+        const unsigned int  ci   = s.comp[i];
+        const Tensor<1, 2> &grad = s.grad[i];
+        s.r(i) += (P[ci][0] * grad[0] + P[ci][1] * grad[1]) * JxW;
+        if (!need_tangent)
+          continue;
+        // w[k][l] = sum_J dN_i/dX_J A_{ci J k l}
+        double w[2][2];
+        for (unsigned int k = 0; k < 2; ++k)
+          for (unsigned int l = 0; l < 2; ++l)
+            w[k][l] = (grad[0] * resp.A[ci][0][k][l] + grad[1] * resp.A[ci][1][k][l]) * JxW;
+        // Upper triangle only: every law here is hyperelastic, so A has
+        // major symmetry and the element tangent is symmetric.
+        double *const Ki = &s.Kl[i * dpc];
+        for (unsigned int j = i; j < dpc; ++j)
+          Ki[j] += w[s.comp[j]][0] * s.gx[j] + w[s.comp[j]][1] * s.gy[j];
+        if (s.mixed)
+          {
+            const double JG_grad = J * (G[ci][0] * grad[0] + G[ci][1] * grad[1]);
+            for (unsigned int a = 0; a < nl; ++a)
+              s.Kup(i, a) += JG_grad * Nl[a] * JxW;
+          }
+      }
+    if (need_tangent && s.mixed)
+      for (unsigned int a = 0; a < nl; ++a)
+        for (unsigned int b = 0; b < nl; ++b)
+          s.KJJ(a, b) += s.d2U[q] * Nl[a] * Nl[b] * JxW;
   }
 
 

@@ -194,32 +194,9 @@ namespace fsi::structure
     fe = std::make_unique<FESystem<2>>(FE_Q<2>(prm.fe_degree), 2);
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(*fe);
-    // Number the dofs along the body's long axis (principal axis of the
-    // vertices): slender bodies then get the narrowest band for the band
-    // Cholesky solver (Cuthill-McKee gives twice the bandwidth on 4 x 40).
-    {
-      double mx = 0., my = 0.;
-      const auto &vs = triangulation.get_vertices();
-      for (const auto &p : vs)
-        {
-          mx += p[0] / vs.size();
-          my += p[1] / vs.size();
-        }
-      double cxx = 0., cxy = 0., cyy = 0.;
-      for (const auto &p : vs)
-        {
-          cxx += (p[0] - mx) * (p[0] - mx);
-          cxy += (p[0] - mx) * (p[1] - my);
-          cyy += (p[1] - my) * (p[1] - my);
-        }
-      const double angle = 0.5 * std::atan2(2. * cxy, cxx - cyy);
-      const Tensor<1, 2> axis({std::cos(angle), std::sin(angle)});
-      DoFRenumbering::downstream(dof_handler, axis, /*dof_wise_renumbering=*/true);
-    }
-
+    number_dofs_along_long_axis();
     support_points.resize(dof_handler.n_dofs());
     DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
-
     component_of.assign(dof_handler.n_dofs(), 0);
     {
       std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
@@ -231,28 +208,7 @@ namespace fsi::structure
         }
     }
 
-    {
-      FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
-      const unsigned int dpc = fe->n_dofs_per_cell(), nq = quadrature.size();
-      const unsigned int nc  = triangulation.n_active_cells();
-      cell_dofs.resize(nc * dpc);
-      cell_JxW.resize(nc * nq);
-      cell_grads.resize(nc * nq * dpc);
-      std::vector<types::global_dof_index> dofs(dpc);
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          const unsigned int c = cell->active_cell_index();
-          fe_values.reinit(cell);
-          cell->get_dof_indices(dofs);
-          std::copy(dofs.begin(), dofs.end(), cell_dofs.begin() + c * dpc);
-          for (unsigned int q = 0; q < nq; ++q)
-            {
-              cell_JxW[c * nq + q] = fe_values.JxW(q);
-              for (unsigned int i = 0; i < dpc; ++i)
-                cell_grads[(c * nq + q) * dpc + i] = fe_values.shape_grad(i, q);
-            }
-        }
-    }
+    store_cell_geometry();
 
     DynamicSparsityPattern dsp(dof_handler.n_dofs());
     DoFTools::make_sparsity_pattern(dof_handler, dsp);
@@ -277,8 +233,70 @@ namespace fsi::structure
 
     setup_constraints();
     assemble_mass();
+    collect_boundary_faces();
+    locate_monitor_points();
+    set_initial_state(t0);
+  }
 
-    // Faces of every named boundary part, in a fixed order.
+
+
+  void
+  Solid::number_dofs_along_long_axis()
+  {
+    // Number the dofs along the body's long axis (principal axis of the
+    // vertices): slender bodies then get the narrowest band for the band
+    // Cholesky solver (Cuthill-McKee gives twice the bandwidth on 4 x 40).
+    double mx = 0., my = 0.;
+    const auto &vs = triangulation.get_vertices();
+    for (const auto &p : vs)
+      {
+        mx += p[0] / vs.size();
+        my += p[1] / vs.size();
+      }
+    double cxx = 0., cxy = 0., cyy = 0.;
+    for (const auto &p : vs)
+      {
+        cxx += (p[0] - mx) * (p[0] - mx);
+        cxy += (p[0] - mx) * (p[1] - my);
+        cyy += (p[1] - my) * (p[1] - my);
+      }
+    const double angle = 0.5 * std::atan2(2. * cxy, cxx - cyy);
+    const Tensor<1, 2> axis({std::cos(angle), std::sin(angle)});
+    DoFRenumbering::downstream(dof_handler, axis, /*dof_wise_renumbering=*/true);
+  }
+
+
+
+  void
+  Solid::store_cell_geometry()
+  {
+    FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
+    const unsigned int dpc = fe->n_dofs_per_cell(), nq = quadrature.size();
+    const unsigned int nc  = triangulation.n_active_cells();
+    cell_dofs.resize(nc * dpc);
+    cell_JxW.resize(nc * nq);
+    cell_grads.resize(nc * nq * dpc);
+    std::vector<types::global_dof_index> dofs(dpc);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        const unsigned int c = cell->active_cell_index();
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        std::copy(dofs.begin(), dofs.end(), cell_dofs.begin() + c * dpc);
+        for (unsigned int q = 0; q < nq; ++q)
+          {
+            cell_JxW[c * nq + q] = fe_values.JxW(q);
+            for (unsigned int i = 0; i < dpc; ++i)
+              cell_grads[(c * nq + q) * dpc + i] = fe_values.shape_grad(i, q);
+          }
+      }
+  }
+
+
+
+  void
+  Solid::collect_boundary_faces()
+  {
     faces_of.clear();
     for (const auto &[name, id] : names)
       {
@@ -288,8 +306,13 @@ namespace fsi::structure
             if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
               list.push_back({cell->active_cell_index(), f});
       }
+  }
 
-    // Monitor points: shape-function weights at the reference point, computed once.
+
+
+  void
+  Solid::locate_monitor_points()
+  {
     monitors.clear();
     for (const auto &mpnt : prm.monitor_points)
       {
@@ -309,8 +332,14 @@ namespace fsi::structure
           }
         monitors.push_back(me);
       }
+  }
 
-    // Initial state: u = 0, v from the prm, imposed velocities at t0.
+
+
+  void
+  Solid::set_initial_state(const double t0)
+  {
+    // u = 0, v from the prm, imposed velocities at t0.
     current_time = t0;
     {
       FunctionParser<2> v0(2);
@@ -336,7 +365,7 @@ namespace fsi::structure
       a = 0.;
     else
       solve_initial_acceleration();
-    Vector<double> Mv(n);
+    Vector<double> Mv(dof_handler.n_dofs());
     mass.vmult(Mv, v);
     energy.kinetic  = 0.5 * (v * Mv);
     kinetic_current = true;

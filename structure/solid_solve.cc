@@ -163,38 +163,13 @@ namespace fsi::structure
 
     // Predictor: u^{n+1} = u^n on free dofs. (Extrapolating with a^n pushes
     // a nearly incompressible solid far from J = 1 when dt is large against
-    // the dilatational wave time, and Newton then diverges.) Imposed dofs get
-    // the acceleration that makes the Newmark velocity equal V(t^{n+1}).
-    std::vector<double> vd;
-    imposed_velocity(t1, vd);
-    Vector<double> a_pred(n);
-    for (const unsigned int i : constrained)
-      a_pred[i] = ti.rest_acceleration(v_old[i], a_old[i], dt);
-    for (unsigned int k = 0; k < imposed.size(); ++k)
-      {
-        const unsigned int i = imposed[k];
-        a_pred[i]            = ti.acceleration_for_velocity(vd[k], v_old[i], a_old[i], dt);
-      }
+    // the dilatational wave time, and Newton then diverges.)
     u = u_old;
-    for (const unsigned int i : constrained)
-      u[i] = u_hat[i] + ti.beta * dt * dt * a_pred[i];
+    predict_dirichlet_dofs(t1, dt, v_old, a_old, u_hat);
 
     Vector<double> r_known(n);
     ti.add_known_residual(Ma, f_int_old, f_ext_new, f_ext_old, r_known); // Ma = M a^n
-    unsigned int factorizations = 0;
-    if (linear && cache.factorized_dt != dt)
-      {
-        // K is constant: assemble it once, and the effective matrix once per dt.
-        if (!cache.linear_stiffness_ready)
-          {
-            Vector<double> tmp(n);
-            compute_internal_force(u_old, tmp, &stiffness, nullptr);
-            cache.linear_stiffness_ready = true;
-          }
-        factorize_effective_matrix(dt);
-        cache.factorized_dt = dt;
-        factorizations      = 1;
-      }
+    unsigned int factorizations = linear ? factorize_linear_effective_matrix(dt, u_old) : 0;
 
     // Modified Newton keeps the factorized effective tangent (of this dt)
     // across iterations and steps and rebuilds it at the current iterate
@@ -268,6 +243,48 @@ namespace fsi::structure
     strain_energy_current = !linear;
     current_time          = t1;
     finish_step(u_old, f_ext_new);
+  }
+
+
+
+  void
+  Solid::predict_dirichlet_dofs(const double t1, const double dt, const Vector<double> &v_old,
+                                const Vector<double> &a_old, const Vector<double> &u_hat)
+  {
+    // Clamped dofs get the acceleration that brings them to rest, imposed
+    // dofs the one that makes the Newmark velocity equal V(t^{n+1}).
+    const GeneralizedAlpha &ti = integrator;
+    std::vector<double>     vd;
+    imposed_velocity(t1, vd);
+    Vector<double> a_pred(dof_handler.n_dofs());
+    for (const unsigned int i : constrained)
+      a_pred[i] = ti.rest_acceleration(v_old[i], a_old[i], dt);
+    for (unsigned int k = 0; k < imposed.size(); ++k)
+      {
+        const unsigned int i = imposed[k];
+        a_pred[i]            = ti.acceleration_for_velocity(vd[k], v_old[i], a_old[i], dt);
+      }
+    for (const unsigned int i : constrained)
+      u[i] = u_hat[i] + ti.beta * dt * dt * a_pred[i];
+  }
+
+
+
+  unsigned int
+  Solid::factorize_linear_effective_matrix(const double dt, const Vector<double> &u_any)
+  {
+    if (cache.factorized_dt == dt)
+      return 0;
+    // K is constant: assemble it once, and the effective matrix once per dt.
+    if (!cache.linear_stiffness_ready)
+      {
+        Vector<double> tmp(dof_handler.n_dofs());
+        compute_internal_force(u_any, tmp, &stiffness, nullptr);
+        cache.linear_stiffness_ready = true;
+      }
+    factorize_effective_matrix(dt);
+    cache.factorized_dt = dt;
+    return 1;
   }
 
 
