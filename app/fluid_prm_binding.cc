@@ -10,55 +10,63 @@
 #include "structure/parameters.h"
 
 #include <deal.II/base/patterns.h>
+#include <deal.II/base/point.h>
 
+#include <array>
 #include <sstream>
+#include <utility>
 
 namespace fsi::app
 {
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
-  using structure::split_list;
 
   namespace
   {
-    std::string
-    to_string(const double x)
+    namespace Tools = Patterns::Tools;
+
+    // The list entries' types. Patterns::Tools::Convert gives each its
+    // grammar from its rank: ',' inside a point, ';' between the items of
+    // a list of points, '|' between lists of them; ':' between a name (or a
+    // rectangle) and its value.
+    using Point       = dealii::Point<2>;
+    using Box         = std::array<double, 4>;   // x0, y0, x1, y1
+    using Walls       = std::vector<std::vector<Point>>;
+    using Blocks      = std::vector<Box>;
+    using Zones       = std::vector<std::pair<Box, double>>;
+    using Probes      = std::vector<std::pair<std::string, std::vector<double>>>;
+    using Velocities  = std::vector<Point>;
+
+    /** 'vx, vy | vx, vy | ...': one per wall, separated as the walls are. */
+    std::unique_ptr<Patterns::PatternBase>
+    velocities_pattern()
     {
-      return Patterns::Tools::Convert<double>::to_string(x);
+      return std::make_unique<Patterns::List>(*Tools::Convert<Point>::to_pattern(), 0,
+                                              Patterns::List::max_int_value, "|");
     }
 
 
 
-    std::vector<double>
-    numbers(const std::string &s, const std::string &entry, const unsigned int n)
+    std::string
+    to_string(const double x)
     {
-      const auto items = split_list(s, ',');
-      if (items.size() != n)
-        throw fsi::InputError(entry, "expected " + std::to_string(n) +
-                                             " comma-separated numbers, got '" + s + "'");
-      std::vector<double> out;
-      for (const auto &i : items)
-        try
-          {
-            std::size_t used = 0;
-            out.push_back(std::stod(i, &used));
-            if (used != i.size())
-              throw std::invalid_argument(i);
-          }
-        catch (const std::exception &)
-          {
-            throw fsi::InputError(entry, "'" + i + "' is not a number");
-          }
-      return out;
+      return Tools::Convert<double>::to_string(x);
+    }
+
+
+
+    sph::Vec2
+    vec2(const Point &p)
+    {
+      return {p[0], p[1]};
     }
 
 
 
     sph::Rectangle
-    rectangle(const std::string &s, const std::string &entry)
+    rectangle(const Box &b)
     {
-      const auto v = numbers(s, entry, 4);
-      return {{v[0], v[1]}, {v[2], v[3]}};
+      return {{b[0], b[1]}, {b[2], b[3]}};
     }
   } // namespace
 
@@ -81,10 +89,10 @@ namespace fsi::app
     prm.declare_entry("Speed of sound", to_string(d.speed_of_sound), Patterns::Double(),
                       "C_0 of eq. (8) [m/s].");
     prm.declare_entry("Gravity", to_string(d.gravity.x) + ", " + to_string(d.gravity.y),
-                      Patterns::List(Patterns::Double(), 2, 2), "Body acceleration [m/s^2].");
+                      *Tools::Convert<Point>::to_pattern(), "Body acceleration [m/s^2].");
     prm.declare_entry("Potential energy datum",
                       to_string(d.potential_datum.x) + ", " + to_string(d.potential_datum.y),
-                      Patterns::List(Patterns::Double(), 2, 2),
+                      *Tools::Convert<Point>::to_pattern(),
                       "The point (x, y) of zero potential energy: E_P = -sum m g . (x - datum) "
                       "[m]. Sets the level of E_P and E_TOT (and so E_interface / E_TOT), "
                       "nothing else: e.g. the tank floor, for a positive E_TOT.");
@@ -122,10 +130,10 @@ namespace fsi::app
                       "the wall).");
     prm.declare_entry("Reorder interval", std::to_string(d.reorder_interval), Patterns::Integer(),
                       "Particles are cell-sorted every this many steps.");
-    prm.declare_entry("Walls", "", Patterns::Anything(),
+    prm.declare_entry("Walls", "", *Tools::Convert<Walls>::to_pattern(),
                       "Rigid walls: polylines 'x0, y0; x1, y1; ...' separated by '|', the fluid "
                       "on the left of each segment (a tank counter-clockwise) [m].");
-    prm.declare_entry("Wall velocities", "", Patterns::Anything(),
+    prm.declare_entry("Wall velocities", "", *velocities_pattern(),
                       "Velocities of the walls, 'vx, vy' per wall separated by '|' in the "
                       "order of 'Walls' (each wall translates rigidly); empty: all at rest "
                       "[m/s]. A fluid-only run with a moving wall reports the fluid's force on "
@@ -134,13 +142,13 @@ namespace fsi::app
                       Patterns::Double(),
                       "The segments of a moving wall are split into equal panels no longer "
                       "than this (0: one panel per segment) [m].");
-    prm.declare_entry("Fluid blocks", "", Patterns::Anything(),
+    prm.declare_entry("Fluid blocks", "", *Tools::Convert<Blocks>::to_pattern(),
                       "Initial fluid at rest in hydrostatic equilibrium: rectangles 'x0, y0, x1, "
                       "y1' separated by ';' [m].");
-    prm.declare_entry("Resolution zones", "", Patterns::Anything(),
+    prm.declare_entry("Resolution zones", "", *Tools::Convert<Zones>::to_pattern(),
                       "Rectangles with their own spacing: 'x0, y0, x1, y1: dx' separated by ';' "
                       "[m].");
-    prm.declare_entry("Probes", "", Patterns::Anything(),
+    prm.declare_entry("Probes", "", *Tools::Convert<Probes>::to_pattern(),
                       "Pressure probes (history columns NAME_p): 'NAME: x, y' separated by ';' "
                       "[m]; 'NAME: x, y, vx, vy' moves with the velocity (vx, vy) [m/s] from "
                       "(x, y) at t = 0 (a probe on a moving wall).");
@@ -171,58 +179,41 @@ namespace fsi::app
     p.free_wall_ends        = prm.get("Free wall ends");
     const long reorder    = prm.get_integer("Reorder interval");
     p.moving_wall_panel_length = prm.get_double("Moving wall panel length");
-    const std::string wall_velocities = prm.get("Wall velocities");
-    const std::string walls = prm.get("Walls"), blocks = prm.get("Fluid blocks"),
-                      zones = prm.get("Resolution zones"), probes = prm.get("Probes");
+    const auto walls      = Tools::Convert<Walls>::to_value(prm.get("Walls"));
+    const auto velocities = Tools::Convert<Velocities>::to_value(prm.get("Wall velocities"),
+                                                                 *velocities_pattern());
+    const auto blocks     = Tools::Convert<Blocks>::to_value(prm.get("Fluid blocks"));
+    const auto zones      = Tools::Convert<Zones>::to_value(prm.get("Resolution zones"));
+    const auto probes     = Tools::Convert<Probes>::to_value(prm.get("Probes"));
 
-    const auto gv = numbers(g, "Gravity", 2);
-    p.gravity     = {gv[0], gv[1]};
-    const auto dv     = numbers(datum, "Potential energy datum", 2);
-    p.potential_datum = {dv[0], dv[1]};
+    p.gravity         = vec2(Tools::Convert<Point>::to_value(g));
+    p.potential_datum = vec2(Tools::Convert<Point>::to_value(datum));
     if (reorder < 1)
       throw fsi::InputError("Reorder interval", "must be at least 1");
     p.reorder_interval = static_cast<unsigned int>(reorder);
-    for (const auto &line : split_list(walls, '|'))
+    for (const auto &line : walls)
       {
         sph::WallPolyline w;
-        for (const auto &pt : split_list(line, ';'))
-          {
-            const auto v = numbers(pt, "Walls", 2);
-            w.points.push_back({v[0], v[1]});
-          }
+        for (const auto &pt : line)
+          w.points.push_back(vec2(pt));
         p.walls.push_back(w);
       }
-    const auto velocities = split_list(wall_velocities, '|');
     if (!velocities.empty() && velocities.size() != p.walls.size())
       throw fsi::InputError("Wall velocities",
                        "expected one velocity per wall (" + std::to_string(p.walls.size())
                          + "), got " + std::to_string(velocities.size()));
     for (std::size_t w = 0; w < velocities.size(); ++w)
+      p.walls[w].velocity = vec2(velocities[w]);
+    for (const auto &b : blocks)
+      p.fluid_blocks.push_back({rectangle(b), {0., 0.}});
+    for (const auto &[box, spacing] : zones)
+      p.resolution_zones.push_back({rectangle(box), spacing});
+    for (const auto &[name, v] : probes)
       {
-        const auto v        = numbers(velocities[w], "Wall velocities", 2);
-        p.walls[w].velocity = {v[0], v[1]};
-      }
-    for (const auto &b : split_list(blocks, ';'))
-      p.fluid_blocks.push_back({rectangle(b, "Fluid blocks"), {0., 0.}});
-    for (const auto &z : split_list(zones, ';'))
-      {
-        const auto colon = z.find(':');
-        if (colon == std::string::npos)
-          throw fsi::InputError("Resolution zones", "expected 'x0, y0, x1, y1: dx', got '" + z + "'");
-        sph::ResolutionZone zone;
-        zone.region  = rectangle(z.substr(0, colon), "Resolution zones");
-        zone.spacing = numbers(z.substr(colon + 1), "Resolution zones", 1)[0];
-        p.resolution_zones.push_back(zone);
-      }
-    for (const auto &pr : split_list(probes, ';'))
-      {
-        const auto colon = pr.find(':');
-        if (colon == std::string::npos)
-          throw fsi::InputError("Probes", "expected 'NAME: x, y', got '" + pr + "'");
-        const std::string values = pr.substr(colon + 1);
-        const auto        v = numbers(values, "Probes", split_list(values, ',').size() == 4 ? 4 : 2);
+        if (v.size() != 2 && v.size() != 4)
+          throw fsi::InputError("Probes", "probe '" + name + "': expected 'x, y' or 'x, y, vx, vy'");
         sph::Probe probe;
-        probe.name     = structure::trim(pr.substr(0, colon));
+        probe.name     = name;
         probe.position = {v[0], v[1]};
         if (v.size() == 4)
           probe.velocity = {v[2], v[3]};

@@ -5,18 +5,27 @@
  */
 #include "coupling/parameters.h"
 
-#include "structure/parameters.h"
+#include "structure/input_error.h"
 
-#include <stdexcept>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/point.h>
+
+#include <utility>
+#include <vector>
 
 namespace fsi::coupling
 {
   namespace Patterns = dealii::Patterns;
+  namespace Tools    = dealii::Patterns::Tools;
+
+  // The list entries' types (their grammar is Patterns::Tools::Convert's).
+  using Names       = std::vector<std::string>;
+  using NamedPoints = std::vector<std::pair<std::string, dealii::Point<2>>>;
 
   void
   Parameters::declare_parameters(dealii::ParameterHandler &prm)
   {
-    prm.declare_entry("Wet boundaries", "", Patterns::Anything(),
+    prm.declare_entry("Wet boundaries", "", *Tools::Convert<Names>::to_pattern(),
                       "Comma-separated boundary parts of the structure mesh that the fluid "
                       "wets (each FE face becomes SPH panels).");
     prm.declare_entry("Panels per face", "1", Patterns::Integer(1, 64),
@@ -33,7 +42,7 @@ namespace fsi::coupling
                       "procedure of section 2.3): on a core of its own if the fluid's threads "
                       "leave one free, else on one of the fluid's threads during stage 2. "
                       "Results are the same either way.");
-    prm.declare_entry("Probes", "", Patterns::Anything(),
+    prm.declare_entry("Probes", "", *Tools::Convert<NamedPoints>::to_pattern(),
                       "Pressure probes attached to the wet faces (history columns NAME_p): "
                       "'NAME: x, y' items separated by ';', (x, y) a point of a wet face in the "
                       "reference configuration [m]; each moves with the face it lies on, and "
@@ -45,10 +54,7 @@ namespace fsi::coupling
   void
   Parameters::parse_parameters(dealii::ParameterHandler &prm)
   {
-    wet_boundaries.clear();
-    for (const auto &name : structure::split_list(prm.get("Wet boundaries"), ','))
-      if (!name.empty())
-        wet_boundaries.push_back(name);
+    wet_boundaries = Tools::Convert<Names>::to_value(prm.get("Wet boundaries"));
     if (wet_boundaries.empty())
       throw InputError("Wet boundaries", "a coupled run needs at least one wet boundary part");
     for (std::size_t i = 0; i < wet_boundaries.size(); ++i)
@@ -63,34 +69,14 @@ namespace fsi::coupling
     epsilon_limit    = prm.get_double("Epsilon limit");
     concurrent_solid = prm.get_bool("Concurrent solid");
     probes.clear();
-    for (const auto &item : structure::split_list(prm.get("Probes"), ';'))
+    for (const auto &[name, position] : Tools::Convert<NamedPoints>::to_value(prm.get("Probes")))
       {
-        const auto colon = item.find(':');
-        const auto xy    = colon == std::string::npos ? std::vector<std::string>()
-                                                      : structure::split_list(item.substr(colon + 1), ',');
-        if (xy.size() != 2)
-          throw InputError("Probes", "expected 'NAME: x, y', got '" + item + "'");
-        BodyProbe probe;
-        probe.name = structure::trim(item.substr(0, colon));
-        if (probe.name.empty() || probe.name.find_first_of(" ,\t\"") != std::string::npos)
-          throw InputError("Probes", "a probe name must be one word, got '" + probe.name + "'");
+        if (name.empty() || name.find_first_of(" ,\t\"") != std::string::npos)
+          throw InputError("Probes", "a probe name must be one word, got '" + name + "'");
         for (const auto &other : probes)
-          if (other.name == probe.name)
-            throw InputError("Probes", "probe name '" + probe.name + "' is used twice");
-        try
-          {
-            std::size_t used_x = 0, used_y = 0;
-            probe.x = std::stod(xy[0], &used_x);
-            probe.y = std::stod(xy[1], &used_y);
-            if (used_x != xy[0].size() || used_y != xy[1].size())
-              throw std::invalid_argument(item);
-          }
-        catch (const std::exception &)
-          {
-            throw InputError("Probes", "probe '" + probe.name + "': '" +
-                                         item.substr(colon + 1) + "' is not two numbers");
-          }
-        probes.push_back(probe);
+          if (other.name == name)
+            throw InputError("Probes", "probe name '" + name + "' is used twice");
+        probes.push_back({name, position[0], position[1]});
       }
   }
 } // namespace fsi::coupling

@@ -20,6 +20,17 @@ namespace fsi::structure
 {
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
+  namespace Tools    = dealii::Patterns::Tools;
+
+  // The list entries' types: Patterns::Tools::Convert gives each its grammar
+  // from its rank (',' inside a point or a list of names, ';' between points,
+  // ':' between a name and its value).
+  using Point          = dealii::Point<2>;
+  using Points         = std::vector<Point>;
+  using Names          = std::vector<std::string>;
+  using NamedIds       = std::vector<std::pair<std::string, unsigned int>>;
+  using NamedPoints    = std::vector<std::pair<std::string, Point>>;
+  using NamedNameLists = std::vector<std::pair<std::string, Names>>;
 
   namespace
   {
@@ -29,24 +40,6 @@ namespace fsi::structure
       if (file.empty() || std::filesystem::path(file).is_absolute() || input_dir.empty())
         return file;
       return (std::filesystem::path(input_dir) / file).string();
-    }
-
-
-
-    dealii::Point<2>
-    parse_point(const std::string &s, const std::string &entry)
-    {
-      const auto items = split_list(s, ',');
-      if (items.size() != 2)
-        throw InputError(entry, "expected two comma-separated coordinates 'x, y', got '" + s + "'");
-      try
-        {
-          return dealii::Point<2>(std::stod(items[0]), std::stod(items[1]));
-        }
-      catch (const std::exception &)
-        {
-          throw InputError(entry, "cannot read the coordinates '" + s + "' as numbers");
-        }
     }
 
 
@@ -83,7 +76,7 @@ namespace fsi::structure
     void
     check_vector_function(const std::string &expr, const std::string &vars, const std::string &entry)
     {
-      const auto parts = split_list(expr, ';');
+      const auto parts = dealii::Utilities::split_string_list(expr, ';');
       if (parts.size() != 2)
         throw InputError(entry,
                          "expected two ';'-separated component expressions, got '" + expr + "'");
@@ -92,16 +85,6 @@ namespace fsi::structure
                                   ")");
     }
   } // namespace
-
-
-
-  std::string
-  trim(const std::string &s)
-  {
-    const auto b = s.find_first_not_of(" \t");
-    const auto e = s.find_last_not_of(" \t");
-    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-  }
 
 
 
@@ -118,23 +101,6 @@ namespace fsi::structure
     p.parse_parameters(prm, "");
     prm.leave_subsection();
     return p;
-  }
-
-
-
-  std::vector<std::string>
-  split_list(const std::string &s, const char sep)
-  {
-    std::vector<std::string> out;
-    std::stringstream        ss(s);
-    std::string              item;
-    while (std::getline(ss, item, sep))
-      {
-        const std::string t = trim(item);
-        if (!t.empty())
-          out.push_back(t);
-      }
-    return out;
   }
 
 
@@ -156,16 +122,16 @@ namespace fsi::structure
                         "Number of cells along the length (at least 1).");
       prm.declare_entry("Subdivisions across thickness", "1", Patterns::Integer(0),
                         "Number of cells across the thickness (at least 1).");
-      prm.declare_entry("Origin", "0, 0", Patterns::List(Patterns::Double(), 2, 2),
+      prm.declare_entry("Origin", "0, 0", *Tools::Convert<Point>::to_pattern(),
                         "Position of the rectangle's local (0,0) corner [m].");
       prm.declare_entry("Rotation angle", "0", Patterns::Double(-360., 360.),
                         "Counter-clockwise rotation of the rectangle about its origin [degree].");
-      prm.declare_entry("Corners", "0, 0; 1, 0; 1, 1; 0, 1", Patterns::Anything(),
+      prm.declare_entry("Corners", "0, 0; 1, 0; 1, 1; 0, 1", *Tools::Convert<Points>::to_pattern(),
                         "Quadrilateral: four corners 'x, y' separated by ';', counter-clockwise "
                         "[m].");
       prm.declare_entry("File", "", Patterns::Anything(),
                         "gmsh: mesh file (.msh), relative to the parameter file.");
-      prm.declare_entry("Boundary names", "", Patterns::Anything(),
+      prm.declare_entry("Boundary names", "", *Tools::Convert<NamedIds>::to_pattern(),
                         "gmsh: 'name: physical id' pairs separated by ','.");
     }
     prm.leave_subsection();
@@ -184,11 +150,11 @@ namespace fsi::structure
     thickness = prm.get_double("Thickness");
     n_along  = prm.get_integer("Subdivisions along length");
     n_across = prm.get_integer("Subdivisions across thickness");
-    origin   = parse_point(prm.get("Origin"), "Mesh/Origin");
+    origin   = Tools::Convert<Point>::to_value(prm.get("Origin"));
     rotation_deg = prm.get_double("Rotation angle");
-    const auto corner_strings = split_list(prm.get("Corners"), ';');
+    const auto corner_points = Tools::Convert<Points>::to_value(prm.get("Corners"));
     file = resolve(prm.get("File"), input_dir);
-    const auto name_strings = split_list(prm.get("Boundary names"), ',');
+    boundary_names = Tools::Convert<NamedIds>::to_value(prm.get("Boundary names"));
     prm.leave_subsection();
 
     if (n_along == 0)
@@ -203,10 +169,9 @@ namespace fsi::structure
     corners.clear();
     if (type == Type::quadrilateral)
       {
-        if (corner_strings.size() != 4)
+        if (corner_points.size() != 4)
           throw InputError("Mesh/Corners", "expected four corners 'x, y' separated by ';'");
-        for (const auto &c : corner_strings)
-          corners.push_back(parse_point(c, "Mesh/Corners"));
+        corners = corner_points;
         double area2 = 0.;
         for (unsigned int i = 0; i < 4; ++i)
           {
@@ -218,21 +183,6 @@ namespace fsi::structure
                                            "a positive area");
       }
 
-    boundary_names.clear();
-    for (const auto &item : name_strings)
-      {
-        const auto kv = split_list(item, ':');
-        if (kv.size() != 2)
-          throw InputError("Mesh/Boundary names", "expected 'name: id', got '" + item + "'");
-        try
-          {
-            boundary_names.emplace_back(kv[0], std::stoul(kv[1]));
-          }
-        catch (const std::exception &)
-          {
-            throw InputError("Mesh/Boundary names", "'" + kv[1] + "' is not a physical id");
-          }
-      }
     if (type == Type::gmsh)
       {
         if (file.empty())
@@ -419,23 +369,23 @@ namespace fsi::structure
   {
     prm.enter_subsection("Boundary conditions");
     {
-      prm.declare_entry("Clamped", "", Patterns::Anything(),
+      prm.declare_entry("Clamped", "", *Tools::Convert<Names>::to_pattern(),
                         "Boundary names (comma-separated) where u = 0.");
-      prm.declare_entry("Imposed velocity boundaries", "", Patterns::Anything(),
+      prm.declare_entry("Imposed velocity boundaries", "", *Tools::Convert<Names>::to_pattern(),
                         "Boundary names where the velocity is imposed.");
       prm.declare_entry("Imposed velocity", "0; 0", Patterns::Anything(),
                         "Imposed velocity 'Vx; Vy' [m/s], functions of x, y (reference "
                         "position) and t.");
-      prm.declare_entry("Traction boundaries", "", Patterns::Anything(),
+      prm.declare_entry("Traction boundaries", "", *Tools::Convert<Names>::to_pattern(),
                         "Boundary names loaded by the traction below.");
       prm.declare_entry("Traction", "0; 0", Patterns::Anything(),
                         "Dead traction 'tx; ty' per unit reference length [Pa], functions of x, "
                         "y, t.");
-      prm.declare_entry("Pressure boundaries", "", Patterns::Anything(),
+      prm.declare_entry("Pressure boundaries", "", *Tools::Convert<Names>::to_pattern(),
                         "Boundary names loaded by the pressure below.");
       prm.declare_entry("Pressure", "0", Patterns::Anything(),
                         "Dead pressure p(x, y, t) [Pa] on the reference face, acting along -n.");
-      prm.declare_entry("Gravity", "0, 0", Patterns::List(Patterns::Double(), 2, 2),
+      prm.declare_entry("Gravity", "0, 0", *Tools::Convert<Point>::to_pattern(),
                         "Body acceleration 'gx, gy' [m/s^2].");
     }
     prm.leave_subsection();
@@ -447,15 +397,14 @@ namespace fsi::structure
   BoundaryParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Boundary conditions");
-    clamped                = split_list(prm.get("Clamped"));
-    imposed_velocity_parts = split_list(prm.get("Imposed velocity boundaries"));
+    clamped                = Tools::Convert<Names>::to_value(prm.get("Clamped"));
+    imposed_velocity_parts = Tools::Convert<Names>::to_value(prm.get("Imposed velocity boundaries"));
     imposed_velocity       = prm.get("Imposed velocity");
-    traction_parts         = split_list(prm.get("Traction boundaries"));
+    traction_parts         = Tools::Convert<Names>::to_value(prm.get("Traction boundaries"));
     traction               = prm.get("Traction");
-    pressure_parts         = split_list(prm.get("Pressure boundaries"));
+    pressure_parts         = Tools::Convert<Names>::to_value(prm.get("Pressure boundaries"));
     pressure               = prm.get("Pressure");
-    const auto g           = parse_point(prm.get("Gravity"), "Boundary conditions/Gravity");
-    gravity                = g;
+    gravity                = Tools::Convert<Point>::to_value(prm.get("Gravity"));
     prm.leave_subsection();
 
     check_vector_function(imposed_velocity, "x,y,t", "Boundary conditions/Imposed velocity");
@@ -480,10 +429,10 @@ namespace fsi::structure
     NonlinearSolverParameters::declare_parameters(prm);
     BoundaryParameters::declare_parameters(prm);
     prm.enter_subsection("Monitor points");
-    prm.declare_entry("Points", "", Patterns::Anything(),
+    prm.declare_entry("Points", "", *Tools::Convert<NamedPoints>::to_pattern(),
                       "Points whose displacement goes to the history as NAME_ux, NAME_uy: "
                       "'NAME: x, y' items separated by ';' (reference coordinates [m]).");
-    prm.declare_entry("Deflections", "", Patterns::Anything(),
+    prm.declare_entry("Deflections", "", *Tools::Convert<NamedNameLists>::to_pattern(),
                       "Deflections that go to the history as NAME_deflection: 'NAME: A, M, B' "
                       "items separated by ';', A, M, B names of 'Points': the distance of M "
                       "from the straight line through A and B (current positions), positive "
@@ -506,36 +455,27 @@ namespace fsi::structure
     boundary.parse_parameters(prm);
 
     prm.enter_subsection("Monitor points");
-    const auto items = split_list(prm.get("Points"), ';');
-    const auto deflections = split_list(prm.get("Deflections"), ';');
+    const auto points      = Tools::Convert<NamedPoints>::to_value(prm.get("Points"));
+    const auto deflections = Tools::Convert<NamedNameLists>::to_value(prm.get("Deflections"));
     prm.leave_subsection();
     monitor_points.clear();
-    for (const auto &item : items)
+    for (const auto &[name, position] : points)
       {
-        const auto colon = item.find(':');
-        if (colon == std::string::npos)
-          throw InputError("Monitor points/Points", "expected 'NAME: x, y', got '" + item + "'");
-        MonitorPoint p;
-        p.name = trim(item.substr(0, colon));
-        if (p.name.empty() || p.name.find_first_of(" ,") != std::string::npos)
-          throw InputError("Monitor points/Points",
-                           "a point name must be one word, got '" + item.substr(0, colon) + "'");
-        p.position = parse_point(item.substr(colon + 1), "Monitor points/Points");
-        monitor_points.push_back(p);
+        if (name.empty() || name.find_first_of(" ,") != std::string::npos)
+          throw InputError("Monitor points/Points", "a point name must be one word, got '" + name + "'");
+        monitor_points.push_back({name, position});
       }
     monitor_deflections.clear();
-    for (const auto &item : deflections)
+    for (const auto &[name, names] : deflections)
       {
-        const auto colon = item.find(':');
-        const auto names = colon == std::string::npos ? std::vector<std::string>()
-                                                      : split_list(item.substr(colon + 1), ',');
         if (names.size() != 3)
           throw InputError("Monitor points/Deflections",
-                           "expected 'NAME: A, M, B' (three point names), got '" + item + "'");
-        MonitorDeflection d{trim(item.substr(0, colon)), names[0], names[1], names[2]};
+                           "expected 'NAME: A, M, B' (three point names), got " +
+                             std::to_string(names.size()) + " names for '" + name + "'");
+        MonitorDeflection d{name, names[0], names[1], names[2]};
         if (d.name.empty() || d.name.find_first_of(" ,") != std::string::npos)
           throw InputError("Monitor points/Deflections",
-                           "a deflection name must be one word, got '" + item.substr(0, colon) + "'");
+                           "a deflection name must be one word, got '" + name + "'");
         for (const auto &n : names)
           if (std::none_of(monitor_points.begin(), monitor_points.end(),
                            [&](const MonitorPoint &m) { return m.name == n; }))

@@ -195,16 +195,6 @@ namespace fsi::structure
      */
     static Parameters from_string(const std::string &structure_body);
   };
-
-
-
-  /** Splits "a, b ,c" at @p sep and trims blanks; empty items are dropped. */
-  std::vector<std::string>
-  split_list(const std::string &s, const char sep = ',');
-
-  /** @p s without leading and trailing blanks. */
-  std::string
-  trim(const std::string &s);
 } // namespace fsi::structure
 
 #endif

@@ -14,7 +14,7 @@ fsi_add_input_error_test(NAME input_error.fluid.unknown_scheme PRM input_errors/
 fsi_add_input_error_test(NAME input_error.fluid.negative_spacing PRM input_errors/fluid_negative_spacing.prm
   REGEX "fluid_negative_spacing\\.prm:12: Fluid/Particle spacing:")
 fsi_add_input_error_test(NAME input_error.fluid.bad_wall_point PRM input_errors/fluid_bad_wall_point.prm
-  REGEX "fluid_bad_wall_point\\.prm:15: Fluid/Walls: expected 2 comma-separated numbers")
+  REGEX "fluid_bad_wall_point\\.prm:15: entry 'Walls': the value '0, 0.3; 0; 0.1, 0; 0.1, 0.3' does not match the allowed pattern")
 fsi_add_input_error_test(NAME input_error.fluid.no_fluid PRM input_errors/fluid_no_fluid.prm
   REGEX "fluid_no_fluid\\.prm: Fluid/Fluid blocks: at least one fluid block")
 fsi_add_input_error_test(NAME input_error.fluid.probe_outside PRM input_errors/fluid_probe_outside.prm
@@ -25,3 +25,5 @@ fsi_add_input_error_test(NAME input_error.fluid.wall_velocities_count PRM input_
   REGEX "fluid_wall_velocities_count\\.prm:17: Fluid/Wall velocities: expected one velocity per wall \\(2\\), got 1")
 fsi_add_input_error_test(NAME input_error.fluid.bad_potential_datum PRM input_errors/fluid_bad_potential_datum.prm
   REGEX "fluid_bad_potential_datum\\.prm:14: ")
+fsi_add_input_error_test(NAME input_error.fluid.zone_without_spacing PRM input_errors/fluid_zone_without_spacing.prm
+  REGEX "fluid_zone_without_spacing\\.prm:17: entry 'Resolution zones': the value '0, 0, 0\\.06, 0\\.06 0\\.005' does not match the allowed pattern")

@@ -39,3 +39,5 @@ fsi_add_input_error_test(NAME input_error.structure.unknown_imposed_velocity_bou
   REGEX "unknown_imposed_velocity_boundary\\.prm:27: Structure/Boundary conditions/Imposed velocity boundaries: unknown boundary name 'east'")
 fsi_add_input_error_test(NAME input_error.structure.monitor_deflection_unknown_point PRM input_errors/monitor_deflection_unknown_point.prm
   REGEX "monitor_deflection_unknown_point\\.prm:31: Structure/Monitor points/Deflections: 'b' is not a name of Monitor points/Points")
+fsi_add_input_error_test(NAME input_error.structure.monitor_deflection_two_points PRM input_errors/monitor_deflection_two_points.prm
+  REGEX "monitor_deflection_two_points\\.prm:31: Structure/Monitor points/Deflections: expected 'NAME: A, M, B' \\(three point names\\), got 2 names for 'mid'")
