@@ -50,7 +50,11 @@ namespace fsi::sph
 #pragma omp parallel
 #pragma omp single
     {
+      // Off for the pragma: clang-format 14 would align its 'shared' with the 'grainsize' below
+      // and shift the task's block (.clang-format).
+      // clang-format off
 #pragma omp task shared(task_seconds)
+      // clang-format on
       {
         const double t = omp_get_wtime();
         (*team_task)();

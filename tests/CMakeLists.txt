@@ -15,6 +15,26 @@ add_test(NAME lint.header_guards
   COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_header_guards.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(lint.header_guards PROPERTIES LABELS "lint")
 
+# The sources are formatted with .clang-format (scripts/format rewrites them). clang-format
+# versions format differently: the test is only added with clang-format 14.
+find_program(FSI_CLANG_FORMAT NAMES clang-format-14 clang-format)
+set(clang_format_major "")
+if(FSI_CLANG_FORMAT)
+  execute_process(COMMAND ${FSI_CLANG_FORMAT} --version
+    OUTPUT_VARIABLE clang_format_version ERROR_QUIET)
+  if(clang_format_version MATCHES "version ([0-9]+)")
+    set(clang_format_major ${CMAKE_MATCH_1})
+  endif()
+endif()
+if(clang_format_major STREQUAL "14")
+  add_test(NAME lint.format
+    COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${FSI_CLANG_FORMAT}
+            ${CMAKE_SOURCE_DIR}/scripts/format --check)
+  set_tests_properties(lint.format PROPERTIES LABELS "lint")
+else()
+  message(STATUS "lint.format not added: no clang-format 14 (${FSI_CLANG_FORMAT} ${clang_format_major})")
+endif()
+
 if(FSI_FLUID_ONLY)
   return()
 endif()
