@@ -13,7 +13,6 @@
 
 #include <deal.II/base/discrete_time.h>
 
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -56,11 +55,7 @@ namespace fsi::app
              dynamic_cast<const sph::RuntimeError *>(&e) != nullptr;
     }
 
-    double
-    seconds_since(const std::chrono::steady_clock::time_point t0)
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
+
 
     /** The process's peak resident memory [MiB] (getrusage: KiB on Linux). */
     double
@@ -75,7 +70,9 @@ namespace fsi::app
   Driver::Driver(const RunParameters &parameters, std::ostream &log)
     : prm(parameters)
     , log(log)
+    , timer(log, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
   {
+    dealii::TimerOutput::Scope section(timer, "setup");
     // Each solver's input errors get the path of its section.
     if (prm.simulation.has_structure())
       {
@@ -105,7 +102,7 @@ namespace fsi::app
         try
           {
             coupler = std::make_unique<coupling::Coupler>(parameters.coupling, *solid, *fluid);
-            cps     = std::make_unique<coupling::CpsScheme>(*coupler, *fluid, *solid);
+            cps     = std::make_unique<coupling::CpsScheme>(*coupler, *fluid, *solid, timer);
           }
         catch (const InputError &e)
           {
@@ -204,18 +201,24 @@ namespace fsi::app
   void
   Driver::advance(const double dt)
   {
+    using Scope = dealii::TimerOutput::Scope;
     if (cps)
-      cps->advance(dt);
+      {
+        Scope section(timer, "coupled step");
+        cps->advance(dt);
+      }
     else
       {
         if (solid)
           {
-            const auto t0 = std::chrono::steady_clock::now();
+            Scope section(timer, "solid step");
             solid->advance(dt);
-            solid_seconds += seconds_since(t0);
           }
         if (fluid)
-          fluid->step(dt);
+          {
+            Scope section(timer, "fluid step");
+            fluid->step(dt);
+          }
       }
     if (solid)
       {
@@ -231,7 +234,13 @@ namespace fsi::app
   {
     std::ostringstream line;
     line << std::fixed << std::setprecision(1) << "time: ";
-    double accounted = output_seconds;
+    const auto seconds = timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+    const auto in      = [&](const char *section) {
+      const auto it = seconds.find(section);
+      return it == seconds.end() ? 0. : it->second;
+    };
+    const double output_seconds = in("output");
+    double       accounted      = output_seconds;
     if (fluid)
       {
         const auto  &ph    = fluid->phase_times();
@@ -246,7 +255,7 @@ namespace fsi::app
       }
     if (solid)
       {
-        const double s = cps ? cps->solid_seconds() : solid_seconds;
+        const double s = cps ? cps->solid_seconds() : in("solid step");
         accounted += s;
         line << "solid " << s << " s, ";
       }
@@ -260,6 +269,7 @@ namespace fsi::app
   void
   Driver::setup()
   {
+    dealii::TimerOutput::Scope section(timer, "setup");
     if (fluid)
       {
         fluid->initialize();
@@ -306,6 +316,7 @@ namespace fsi::app
     record(history);
     write_fields();
     history.write_hdf5();
+    timer.print_summary();
     report_times(wall);
   }
 
@@ -348,14 +359,15 @@ namespace fsi::app
           }
         time_control.advance_time();
 
-        const double t     = time();
-        const bool   last  = time_control.is_at_end();
-        const auto   t_out = std::chrono::steady_clock::now();
-        if (history_schedule.due(t, dt, last))
-          record(history);
-        if (field_schedule.due(t, dt, last))
-          write_fields();
-        output_seconds += seconds_since(t_out);
+        const double t    = time();
+        const bool   last = time_control.is_at_end();
+        {
+          dealii::TimerOutput::Scope section(timer, "output");
+          if (history_schedule.due(t, dt, last))
+            record(history);
+          if (field_schedule.due(t, dt, last))
+            write_fields();
+        }
         progress.update(time_control.get_step_number(), t);
       }
     // Interrupted (SIGINT, SIGTERM): what was reached is written.
@@ -367,6 +379,7 @@ namespace fsi::app
       }
     history.write_hdf5();
     progress.finish(time_control.get_step_number(), time());
+    timer.print_summary();
     report_counters(time_control.get_step_number(), progress.elapsed());
     report_times(progress.elapsed());
     return interrupted ? 130 : 0;

@@ -12,6 +12,8 @@
 #include "fluid/solver.h"
 #include "structure/solid.h"
 
+#include <deal.II/base/timer.h>
+
 #include <csignal>
 #include <fstream>
 #include <memory>
@@ -83,8 +85,9 @@ namespace fsi::app
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                      n_field_outputs = 0;
     std::ofstream                     interface_loads;   ///< open if Output/Interface loads
-    double                            output_seconds = 0.;   ///< history rows and fields
-    double                            solid_seconds  = 0.;   ///< solid steps, uncoupled runs
+    /** Wall time by section (app, coupling, structure), a table at the end
+     * of log.txt; the fluid keeps its own phase times. */
+    mutable dealii::TimerOutput       timer;
     unsigned long long                newton_total   = 0;    ///< Newton iterations so far
     unsigned long long                factorizations = 0;    ///< matrix factorizations so far
   };

@@ -18,90 +18,101 @@ namespace fsi::coupling
     , fluid(fluid)
     , map(parameters.panels_per_face)
   {
-    const auto names = solid.boundary_names();
     // The box of the fluid's rigid walls: a wet face must lie inside it.
-    double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-    double hi[2] = {-lo[0], -lo[1]};
+    WallBox box;
     for (const auto &w : fluid.parameters().walls)
       for (const auto &p : w.points)
         {
-          lo[0] = std::min(lo[0], p.x), hi[0] = std::max(hi[0], p.x);
-          lo[1] = std::min(lo[1], p.y), hi[1] = std::max(hi[1], p.y);
+          box.lo[0] = std::min(box.lo[0], p.x), box.hi[0] = std::max(box.hi[0], p.x);
+          box.lo[1] = std::min(box.lo[1], p.y), box.hi[1] = std::max(box.hi[1], p.y);
         }
-    const double tol = 1e-9 * std::max(1., std::max(hi[0] - lo[0], hi[1] - lo[1]));
+    box.tol = 1e-9 * std::max(1., std::max(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1]));
+    box.empty = fluid.parameters().walls.empty();
 
     for (const auto &name : prm.wet_boundaries)
-      {
-        if (std::find(names.begin(), names.end(), name) == names.end())
-          {
-            std::string known;
-            for (const auto &n : names)
-              known += (known.empty() ? "" : ", ") + n;
-            throw InputError("Wet boundaries", "the structure mesh has no boundary part '" +
-                                                 name + "' (it has: " + known + ")");
-          }
-        Part p;
-        p.name                = name;
-        const auto faces      = solid.interface_faces(name);
-        p.n_faces             = faces.size();
-        if (faces.empty())
-          throw InputError("Wet boundaries", "boundary part '" + name + "' has no faces");
-        if (!fluid.parameters().walls.empty())
-          for (std::size_t f = 0; f < faces.size(); ++f)
-            for (const auto &x : faces[f].x)
-              if (x[0] < lo[0] - tol || x[0] > hi[0] + tol || x[1] < lo[1] - tol ||
-                  x[1] > hi[1] + tol)
-                {
-                  std::ostringstream m;
-                  m << "face " << f << " of '" << name << "' has an end at (" << x[0] << ", "
-                    << x[1] << "), outside the fluid domain [" << lo[0] << ", " << hi[0]
-                    << "] x [" << lo[1] << ", " << hi[1] << "] spanned by Fluid/Walls";
-                  throw InputError("Wet boundaries", m.str());
-                }
-        p.panels = map.panels(faces);
-        p.forces.assign(p.panels.size(), sph::Vec2());
-        p.impulse.assign(p.panels.size(), sph::Vec2());
-        p.held.assign(p.panels.size(), sph::Vec2());
-        p.energy.assign(p.panels.size(), PanelEnergy());
-        part.push_back(std::move(p));
-      }
-
-    // Probes: each on a wet face (within 1e-6 of the face's length).
+      add_wet_part(name, box);
     for (const auto &probe : prm.probes)
+      probe_anchors.push_back(anchor_of(probe));
+  }
+
+
+
+  void
+  Coupler::add_wet_part(const std::string &name, const WallBox &box)
+  {
+    const auto names = solid.boundary_names();
+    if (std::find(names.begin(), names.end(), name) == names.end())
       {
-        for (const auto &f : fluid.parameters().probes)
-          if (f.name == probe.name)
-            throw InputError("Probes", "probe name '" + probe.name +
-                                         "' is also a name of Fluid/Probes");
-        ProbeAnchor anchor{probe.name, 0, 0, 0.};
-        double      best = std::numeric_limits<double>::max();
-        for (unsigned int k = 0; k < part.size(); ++k)
+        std::string known;
+        for (const auto &n : names)
+          known += (known.empty() ? "" : ", ") + n;
+        throw InputError("Wet boundaries", "the structure mesh has no boundary part '" + name +
+                                             "' (it has: " + known + ")");
+      }
+    Part p;
+    p.name           = name;
+    const auto faces = solid.interface_faces(name);
+    p.n_faces        = faces.size();
+    if (faces.empty())
+      throw InputError("Wet boundaries", "boundary part '" + name + "' has no faces");
+    if (!box.empty)
+      for (std::size_t f = 0; f < faces.size(); ++f)
+        for (const auto &x : faces[f].x)
+          if (x[0] < box.lo[0] - box.tol || x[0] > box.hi[0] + box.tol ||
+              x[1] < box.lo[1] - box.tol || x[1] > box.hi[1] + box.tol)
+            {
+              std::ostringstream m;
+              m << "face " << f << " of '" << name << "' has an end at (" << x[0] << ", " << x[1]
+                << "), outside the fluid domain [" << box.lo[0] << ", " << box.hi[0] << "] x ["
+                << box.lo[1] << ", " << box.hi[1] << "] spanned by Fluid/Walls";
+              throw InputError("Wet boundaries", m.str());
+            }
+    p.panels = map.panels(faces);
+    p.forces.assign(p.panels.size(), sph::Vec2());
+    p.impulse.assign(p.panels.size(), sph::Vec2());
+    p.held.assign(p.panels.size(), sph::Vec2());
+    p.energy.assign(p.panels.size(), PanelEnergy());
+    part.push_back(std::move(p));
+  }
+
+
+
+  Coupler::ProbeAnchor
+  Coupler::anchor_of(const BodyProbe &probe) const
+  {
+    // On a wet face: within 1e-6 of the face's length.
+    for (const auto &f : fluid.parameters().probes)
+      if (f.name == probe.name)
+        throw InputError("Probes", "probe name '" + probe.name +
+                                     "' is also a name of Fluid/Probes");
+    ProbeAnchor anchor{probe.name, 0, 0, 0.};
+    double      best = std::numeric_limits<double>::max();
+    for (unsigned int k = 0; k < part.size(); ++k)
+      {
+        const auto faces = solid.interface_faces(part[k].name);
+        for (std::size_t f = 0; f < faces.size(); ++f)
           {
-            const auto faces = solid.interface_faces(part[k].name);
-            for (std::size_t f = 0; f < faces.size(); ++f)
+            const auto   a = faces[f].x[0], b = faces[f].x[1];
+            const double L2 = (b - a).norm_square();
+            const double s  = std::clamp(((dealii::Point<2>(probe.x, probe.y) - a) * (b - a)) / L2, 0., 1.);
+            const double d  = (dealii::Point<2>(probe.x, probe.y) - (a + s * (b - a))).norm();
+            if (d < best)
               {
-                const auto   a = faces[f].x[0], b = faces[f].x[1];
-                const double L2 = (b - a).norm_square();
-                const double s  = std::clamp(((dealii::Point<2>(probe.x, probe.y) - a) * (b - a)) / L2, 0., 1.);
-                const double d  = (dealii::Point<2>(probe.x, probe.y) - (a + s * (b - a))).norm();
-                if (d < best)
-                  {
-                    best   = d;
-                    anchor = {probe.name, k, f, s};
-                  }
+                best   = d;
+                anchor = {probe.name, k, f, s};
               }
           }
-        if (part.empty() ||
-            best > 1e-6 * solid.interface_faces(part[anchor.part].name)[anchor.face].length)
-          {
-            std::ostringstream m;
-            m << "probe '" << probe.name << "' at (" << probe.x << ", " << probe.y
-              << ") is not on a wet face: the nearest, face " << anchor.face << " of '"
-              << part[anchor.part].name << "', is " << best << " m away";
-            throw InputError("Probes", m.str());
-          }
-        probe_anchors.push_back(anchor);
       }
+    if (part.empty() ||
+        best > 1e-6 * solid.interface_faces(part[anchor.part].name)[anchor.face].length)
+      {
+        std::ostringstream m;
+        m << "probe '" << probe.name << "' at (" << probe.x << ", " << probe.y
+          << ") is not on a wet face: the nearest, face " << anchor.face << " of '"
+          << part[anchor.part].name << "', is " << best << " m away";
+        throw InputError("Probes", m.str());
+      }
+    return anchor;
   }
 
 

@@ -12,6 +12,7 @@
 #include "fluid/solver.h"
 #include "structure/solid.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -178,6 +179,18 @@ namespace fsi::coupling
       std::size_t  face = 0;
       double       s    = 0.;
     };
+    /** The box spanned by the fluid's rigid walls, with a tolerance. */
+    struct WallBox
+    {
+      double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+      double hi[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+      double tol   = 0.;
+      bool   empty = true;   ///< no walls: nothing to check against
+    };
+    /** The panels of wet boundary part @p name, whose faces must lie in @p box. */
+    void add_wet_part(const std::string &name, const WallBox &box);
+    /** Where @p probe lies on the wet faces; throws InputError if on none. */
+    ProbeAnchor anchor_of(const BodyProbe &probe) const;
 
     const Parameters  prm;
     std::vector<ProbeAnchor> probe_anchors;

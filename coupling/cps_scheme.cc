@@ -27,10 +27,12 @@ namespace fsi::coupling
 
 
 
-  CpsScheme::CpsScheme(Coupler &coupler, sph::Solver &fluid, structure::Solid &solid)
+  CpsScheme::CpsScheme(Coupler &coupler, sph::Solver &fluid, structure::Solid &solid,
+                       dealii::TimerOutput &timer)
     : coupler(coupler)
     , fluid(fluid)
     , solid(solid)
+    , timer(timer)
     , cores(std::thread::hardware_concurrency())
   {}
 
@@ -69,9 +71,20 @@ namespace fsi::coupling
   void
   CpsScheme::advance(const double dt)
   {
-    coupler.send_panels();
+    using Scope = dealii::TimerOutput::Scope;
+    {
+      Scope section(timer, "coupling: panels and loads");
+      coupler.send_panels();
+    }
     fluid.begin_step(dt);
-    coupler.send_loads(dt);
+    {
+      Scope section(timer, "coupling: panels and loads");
+      coupler.send_loads(dt);
+    }
+    const auto solid_step = [this, dt]() {
+      Scope section(timer, "solid step");
+      solid.advance(dt);
+    };
 
     switch (placement())
       {
@@ -79,33 +92,33 @@ namespace fsi::coupling
           fluid.finish_step();
           {
             Stopwatch stopwatch{solid_time};
-            solid.advance(dt);
+            solid_step();
           }
           break;
         case Placement::fluid_team:
-          fluid.finish_step([this, dt]() {
+          fluid.finish_step([this, &solid_step]() {
             Stopwatch stopwatch{solid_time};
-            solid.advance(dt);
+            solid_step();
           });
           break;
         case Placement::own_thread:
           {
-            std::future<void> solid_step =
-              std::async(std::launch::async, [this, dt]() { solid.advance(dt); });
+            std::future<void> step = std::async(std::launch::async, solid_step);
             try
               {
                 fluid.finish_step();
               }
             catch (...)
               {
-                solid_step.wait();
+                step.wait();
                 throw;
               }
             Stopwatch stopwatch{solid_time};
-            solid_step.get(); // rethrows a solid failure
+            step.get(); // rethrows a solid failure
           }
           break;
       }
+    Scope section(timer, "coupling: panels and loads");
     coupler.book_step(dt);
   }
 } // namespace fsi::coupling

@@ -12,6 +12,8 @@
 #include "fluid/solver.h"
 #include "structure/solid.h"
 
+#include <deal.II/base/timer.h>
+
 namespace fsi::coupling
 {
   /**
@@ -39,7 +41,10 @@ namespace fsi::coupling
       fluid_team   ///< an OpenMP task of the fluid's team during stage 2 (no core to spare)
     };
 
-    CpsScheme(Coupler &coupler, sph::Solver &fluid, structure::Solid &solid);
+    /** @p timer gets the sections "coupling: panels and loads" and "solid
+     * step" (on whichever thread the solid's step runs). */
+    CpsScheme(Coupler &coupler, sph::Solver &fluid, structure::Solid &solid,
+              dealii::TimerOutput &timer);
 
     /** The coupled step from the current time to the current time + @p dt.
      * A failure of either solver is rethrown once the other is done with
@@ -66,6 +71,7 @@ namespace fsi::coupling
     Coupler          &coupler;
     sph::Solver      &fluid;
     structure::Solid &solid;
+    dealii::TimerOutput &timer;
     /** The machine's cores (read once: std::thread::hardware_concurrency()
      * reads the system at every call). */
     unsigned int cores = 0;
