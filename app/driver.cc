@@ -140,8 +140,8 @@ namespace fsi::app
   History::Row
   Driver::history_row() const
   {
-    // Each module's columns, (name, value) together (doc/output.md).
-    History::Row row = {{"time", time()}};
+    // Each module's columns, (name, unit, value) together (doc/output.md).
+    History::Row row = {{"time", "s", time()}};
     const auto   append = [&row](const History::Row &columns) {
       row.insert(row.end(), columns.begin(), columns.end());
     };
@@ -151,7 +151,7 @@ namespace fsi::app
     if (solid)
       append(solid->history_columns());
     if (fluid)
-      append(fluid->history_columns(d, has_moving_walls()));
+      append(from_fluid(fluid->history_columns(d, has_moving_walls())));
     if (coupler)
       append(coupler->history_columns(d));
     return row;

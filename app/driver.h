@@ -56,8 +56,8 @@ namespace fsi::app
     double                   time() const;
     /** A fluid-only run with a wall of non-zero velocity (history Fx, Fy, wall_p_max[_x]). */
     bool                     has_moving_walls() const;
-    /** The history row now: the time, then each module's named columns. */
-    std::vector<std::pair<std::string, double>> history_row() const;
+    /** The history row now: the time, then each module's columns (name, unit, value). */
+    HistoryColumns           history_row() const;
     void                     write_fields();
     /** A row of history.csv, and of interface_loads.csv if asked for. */
     void                     record(History &history);

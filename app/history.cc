@@ -5,14 +5,27 @@
  */
 #include "app/history.h"
 
-#include <hdf5.h>
+#include <deal.II/base/hdf5.h>
 
 #include <cstdio>
+#include <exception>
 #include <iomanip>
 #include <stdexcept>
 
 namespace fsi::app
 {
+  HistoryColumns
+  from_fluid(const std::vector<sph::HistoryColumn> &columns)
+  {
+    HistoryColumns c;
+    c.reserve(columns.size());
+    for (const auto &[name, unit, value] : columns)
+      c.push_back({name, unit, value});
+    return c;
+  }
+
+
+
   History::History(const std::string &directory)
     : dir(directory)
     , csv(directory + "/history.csv")
@@ -25,6 +38,13 @@ namespace fsi::app
 
   History::~History()
   {
+    // deal.II's HDF5 objects abort the program when they are released while
+    // an exception propagates (their H5Sclose/H5Dclose might need MPI
+    // synchronization): while unwinding, leave history.h5 as the last
+    // write_hdf5() made it (Driver::write_last_state() writes it before a
+    // solver failure is thrown).
+    if (std::uncaught_exceptions() > 0)
+      return;
     try
       {
         write_hdf5();
@@ -40,8 +60,14 @@ namespace fsi::app
   {
     if (names.empty())
       {
-        for (const auto &[name, value] : row)
-          names.push_back(name);
+        for (const auto &column : row)
+          {
+            if (column.unit.empty())
+              throw std::logic_error("History::add_row: column '" + column.name +
+                                     "' has no unit");
+            names.push_back(column.name);
+            units.push_back(column.unit);
+          }
         data.resize(names.size());
         for (unsigned int i = 0; i < names.size(); ++i)
           csv << (i ? "," : "") << names[i];
@@ -51,12 +77,14 @@ namespace fsi::app
       throw std::logic_error("History::add_row: " + std::to_string(row.size()) +
                              " values for " + std::to_string(names.size()) + " columns");
     for (unsigned int i = 0; i < row.size(); ++i)
+      if (row[i].name != names[i] || row[i].unit != units[i])
+        throw std::logic_error("History::add_row: column " + std::to_string(i) + " is '" +
+                               row[i].name + "' [" + row[i].unit + "], the header says '" +
+                               names[i] + "' [" + units[i] + "]");
+    for (unsigned int i = 0; i < row.size(); ++i)
       {
-        if (row[i].first != names[i])
-          throw std::logic_error("History::add_row: column " + std::to_string(i) + " is '" +
-                                 row[i].first + "', the header says '" + names[i] + "'");
-        csv << (i ? "," : "") << row[i].second;
-        data[i].push_back(row[i].second);
+        csv << (i ? "," : "") << row[i].value;
+        data[i].push_back(row[i].value);
       }
     csv << '\n';
     csv.flush();
@@ -69,21 +97,25 @@ namespace fsi::app
   {
     const std::string file = dir + "/history.h5";
     const std::string tmp  = file + ".tmp";
-    const hid_t       f    = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (f < 0)
+    // deal.II's wrappers check H5Fcreate only with Assert (an abort in a
+    // debug build, nothing in a release one): find an unwritable directory
+    // first, as an exception.
+    if (!std::ofstream(tmp))
       throw std::runtime_error("cannot write '" + file + "'");
-    for (unsigned int i = 0; i < names.size(); ++i)
-      {
-        const hsize_t n     = data[i].size();
-        const hid_t   space = H5Screate_simple(1, &n, nullptr);
-        const hid_t   set   = H5Dcreate2(f, names[i].c_str(), H5T_NATIVE_DOUBLE, space,
-                                       H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        if (n > 0)
-          H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data[i].data());
-        H5Dclose(set);
-        H5Sclose(space);
-      }
-    H5Fclose(f);
-    std::rename(tmp.c_str(), file.c_str());
+    {
+      dealii::HDF5::File h5(tmp, dealii::HDF5::File::FileAccessMode::create);
+      for (unsigned int i = 0; i < names.size(); ++i)
+        {
+          auto set = h5.create_dataset<double>(names[i], {data[i].size()});
+          // A zero-length dataset is valid HDF5 (h5py reads it as an empty
+          // array); History never has one (the first row sets the columns),
+          // but writing nothing into it needs no H5Dwrite.
+          if (!data[i].empty())
+            set.write(data[i]);
+          set.set_attribute("unit", units[i]);
+        }
+    } // closes the file before the rename
+    if (std::rename(tmp.c_str(), file.c_str()) != 0)
+      throw std::runtime_error("cannot write '" + file + "'");
   }
 } // namespace fsi::app

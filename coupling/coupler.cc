@@ -257,27 +257,28 @@ namespace fsi::coupling
 
 
 
-  std::vector<std::pair<std::string, double>>
+  HistoryColumns
   Coupler::history_columns(const sph::Diagnostics &d) const
   {
+    // Per unit depth: energies J/m, forces N/m, the moment N m/m.
     const InterfaceEnergies ie   = energies(d);
     const auto             &se   = solid.energies();
     const double            E_FS = d.E_TOT + se.total();
-    std::vector<std::pair<std::string, double>> c = {
-      {"E_fluid_body", ie.E_fluid_body},
-      {"E_body_fluid_wet", ie.E_body_fluid_wet},
-      {"E_interface", ie.E_interface},
-      {"E_FS", E_FS},
-      {"dE_FS", E_FS - E_FS_at_start},
-      {"E_outside", se.w_imposed},
-      {"epsilon", ie.epsilon},
-      {"Fx", ie.force.x},
-      {"Fy", ie.force.y},
-      {"Mz", ie.moment},
-      {"E_interface_over_E_TOT", d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.},
-      {"E_interface_over_E_V", d.E_V != 0. ? ie.E_interface / d.E_V : 0.}};
+    HistoryColumns          c    = {
+      {"E_fluid_body", "J/m", ie.E_fluid_body},
+      {"E_body_fluid_wet", "J/m", ie.E_body_fluid_wet},
+      {"E_interface", "J/m", ie.E_interface},
+      {"E_FS", "J/m", E_FS},
+      {"dE_FS", "J/m", E_FS - E_FS_at_start},
+      {"E_outside", "J/m", se.w_imposed},
+      {"epsilon", "1", ie.epsilon},
+      {"Fx", "N/m", ie.force.x},
+      {"Fy", "N/m", ie.force.y},
+      {"Mz", "N m/m", ie.moment},
+      {"E_interface_over_E_TOT", "1", d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.},
+      {"E_interface_over_E_V", "1", d.E_V != 0. ? ie.E_interface / d.E_V : 0.}};
     for (const auto &[name, p] : probe_values())
-      c.emplace_back(name + "_p", p);
+      c.push_back({name + "_p", "Pa", p});
     return c;
   }
 } // namespace fsi::coupling

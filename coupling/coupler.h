@@ -76,12 +76,13 @@ namespace fsi::coupling
     InterfaceEnergies energies(const sph::Diagnostics &fluid_now) const;
 
     /** The coupling's history columns for the fluid's diagnostics @p fluid_now
-     * of the current time, (name, value) together: E_fluid_body,
+     * of the current time, (name, SI unit, value) together: E_fluid_body,
      * E_body_fluid_wet, E_interface, E_FS, dE_FS, E_outside, epsilon, Fx, Fy,
      * Mz, E_interface_over_E_TOT, E_interface_over_E_V, then NAME_p per probe
      * (the ledger of section 2.4: E_FS = E_TOT + E_S and
-     * dE_FS = E_interface + E_outside - E_S_dissipated; doc/output.md). */
-    std::vector<std::pair<std::string, double>>
+     * dE_FS = E_interface + E_outside - E_S_dissipated; doc/output.md, which
+     * lists the units). */
+    HistoryColumns
     history_columns(const sph::Diagnostics &fluid_now) const;
 
     /** The coupling's parameters. */

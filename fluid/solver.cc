@@ -758,24 +758,25 @@ namespace fsi::sph
 
 
 
-  std::vector<std::pair<std::string, Real>>
+  std::vector<HistoryColumn>
   Solver::history_columns(const Diagnostics &d, const bool wall_loads) const
   {
-    std::vector<std::pair<std::string, Real>> c = {{"E_P", d.E_P},
-                                                   {"E_K", d.E_K},
-                                                   {"E_C", d.E_C},
-                                                   {"E_V", d.E_V},
-                                                   {"E_TOT", d.E_TOT},
-                                                   {"E_M", d.E_M},
-                                                   {"E_body_fluid", d.E_body_fluid},
-                                                   {"closure", d.closure},
-                                                   {"v_max", d.v_max},
-                                                   {"front_x", d.front_x},
-                                                   {"n_particles", Real(d.n_particles)},
-                                                   {"n_wall_bounces", Real(d.n_wall_bounces)},
-                                                   {"E_wall_bounces", d.E_wall_bounces}};
+    // Energies per unit depth (masses in kg/m): J/m; counts: "1".
+    std::vector<HistoryColumn> c = {{"E_P", "J/m", d.E_P},
+                                    {"E_K", "J/m", d.E_K},
+                                    {"E_C", "J/m", d.E_C},
+                                    {"E_V", "J/m", d.E_V},
+                                    {"E_TOT", "J/m", d.E_TOT},
+                                    {"E_M", "J/m", d.E_M},
+                                    {"E_body_fluid", "J/m", d.E_body_fluid},
+                                    {"closure", "J/m", d.closure},
+                                    {"v_max", "m/s", d.v_max},
+                                    {"front_x", "m", d.front_x},
+                                    {"n_particles", "1", Real(d.n_particles)},
+                                    {"n_wall_bounces", "1", Real(d.n_wall_bounces)},
+                                    {"E_wall_bounces", "J/m", d.E_wall_bounces}};
     for (const auto &[name, p] : probe_values())
-      c.emplace_back(name + "_p", p);
+      c.push_back({name + "_p", "Pa", p});
     if (!wall_loads)
       return c;
     // Walls are the panel groups 0, 1, ... in the order of `Walls`.
@@ -797,8 +798,11 @@ namespace fsi::sph
               }
           }
       }
-    c.insert(c.end(), {{"Fx", force.x}, {"Fy", force.y}, {"wall_p_max", p_max},
-                       {"wall_p_max_x", p_max_x}});
+    // Forces per unit depth: N/m.
+    c.insert(c.end(), {{"Fx", "N/m", force.x},
+                       {"Fy", "N/m", force.y},
+                       {"wall_p_max", "Pa", p_max},
+                       {"wall_p_max_x", "m", p_max_x}});
     return c;
   }
 } // namespace fsi::sph

@@ -208,13 +208,13 @@ namespace fsi::sph
     probe_values() const;
 
     /** The fluid's history columns for the diagnostics @p d of the current
-     * time, (name, value) together: E_P, E_K, E_C, E_V, E_TOT, E_M,
+     * time, (name, SI unit, value) together: E_P, E_K, E_C, E_V, E_TOT, E_M,
      * E_body_fluid, closure, v_max, front_x, n_particles, n_wall_bounces,
      * E_wall_bounces, NAME_p per probe; with @p wall_loads also Fx, Fy (the
      * RK4 mean force of the last step on the walls that move) and
      * wall_p_max, wall_p_max_x (their largest averaged pressure, eq. 1, and
-     * the mid-point x of its panel) (doc/output.md). */
-    std::vector<std::pair<std::string, Real>>
+     * the mid-point x of its panel) (doc/output.md, which lists the units). */
+    std::vector<HistoryColumn>
     history_columns(const Diagnostics &d, bool wall_loads) const;
 
     /** The particles (read access; positions, velocity, pressure, density,

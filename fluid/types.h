@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace fsi::sph
 {
@@ -20,6 +21,17 @@ namespace fsi::sph
   /** Index of a particle in a ParticleSet or in the combined fluid + ghost
    * arrays of one Runge-Kutta stage. */
   using ParticleIndex = std::uint32_t;
+
+  /** One history column of the fluid at one time: name, SI unit ("J/m",
+   * "m/s", "Pa", "1" if dimensionless; doc/output.md) and value together.
+   * The other modules share fsi::HistoryColumn (structure/history_column.h),
+   * into which app/history.cc translates this one. */
+  struct HistoryColumn
+  {
+    std::string name;
+    std::string unit;
+    Real        value;
+  };
 
   /** A vector of the plane. Lengths in m, velocities in m/s, ... */
   struct Vec2

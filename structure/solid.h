@@ -12,6 +12,7 @@
 #define FSI_STRUCTURE_SOLID_H
 
 #include "structure/banded_cholesky.h"
+#include "structure/history_column.h"
 #include "structure/material.h"
 #include "structure/newton_solver.h"
 #include "structure/parameters.h"
@@ -142,11 +143,11 @@ namespace fsi::structure
     /** Each `Monitor points/Deflections` item (name, deflection [m]). */
     std::vector<std::pair<std::string, double>> compute_monitor_deflections() const;
 
-    /** The solid's history columns now, (name, value) together: E_S_kin,
+    /** The solid's history columns now, (name, SI unit, value) together: E_S_kin,
      * E_S_el, E_S, W_ext, W_imposed, E_S_dissipated, von_mises_max, then
      * NAME_ux, NAME_uy per monitor point and NAME_deflection per deflection
-     * (doc/output.md). */
-    std::vector<std::pair<std::string, double>> history_columns() const;
+     * (doc/output.md, which lists the units). */
+    HistoryColumns history_columns() const;
 
     /** Names of the boundary parts (all that the mesh defines). */
     std::vector<std::string> boundary_names() const;

@@ -124,25 +124,25 @@ namespace fsi::structure
     std::ofstream pvd(directory + "/solid.pvd");
     DataOutBase::write_pvd_record(pvd, pvd_records);
   }
-  std::vector<std::pair<std::string, double>>
+  HistoryColumns
   Solid::history_columns() const
   {
-    const SolidEnergies                        &e = energies();
-    std::vector<std::pair<std::string, double>> c = {
-      {"E_S_kin", e.kinetic},
-      {"E_S_el", e.elastic},
-      {"E_S", e.total()},
-      {"W_ext", e.w_ext},
-      {"W_imposed", e.w_imposed},
-      {"E_S_dissipated", e.dissipated(initial_total_energy())},
-      {"von_mises_max", compute_von_mises_max()}};
+    // Plane strain, per unit depth: energies and works in J/m.
+    const SolidEnergies &e = energies();
+    HistoryColumns       c = {{"E_S_kin", "J/m", e.kinetic},
+                              {"E_S_el", "J/m", e.elastic},
+                              {"E_S", "J/m", e.total()},
+                              {"W_ext", "J/m", e.w_ext},
+                              {"W_imposed", "J/m", e.w_imposed},
+                              {"E_S_dissipated", "J/m", e.dissipated(initial_total_energy())},
+                              {"von_mises_max", "Pa", compute_von_mises_max()}};
     for (const auto &[name, u] : compute_monitor_displacements())
       {
-        c.emplace_back(name + "_ux", u[0]);
-        c.emplace_back(name + "_uy", u[1]);
+        c.push_back({name + "_ux", "m", u[0]});
+        c.push_back({name + "_uy", "m", u[1]});
       }
     for (const auto &[name, w] : compute_monitor_deflections())
-      c.emplace_back(name + "_deflection", w);
+      c.push_back({name + "_deflection", "m", w});
     return c;
   }
 } // namespace fsi::structure

@@ -2,7 +2,8 @@
 """Checks on a run's history.csv for the validation tests.
 
 Each subcommand prints what it measured and the threshold, and exits 1 when the
-check fails (2 on a usage or file error). Uses Debian's /usr/bin/python3 with numpy.
+check fails (2 on a usage or file error). Uses Debian's /usr/bin/python3 with numpy (and
+h5py for `hdf5`).
 """
 import argparse
 import math
@@ -502,6 +503,60 @@ def cmd_smaller(a):
     return m <= a.factor * o
 
 
+def cmd_hdf5(a):
+    """history.h5 next to history.csv holds the same columns: one 1D float64
+    dataset per CSV column (no other), the same number of rows, each value
+    printed as the CSV prints it (%.10e) equal to the CSV's text, and a
+    non-empty string attribute "unit" on each (--unit NAME=UNIT: that one)."""
+    import h5py  # python3-h5py (scripts/setup); only this check needs it
+
+    path = os.path.join(os.path.dirname(os.path.abspath(a.history)), "history.h5")
+    with open(a.history) as f:
+        rows = [line.rstrip("\n").split(",") for line in f]
+    header, rows = rows[0], rows[1:]
+    expected_units = dict(u.split("=", 1) for u in a.unit)
+    ok = True
+    with h5py.File(path, "r") as h5:
+        extra = sorted(set(h5.keys()) - set(header))
+        if extra:
+            print(f"datasets without a CSV column: {extra}")
+            ok = False
+        for i, name in enumerate(header):
+            if name not in h5:
+                print(f"{name}: no dataset")
+                ok = False
+                continue
+            d = h5[name]
+            unit = d.attrs.get("unit")
+            if isinstance(unit, bytes):
+                unit = unit.decode()
+            text = ["%.10e" % v for v in d[()]] if d.ndim == 1 else []
+            csv = [r[i] for r in rows]
+            problems = []
+            if d.ndim != 1 or d.dtype != np.float64:
+                problems.append(f"shape {d.shape}, dtype {d.dtype} (expected 1D float64)")
+            elif len(text) != len(csv):
+                problems.append(f"{len(text)} values, the CSV has {len(csv)} rows")
+            else:
+                bad = [k for k in range(len(csv)) if text[k] != csv[k]]
+                if bad:
+                    k = bad[0]
+                    problems.append(f"{len(bad)} values differ from the CSV, first row {k}: "
+                                    f"{text[k]} against {csv[k]}")
+            if not isinstance(unit, str) or not unit:
+                problems.append(f"unit attribute {unit!r} (expected a non-empty string)")
+            elif name in expected_units and unit != expected_units[name]:
+                problems.append(f"unit {unit!r}, expected {expected_units[name]!r}")
+            print(f"{name} [{unit}]: {len(text)} rows" + ("; " + "; ".join(problems) if problems else ""))
+            ok = ok and not problems
+    missing = sorted(set(expected_units) - set(header))
+    if missing:
+        print(f"--unit names no column: {missing}")
+        ok = False
+    print(f"{len(header)} columns, {len(rows)} rows: history.h5 {'matches' if ok else 'does NOT match'} history.csv")
+    return ok
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -642,6 +697,9 @@ def main():
     sm.add_argument("--from", dest="t_from", type=float, default=-math.inf)
     sm.add_argument("--to", dest="t_to", type=float, default=math.inf)
     sm.add_argument("--factor", type=float, required=True)
+    h5 = sub.add_parser("hdf5")
+    h5.add_argument("history")
+    h5.add_argument("--unit", action="append", default=[], help="NAME=UNIT, expected unit of a column")
     a = p.parse_args()
     if a.cmd == "slope" and a.rtol is None and (a.min is None or a.max is None):
         p.error("slope needs --rtol or both --min and --max")
@@ -657,7 +715,7 @@ def main():
               "front-convergence": cmd_front_convergence, "experiment": cmd_experiment,
               "envelope": cmd_envelope, "falls": cmd_falls,
               "peak": cmd_peak, "slope": cmd_slope, "window-mean": cmd_window_mean,
-              "reference": cmd_reference, "ledger": cmd_ledger,
+              "reference": cmd_reference, "ledger": cmd_ledger, "hdf5": cmd_hdf5,
               "converges": cmd_converges, "agree": cmd_agree,
               "roughness": cmd_roughness, "smaller": cmd_smaller}[a.cmd](a)
     except (OSError, KeyError, ValueError) as e:

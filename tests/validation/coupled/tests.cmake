@@ -383,3 +383,12 @@ fsi_add_case_test(NAME long.coupled.scolan_dx1mm_hht005_averaged_pressure
          "roughness --column Fy --from 1e-3 --to 2.5e-3 --width 1e-4 --against ${CMAKE_BINARY_DIR}/tests/output/long.coupled.scolan_dx1mm_averaged_pressure/history.csv --factor 2")
 set_tests_properties(long.coupled.scolan_dx1mm_hht005_averaged_pressure PROPERTIES
   FIXTURES_REQUIRED scolan_dx1mm_averaged_pressure_output)
+
+# history.h5 of a coupled run: the solid's, the fluid's and the interface's
+# columns, each with its unit (doc/output.md).
+fsi_add_case_test(NAME app.history_h5_coupled
+  PRM prm/coupled/scolan_wedge.prm
+  LABELS app coupled
+  SET "Fluid/Particle spacing=0.064" "${scolan_zones_4mm}" "Simulation/End time=1e-4"
+      "Output/History interval=0" "Output/Write fields=false"
+  CHECKS "hdf5 --unit E_S=J/m --unit E_interface=J/m --unit epsilon=1 --unit Fx=N/m --unit 'Mz=N m/m' --unit mid_deflection=m")

@@ -157,6 +157,13 @@ foreach(level "validation;4mm;0.064" "long;2mm;0.032" "long;1mm;0.016")
   set_tests_properties(${label}.fluid.rigid_wedge_dx${tag} PROPERTIES
     FIXTURES_SETUP rigid_wedge_dx${tag})
 endforeach()
+# history.h5 of a fluid run with a moving wall (Fx, Fy, wall_p_max[_x], probes).
+fsi_add_case_test(NAME app.history_h5_fluid
+  PRM prm/fluid/rigid_wedge.prm
+  LABELS app fluid
+  SET "Fluid/Particle spacing=0.064" "${scolan_zones_4mm}" "Simulation/End time=1e-4"
+      "Output/History interval=0" "Output/Write fields=false"
+  CHECKS "hdf5 --unit E_TOT=J/m --unit v_max=m/s --unit n_particles=1 --unit Fx=N/m --unit wall_p_max=Pa --unit a_p=Pa")
 set(rw_out ${CMAKE_BINARY_DIR}/tests/output)
 foreach(m "force;slope --column Fy --expected 3.3657e9" "keel_pressure;mean --column a_p --expected 8.0175e6")
   list(GET m 0 what)

@@ -127,6 +127,15 @@ add_test(NAME app.interrupt_keeps_output
           ${CMAKE_BINARY_DIR}/tests/output/interrupt)
 set_tests_properties(app.interrupt_keeps_output PROPERTIES LABELS "app")
 
+# history.h5 (deal.II's HDF5 wrappers) holds history.csv's columns, values and
+# a unit attribute per column (doc/output.md); the fluid and coupled columns in
+# tests/validation/fluid and coupled.
+fsi_add_case_test(NAME app.history_h5_structure
+  PRM prm/structure/cantilever_vibration.prm
+  LABELS app structure
+  SET "Simulation/End time=2e-3" "Output/History interval=0" "Output/Write fields=false"
+  CHECKS "hdf5 --unit time=s --unit E_S=J/m --unit von_mises_max=Pa --unit tip_ux=m")
+
 # The VTU/PVD series opens as VTK XML with the documented fields (runs after
 # the cantilever case, whose output it reads).
 add_test(NAME app.vtu_series_well_formed
