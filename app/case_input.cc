@@ -81,7 +81,7 @@ namespace fsi::app
         const std::string msg = one_line(info.str());
         if (msg.find("pattern") != std::string::npos)
           throw LocatedInputError("--set '" + text + "': the value '" + value +
-                                "' does not match the allowed pattern of '" + path + "'");
+                                  "' does not match the allowed pattern of '" + path + "'");
         throw LocatedInputError("--set '" + text + "': there is no entry '" + path + "'");
       }
     for (; entered > 0; --entered)
@@ -93,16 +93,16 @@ namespace fsi::app
   void
   check_output_directory(const std::string &dir, const EntryLocations &where)
   {
-    fs::path p = fs::absolute(dir);
+    fs::path        p = fs::absolute(dir);
     std::error_code ec;
     if (fs::exists(p, ec))
       {
         if (!fs::is_directory(p, ec))
           throw LocatedInputError(where.where("Output/Directory") + "Output/Directory: '" + dir +
-                                "' exists and is not a directory");
+                                  "' exists and is not a directory");
         if (access(p.c_str(), W_OK | X_OK) != 0)
           throw LocatedInputError(where.where("Output/Directory") + "Output/Directory: '" + dir +
-                                "' is not writable");
+                                  "' is not writable");
         return;
       }
     fs::path parent = p.parent_path();
@@ -110,12 +110,13 @@ namespace fsi::app
       parent = parent.parent_path();
     // Permission bits say little for root: probe with a directory that is removed at once.
     const fs::path probe = parent / (".fsi_probe_" + std::to_string(getpid()));
-    const bool     ok    = !parent.empty() && fs::is_directory(parent, ec) &&
-                    fs::create_directory(probe, ec) && !ec;
+    const bool     ok =
+      !parent.empty() && fs::is_directory(parent, ec) && fs::create_directory(probe, ec) && !ec;
     if (ok)
       fs::remove(probe, ec);
     if (!ok)
-      throw LocatedInputError(where.where("Output/Directory") + "Output/Directory: cannot create '" +
-                            dir + "' ('" + parent.string() + "' is not a writable directory)");
+      throw LocatedInputError(where.where("Output/Directory") +
+                              "Output/Directory: cannot create '" + dir + "' ('" + parent.string() +
+                              "' is not a writable directory)");
   }
 } // namespace fsi::app

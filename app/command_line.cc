@@ -25,7 +25,7 @@ namespace fsi::app
     Arguments a;
     for (int i = 1; i < argc; ++i)
       {
-        const std::string arg = argv[i];
+        const std::string arg  = argv[i];
         const auto        need = [&](const std::string &what) -> std::string {
           if (i + 1 >= argc)
             throw UsageError(arg + " needs " + what);

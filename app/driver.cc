@@ -138,7 +138,7 @@ namespace fsi::app
   Driver::history_row() const
   {
     // Each module's columns, (name, unit, value) together (doc/output.md).
-    History::Row row = {{"time", "s", time()}};
+    History::Row row    = {{"time", "s", time()}};
     const auto   append = [&row](const History::Row &columns) {
       row.insert(row.end(), columns.begin(), columns.end());
     };
@@ -172,11 +172,10 @@ namespace fsi::app
         for (std::size_t j = 0; j < panels.size(); ++j)
           {
             const sph::Vec2 mid = 0.5 * (panels[j].x_begin + panels[j].x_end);
-            interface_loads << t << ',' << coupler->part_name(p) << ',' << j << ',' << mid.x
-                            << ',' << mid.y << ',' << F[j].x << ',' << F[j].y << ',' << I[j].x
-                            << ',' << I[j].y << ',' << E[j].body_fluid << ','
-                            << E[j].bounces << ',' << E[j].ghost_force << ','
-                            << E[j].fluid_body << '\n';
+            interface_loads << t << ',' << coupler->part_name(p) << ',' << j << ',' << mid.x << ','
+                            << mid.y << ',' << F[j].x << ',' << F[j].y << ',' << I[j].x << ','
+                            << I[j].y << ',' << E[j].body_fluid << ',' << E[j].bounces << ','
+                            << E[j].ghost_force << ',' << E[j].fluid_body << '\n';
           }
       }
     interface_loads.flush();
@@ -243,15 +242,15 @@ namespace fsi::app
     double       accounted      = output_seconds;
     if (fluid)
       {
-        const auto  &ph    = fluid->phase_times();
-        const double total = ph.stage_setup + ph.ghosts + ph.cells + ph.gradients +
-                             ph.interactions + ph.update;
+        const auto  &ph = fluid->phase_times();
+        const double total =
+          ph.stage_setup + ph.ghosts + ph.cells + ph.gradients + ph.interactions + ph.update;
         accounted += total;
         const auto pct = [&](const double x) { return total > 0. ? 100. * x / total : 0.; };
         line << "fluid " << total << " s (interactions " << pct(ph.interactions)
-             << " %, gradients and lists " << pct(ph.gradients) << " %, ghosts "
-             << pct(ph.ghosts) << " %, cells " << pct(ph.cells) << " %, stage setup "
-             << pct(ph.stage_setup) << " %, update " << pct(ph.update) << " %), ";
+             << " %, gradients and lists " << pct(ph.gradients) << " %, ghosts " << pct(ph.ghosts)
+             << " %, cells " << pct(ph.cells) << " %, stage setup " << pct(ph.stage_setup)
+             << " %, update " << pct(ph.update) << " %), ";
       }
     if (solid)
       {
@@ -259,8 +258,7 @@ namespace fsi::app
         accounted += s;
         line << "solid " << s << " s, ";
       }
-    line << "output " << output_seconds << " s, other " << std::max(0., wall - accounted)
-         << " s\n";
+    line << "output " << output_seconds << " s, other " << std::max(0., wall - accounted) << " s\n";
     log << line.str();
   }
 
@@ -336,8 +334,7 @@ namespace fsi::app
     // The fluid's stable step is imposed on the solid (paper, section 2.3);
     // DiscreteTime lands on the end time.
     dealii::DiscreteTime time_control(0., prm.simulation.end_time,
-                                      fluid ? fluid->stable_time_step() :
-                                              prm.simulation.time_step);
+                                      fluid ? fluid->stable_time_step() : prm.simulation.time_step);
     while (!time_control.is_at_end() && !interrupt_requested)
       {
         if (fluid)
@@ -354,8 +351,8 @@ namespace fsi::app
             // The solvers are at the last consistent state (the solid at its
             // last converged one): write it, then stop.
             write_last_state(history, progress.elapsed());
-            throw RunFailure("step " + std::to_string(time_control.get_step_number() + 1) +
-                             ": " + e.what());
+            throw RunFailure("step " + std::to_string(time_control.get_step_number() + 1) + ": " +
+                             e.what());
           }
         time_control.advance_time();
 

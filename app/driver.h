@@ -52,44 +52,55 @@ namespace fsi::app
      * directory. Returns 0, or 130 if interrupted. Throws RunFailure after
      * writing the last consistent state.
      */
-    int run();
+    int
+    run();
 
   private:
-    double                   time() const;
+    double
+    time() const;
     /** A fluid-only run with a wall of non-zero velocity (history Fx, Fy, wall_p_max[_x]). */
-    bool                     has_moving_walls() const;
+    bool
+    has_moving_walls() const;
     /** The history row now: the time, then each module's columns (name, unit, value). */
-    HistoryColumns           history_row() const;
-    void                     write_fields();
+    HistoryColumns
+    history_row() const;
+    void
+    write_fields();
     /** A row of history.csv, and of interface_loads.csv if asked for. */
-    void                     record(History &history);
+    void
+    record(History &history);
     /** Initialize the solvers (particles, wet panels), open interface_loads.csv,
      * and write the log's lines on the case. */
-    void                     setup();
+    void
+    setup();
     /** One step of the solvers (coupled: the CPS step). */
-    void                     advance(const double dt);
+    void
+    advance(const double dt);
     /** After a solver failure: the last consistent state into the history and
      * the fields, the HDF5 history and the time line. */
-    void                     write_last_state(History &history, const double wall);
+    void
+    write_last_state(History &history, const double wall);
     /** One line: steps, neighbour list rebuilds, Newton iterations, wall time, memory. */
-    void                     report_counters(const unsigned int steps, const double wall) const;
+    void
+    report_counters(const unsigned int steps, const double wall) const;
     /** One line: where the wall time of the run went (fluid phases, solid, output). */
-    void                     report_times(const double wall) const;
+    void
+    report_times(const double wall) const;
 
-    const RunParameters                prm;
-    std::ostream                      &log;
-    std::unique_ptr<structure::Solid> solid;
-    std::unique_ptr<sph::Solver>      fluid;
-    std::unique_ptr<coupling::Coupler> coupler;
-    std::unique_ptr<coupling::CpsScheme> cps;
+    const RunParameters                         prm;
+    std::ostream                               &log;
+    std::unique_ptr<structure::Solid>           solid;
+    std::unique_ptr<sph::Solver>                fluid;
+    std::unique_ptr<coupling::Coupler>          coupler;
+    std::unique_ptr<coupling::CpsScheme>        cps;
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
-    unsigned int                      n_field_outputs = 0;
-    std::ofstream                     interface_loads;   ///< open if Output/Interface loads
+    unsigned int                                n_field_outputs = 0;
+    std::ofstream                               interface_loads; ///< open if Output/Interface loads
     /** Wall time by section (app, coupling, structure), a table at the end
      * of log.txt; the fluid keeps its own phase times. */
-    mutable dealii::TimerOutput       timer;
-    unsigned long long                newton_total   = 0;    ///< Newton iterations so far
-    unsigned long long                factorizations = 0;    ///< matrix factorizations so far
+    mutable dealii::TimerOutput timer;
+    unsigned long long          newton_total   = 0; ///< Newton iterations so far
+    unsigned long long          factorizations = 0; ///< matrix factorizations so far
   };
 } // namespace fsi::app
 

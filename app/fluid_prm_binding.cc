@@ -29,13 +29,13 @@ namespace fsi::app
     // grammar from its rank: ',' inside a point, ';' between the items of
     // a list of points, '|' between lists of them; ':' between a name (or a
     // rectangle) and its value.
-    using Point       = dealii::Point<2>;
-    using Box         = std::array<double, 4>;   // x0, y0, x1, y1
-    using Walls       = std::vector<std::vector<Point>>;
-    using Blocks      = std::vector<Box>;
-    using Zones       = std::vector<std::pair<Box, double>>;
-    using Probes      = std::vector<std::pair<std::string, std::vector<double>>>;
-    using Velocities  = std::vector<Point>;
+    using Point      = dealii::Point<2>;
+    using Box        = std::array<double, 4>; // x0, y0, x1, y1
+    using Walls      = std::vector<std::vector<Point>>;
+    using Blocks     = std::vector<Box>;
+    using Zones      = std::vector<std::pair<Box, double>>;
+    using Probes     = std::vector<std::pair<std::string, std::vector<double>>>;
+    using Velocities = std::vector<Point>;
 
     /** 'vx, vy | vx, vy | ...': one per wall, separated as the walls are. */
     std::unique_ptr<Patterns::PatternBase>
@@ -75,12 +75,11 @@ namespace fsi::app
   void
   declare_fluid_parameters(ParameterHandler &prm)
   {
-    const sph::Parameters d;   // the defaults live in fluid/parameters.h
+    const sph::Parameters d; // the defaults live in fluid/parameters.h
     prm.declare_entry("Scheme", d.scheme, Patterns::Selection("Riemann|delta-SPH"),
                       "Riemann: Riemann-SPH in Leduc's mass-conserving form (paper eqs. 30-34); "
                       "delta-SPH: eqs. 11-14.");
-    prm.declare_entry("Reconstruction", d.reconstruction,
-                      Patterns::Selection("first order|MUSCL"),
+    prm.declare_entry("Reconstruction", d.reconstruction, Patterns::Selection("first order|MUSCL"),
                       "Riemann-SPH states at the interface: first order or MUSCL.");
     prm.declare_entry("Limiter", d.limiter, Patterns::Selection("minmod|van Leer"),
                       "Slope limiter of the MUSCL reconstruction.");
@@ -160,31 +159,31 @@ namespace fsi::app
   parse_fluid_parameters(ParameterHandler &prm)
   {
     sph::Parameters p;
-    p.scheme            = prm.get("Scheme");
-    p.reconstruction    = prm.get("Reconstruction");
-    p.limiter           = prm.get("Limiter");
-    p.reference_density = prm.get_double("Reference density");
-    p.speed_of_sound    = prm.get_double("Speed of sound");
-    const std::string g = prm.get("Gravity");
-    const std::string datum = prm.get("Potential energy datum");
-    p.particle_spacing    = prm.get_double("Particle spacing");
-    p.kernel_radius_ratio = prm.get_double("Kernel radius ratio");
-    p.cfl                 = prm.get_double("CFL number");
-    p.body_force_cfl      = prm.get_double("Body force CFL number");
-    p.fixed_time_step     = prm.get_double("Fixed time step");
-    p.alpha_delta         = prm.get_double("Artificial viscosity alpha");
-    p.delta_delta         = prm.get_double("Density diffusion delta");
-    p.wall_alpha          = prm.get_double("Wall viscosity alpha");
-    p.wall_bounce_tolerance = prm.get_double("Wall bounce tolerance");
-    p.free_wall_ends        = prm.get("Free wall ends");
-    const long reorder    = prm.get_integer("Reorder interval");
+    p.scheme                   = prm.get("Scheme");
+    p.reconstruction           = prm.get("Reconstruction");
+    p.limiter                  = prm.get("Limiter");
+    p.reference_density        = prm.get_double("Reference density");
+    p.speed_of_sound           = prm.get_double("Speed of sound");
+    const std::string g        = prm.get("Gravity");
+    const std::string datum    = prm.get("Potential energy datum");
+    p.particle_spacing         = prm.get_double("Particle spacing");
+    p.kernel_radius_ratio      = prm.get_double("Kernel radius ratio");
+    p.cfl                      = prm.get_double("CFL number");
+    p.body_force_cfl           = prm.get_double("Body force CFL number");
+    p.fixed_time_step          = prm.get_double("Fixed time step");
+    p.alpha_delta              = prm.get_double("Artificial viscosity alpha");
+    p.delta_delta              = prm.get_double("Density diffusion delta");
+    p.wall_alpha               = prm.get_double("Wall viscosity alpha");
+    p.wall_bounce_tolerance    = prm.get_double("Wall bounce tolerance");
+    p.free_wall_ends           = prm.get("Free wall ends");
+    const long reorder         = prm.get_integer("Reorder interval");
     p.moving_wall_panel_length = prm.get_double("Moving wall panel length");
-    const auto walls      = Tools::Convert<Walls>::to_value(prm.get("Walls"));
-    const auto velocities = Tools::Convert<Velocities>::to_value(prm.get("Wall velocities"),
-                                                                 *velocities_pattern());
-    const auto blocks     = Tools::Convert<Blocks>::to_value(prm.get("Fluid blocks"));
-    const auto zones      = Tools::Convert<Zones>::to_value(prm.get("Resolution zones"));
-    const auto probes     = Tools::Convert<Probes>::to_value(prm.get("Probes"));
+    const auto walls           = Tools::Convert<Walls>::to_value(prm.get("Walls"));
+    const auto velocities =
+      Tools::Convert<Velocities>::to_value(prm.get("Wall velocities"), *velocities_pattern());
+    const auto blocks = Tools::Convert<Blocks>::to_value(prm.get("Fluid blocks"));
+    const auto zones  = Tools::Convert<Zones>::to_value(prm.get("Resolution zones"));
+    const auto probes = Tools::Convert<Probes>::to_value(prm.get("Probes"));
 
     p.gravity         = vec2(Tools::Convert<Point>::to_value(g));
     p.potential_datum = vec2(Tools::Convert<Point>::to_value(datum));
@@ -199,9 +198,9 @@ namespace fsi::app
         p.walls.push_back(w);
       }
     if (!velocities.empty() && velocities.size() != p.walls.size())
-      throw fsi::InputError("Wall velocities",
-                       "expected one velocity per wall (" + std::to_string(p.walls.size())
-                         + "), got " + std::to_string(velocities.size()));
+      throw fsi::InputError("Wall velocities", "expected one velocity per wall (" +
+                                                 std::to_string(p.walls.size()) + "), got " +
+                                                 std::to_string(velocities.size()));
     for (std::size_t w = 0; w < velocities.size(); ++w)
       p.walls[w].velocity = vec2(velocities[w]);
     for (const auto &b : blocks)
@@ -211,7 +210,8 @@ namespace fsi::app
     for (const auto &[name, v] : probes)
       {
         if (v.size() != 2 && v.size() != 4)
-          throw fsi::InputError("Probes", "probe '" + name + "': expected 'x, y' or 'x, y, vx, vy'");
+          throw fsi::InputError("Probes",
+                                "probe '" + name + "': expected 'x, y' or 'x, y, vx, vy'");
         sph::Probe probe;
         probe.name     = name;
         probe.position = {v[0], v[1]};

@@ -18,7 +18,8 @@ namespace fsi::app
 {
   /** Declares the entries of section "Fluid" in the current subsection
    * (defaults from sph::Parameters). */
-  void declare_fluid_parameters(dealii::ParameterHandler &prm);
+  void
+  declare_fluid_parameters(dealii::ParameterHandler &prm);
 
   /**
    * Reads the entries of section "Fluid" from the current subsection and
@@ -26,12 +27,14 @@ namespace fsi::app
    * "Fluid" ("Speed of sound") for a malformed list or a failed
    * sph::Parameters::validate().
    */
-  sph::Parameters parse_fluid_parameters(dealii::ParameterHandler &prm);
+  sph::Parameters
+  parse_fluid_parameters(dealii::ParameterHandler &prm);
 
   /** The SPH library's input error as the driver's: the one place where
    * sph::InputError becomes fsi::InputError (the path stays relative to
    * "Fluid"). */
-  fsi::InputError translate_fluid_error(const sph::InputError &e);
+  fsi::InputError
+  translate_fluid_error(const sph::InputError &e);
 } // namespace fsi::app
 
 #endif

@@ -50,7 +50,8 @@ namespace fsi::app
         write_hdf5();
       }
     catch (...)
-      {}
+      {
+      }
   }
 
 
@@ -63,8 +64,7 @@ namespace fsi::app
         for (const auto &column : row)
           {
             if (column.unit.empty())
-              throw std::logic_error("History::add_row: column '" + column.name +
-                                     "' has no unit");
+              throw std::logic_error("History::add_row: column '" + column.name + "' has no unit");
             names.push_back(column.name);
             units.push_back(column.unit);
           }
@@ -74,8 +74,8 @@ namespace fsi::app
         csv << '\n' << std::scientific << std::setprecision(10);
       }
     if (row.size() != names.size())
-      throw std::logic_error("History::add_row: " + std::to_string(row.size()) +
-                             " values for " + std::to_string(names.size()) + " columns");
+      throw std::logic_error("History::add_row: " + std::to_string(row.size()) + " values for " +
+                             std::to_string(names.size()) + " columns");
     for (unsigned int i = 0; i < row.size(); ++i)
       if (row[i].name != names[i] || row[i].unit != units[i])
         throw std::logic_error("History::add_row: column " + std::to_string(i) + " is '" +

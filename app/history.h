@@ -39,25 +39,35 @@ namespace fsi::app
     /** Appends one row and flushes the CSV. The first row sets the columns
      * and their units (and writes the header); every later row must have
      * the same names and units in the same order. */
-    void add_row(const Row &row);
+    void
+    add_row(const Row &row);
 
     /** Rewrites DIR/history.h5 with every row so far (through a temporary
      * file and a rename, so that a reader never sees half a file): one 1D
      * double dataset per column, named as the column, with the column's unit
      * as the string attribute "unit". Before the first row the file holds no
      * dataset. */
-    void write_hdf5() const;
+    void
+    write_hdf5() const;
 
-    const std::vector<std::string> &columns() const { return names; }
+    const std::vector<std::string> &
+    columns() const
+    {
+      return names;
+    }
 
     /** The units of columns(), in the same order. */
-    const std::vector<std::string> &column_units() const { return units; }
+    const std::vector<std::string> &
+    column_units() const
+    {
+      return units;
+    }
 
   private:
     std::string                      dir;
     std::vector<std::string>         names;
     std::vector<std::string>         units;
-    std::vector<std::vector<double>> data;   ///< data[column][row]
+    std::vector<std::vector<double>> data; ///< data[column][row]
     std::ofstream                    csv;
   };
 } // namespace fsi::app

@@ -96,7 +96,7 @@ namespace fsi::app
   std::string
   format_parameter_handler_message(const std::string &text, const std::string &fallback_file)
   {
-    const std::string flat = one_line(text);
+    const std::string       flat = one_line(text);
     static const std::regex pattern_error(
       R"(Line <(\d+)> of file <([^>]*)>: The entry value (.*) for the entry named (.*) does not match the given pattern: (.*))");
     static const std::regex located(R"(Line <(\d+)> of file <([^>]*)>?:? ?(.*))");

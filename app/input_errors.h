@@ -34,14 +34,21 @@ namespace fsi::app
   {
   public:
     /** Scans @p file; does nothing if it cannot be opened (parse_input reports that). */
-    void scan(const std::string &file);
+    void
+    scan(const std::string &file);
     /** Records an override given on the command line. */
-    void set_override(const std::string &path, const std::string &text);
+    void
+    set_override(const std::string &path, const std::string &text);
 
     /** "FILE:LINE: " for @p path, or "FILE: " if it was not set in the file. */
-    std::string where(const std::string &path) const;
+    std::string
+    where(const std::string &path) const;
 
-    const std::string &file() const { return file_name; }
+    const std::string &
+    file() const
+    {
+      return file_name;
+    }
 
   private:
     std::string                        file_name;

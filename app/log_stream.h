@@ -18,7 +18,8 @@ namespace fsi::app
   {
   public:
     /** From now on, write to @p file (after what was buffered) and echo to stdout. */
-    void attach(const std::string &file)
+    void
+    attach(const std::string &file)
     {
       out.open(file);
       out << pending;
@@ -28,7 +29,8 @@ namespace fsi::app
     }
 
   protected:
-    int_type overflow(int_type c) override
+    int_type
+    overflow(int_type c) override
     {
       if (c == traits_type::eof())
         return traits_type::not_eof(c);
@@ -58,8 +60,13 @@ namespace fsi::app
   public:
     LogStream()
       : std::ostream(&buffer)
-    {}
-    void attach(const std::string &file) { buffer.attach(file); }
+    {
+    }
+    void
+    attach(const std::string &file)
+    {
+      buffer.attach(file);
+    }
 
   private:
     LogBuffer buffer;

@@ -47,9 +47,10 @@ namespace
     app::RunParameters::declare_parameters(prm);
     if (args.print)
       {
-        const auto style = args.print_style == "json"        ? dealii::ParameterHandler::JSON :
-                           args.print_style == "description" ? dealii::ParameterHandler::Description :
-                                                               dealii::ParameterHandler::PRM;
+        const auto style = args.print_style == "json" ? dealii::ParameterHandler::JSON
+                           : args.print_style == "description"
+                             ? dealii::ParameterHandler::Description
+                             : dealii::ParameterHandler::PRM;
         if (args.print_style != "prm" && args.print_style != "json" &&
             args.print_style != "description")
           throw app::UsageError("--print-parameters takes prm, json or description");
@@ -60,9 +61,9 @@ namespace
     app::EntryLocations where;
     app::read_case(args, prm, where);
 
-    app::RunParameters parameters;
+    app::RunParameters           parameters;
     std::unique_ptr<app::Driver> driver;
-    app::LogStream     log;   // buffered until the output directory exists
+    app::LogStream               log; // buffered until the output directory exists
     try
       {
         const std::string input_dir = fs::path(args.case_file).parent_path().string();

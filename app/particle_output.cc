@@ -19,16 +19,16 @@ namespace fsi::app
                   std::vector<std::pair<double, std::string>> &records)
   {
     using namespace dealii;
-    const auto        &ps = fluid.particles();
-    const unsigned int n  = ps.n_owned();
-    const std::vector<std::string> names = {"velocity", "velocity", "pressure", "density",
-                                            "volume",   "mass",     "id"};
+    const auto                           &ps    = fluid.particles();
+    const unsigned int                    n     = ps.n_owned();
+    const std::vector<std::string>        names = {"velocity", "velocity", "pressure", "density",
+                                                   "volume",   "mass",     "id"};
     std::vector<DataOutBase::Patch<0, 2>> patches(n);
     for (unsigned int i = 0; i < n; ++i)
       {
-        auto &patch          = patches[i];
-        patch.vertices[0]    = Point<2>(ps.position[i].x, ps.position[i].y);
-        patch.patch_index    = i;
+        auto &patch       = patches[i];
+        patch.vertices[0] = Point<2>(ps.position[i].x, ps.position[i].y);
+        patch.patch_index = i;
         patch.data.reinit(names.size(), 1);
         patch.data(0, 0) = ps.velocity[i].x;
         patch.data(1, 0) = ps.velocity[i].y;
@@ -38,9 +38,8 @@ namespace fsi::app
         patch.data(5, 0) = ps.mass[i];
         patch.data(6, 0) = ps.id[i];
       }
-    const std::vector<
-      std::tuple<unsigned int, unsigned int, std::string,
-                 DataComponentInterpretation::DataComponentInterpretation>>
+    const std::vector<std::tuple<unsigned int, unsigned int, std::string,
+                                 DataComponentInterpretation::DataComponentInterpretation>>
       vectors = {{0, 1, "velocity", DataComponentInterpretation::component_is_part_of_vector}};
     DataOutBase::VtkFlags flags;
     flags.time = fluid.time();

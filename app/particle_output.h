@@ -19,9 +19,9 @@ namespace fsi::app
    * Writes DIR/particles_NNNNN.vtu (point data: velocity, pressure, density,
    * volume, mass) and rewrites DIR/particles.pvd with @p records.
    */
-  void write_particles(const sph::Solver &fluid, const std::string &directory,
-                       const unsigned int index,
-                       std::vector<std::pair<double, std::string>> &records);
+  void
+  write_particles(const sph::Solver &fluid, const std::string &directory, const unsigned int index,
+                  std::vector<std::pair<double, std::string>> &records);
 } // namespace fsi::app
 
 #endif

@@ -18,7 +18,8 @@ namespace fsi::app
     , start(Clock::now())
     , last(start)
     , tty(isatty(fileno(stderr)))
-  {}
+  {
+  }
 
 
 
@@ -57,17 +58,18 @@ namespace fsi::app
   void
   Progress::print(const unsigned int step, const double t, const bool final)
   {
-    const double wall  = elapsed();
-    const double rate  = wall > 0. ? step / wall : 0.;
-    const double frac  = t_end > t0 ? (t - t0) / (t_end - t0) : 1.;
-    const double eta   = frac > 0. ? wall * (1. - frac) / frac : 0.;
-    const int    e     = static_cast<int>(eta + 0.5);
-    const int    w     = static_cast<int>(wall + 0.5);
+    const double wall = elapsed();
+    const double rate = wall > 0. ? step / wall : 0.;
+    const double frac = t_end > t0 ? (t - t0) / (t_end - t0) : 1.;
+    const double eta  = frac > 0. ? wall * (1. - frac) / frac : 0.;
+    const int    e    = static_cast<int>(eta + 0.5);
+    const int    w    = static_cast<int>(wall + 0.5);
     if (final)
       std::fprintf(stderr, "%sdone: %u steps, t = %.6g s, %.1f steps/s, wall %02d:%02d:%02d\n",
                    tty ? "\r\033[K" : "", step, t, rate, w / 3600, (w / 60) % 60, w % 60);
     else
-      std::fprintf(stderr, "%sstep %u  t = %.6g s / %.6g s (%.1f %%)  %.1f steps/s  ETA %02d:%02d:%02d%s",
+      std::fprintf(stderr,
+                   "%sstep %u  t = %.6g s / %.6g s (%.1f %%)  %.1f steps/s  ETA %02d:%02d:%02d%s",
                    tty ? "\r\033[K" : "", step, t, t_end, 100. * frac, rate, e / 3600,
                    (e / 60) % 60, e % 60, tty ? "" : "\n");
     std::fflush(stderr);

@@ -17,16 +17,20 @@ namespace fsi::app
     Progress(const double interval, const double t0, const double t_end);
 
     /** Prints a line if @p interval has passed since the last one. */
-    void update(const unsigned int step, const double t);
+    void
+    update(const unsigned int step, const double t);
 
     /** Final line with the totals. */
-    void finish(const unsigned int step, const double t);
+    void
+    finish(const unsigned int step, const double t);
 
     /** Wall seconds since construction. */
-    double elapsed() const;
+    double
+    elapsed() const;
 
   private:
-    void print(const unsigned int step, const double t, const bool final);
+    void
+    print(const unsigned int step, const double t, const bool final);
 
     using Clock = std::chrono::steady_clock;
     double            interval, t0, t_end;

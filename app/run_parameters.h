@@ -19,36 +19,50 @@ namespace fsi::app
   /** "Simulation": the time span, what runs, and for structure-only runs the step. */
   struct SimulationParameters
   {
-    double      end_time;    ///< [s]
-    double      time_step;   ///< [s], used when no fluid imposes its step
-    std::string solvers;     ///< "structure", "fluid" or "coupled"
-    bool has_structure() const { return solvers == "structure" || solvers == "coupled"; }
-    bool has_fluid() const { return solvers == "fluid" || solvers == "coupled"; }
-    bool is_coupled() const { return solvers == "coupled"; }
+    double      end_time;  ///< [s]
+    double      time_step; ///< [s], used when no fluid imposes its step
+    std::string solvers;   ///< "structure", "fluid" or "coupled"
+    bool
+    has_structure() const
+    {
+      return solvers == "structure" || solvers == "coupled";
+    }
+    bool
+    has_fluid() const
+    {
+      return solvers == "fluid" || solvers == "coupled";
+    }
+    bool
+    is_coupled() const
+    {
+      return solvers == "coupled";
+    }
   };
 
   /** "Output". */
   struct OutputParameters
   {
     std::string directory;
-    double      field_interval;     ///< [s] between VTU files; 0: every step
-    double      history_interval;   ///< [s] between history rows; 0: every step
+    double      field_interval;   ///< [s] between VTU files; 0: every step
+    double      history_interval; ///< [s] between history rows; 0: every step
     bool        write_fields;
-    bool        interface_loads;    ///< interface_loads.csv (coupled runs)
-    double      progress_interval;  ///< [s] of wall time between progress lines
+    bool        interface_loads;   ///< interface_loads.csv (coupled runs)
+    double      progress_interval; ///< [s] of wall time between progress lines
   };
 
   struct RunParameters
   {
-    SimulationParameters        simulation;
-    OutputParameters            output;
-    structure::Parameters       structure;
-    sph::Parameters             fluid;   ///< read only when Simulation/Solvers uses the fluid
-    coupling::Parameters        coupling;   ///< read only for Simulation/Solvers = coupled
+    SimulationParameters  simulation;
+    OutputParameters      output;
+    structure::Parameters structure;
+    sph::Parameters       fluid;    ///< read only when Simulation/Solvers uses the fluid
+    coupling::Parameters  coupling; ///< read only for Simulation/Solvers = coupled
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
     /** Throws fsi::InputError with the entry's full path. */
-    void parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
   };
 
   /** Input errors of the driver's sections: fsi::InputError with the full

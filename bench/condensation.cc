@@ -84,8 +84,8 @@ main(int argc, char **argv)
       double seconds[2];
       for (int variant = 0; variant < 2; ++variant)
         {
-          K              = 0.;
-          const auto t0  = std::chrono::steady_clock::now();
+          K             = 0.;
+          const auto t0 = std::chrono::steady_clock::now();
           for (unsigned int r = 0; r < repeats; ++r)
             if (variant == 0)
               condense_by_hand(Kup, Minv, KJJ, T, K);

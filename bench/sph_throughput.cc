@@ -35,8 +35,8 @@ namespace
 
   /** Column w x h against the left wall of a tank L x H, spacing dx. */
   Parameters
-  dam_break(const std::string &scheme, const Real w, const Real h, const Real L,
-            const Real H, const Real dx, const Real ratio, const Real c0)
+  dam_break(const std::string &scheme, const Real w, const Real h, const Real L, const Real H,
+            const Real dx, const Real ratio, const Real c0)
   {
     Parameters p;
     p.scheme              = scheme;
@@ -69,9 +69,9 @@ namespace
                 "steps=%d neighbors=%.2f pairs_per_s=%.4e particle_steps_per_s=%.4e "
                 "seconds=%.3f peak_rss_mb=%.1f\n",
                 label, d.n_particles, p.scheme.c_str(),
-                p.scheme == "Riemann" ? p.reconstruction.c_str() : "-",
-                p.kernel_radius_ratio, threads, steps, pairs / (4. * steps * n),
-                pairs / secs, n * steps / secs, secs, peak_rss_mb());
+                p.scheme == "Riemann" ? p.reconstruction.c_str() : "-", p.kernel_radius_ratio,
+                threads, steps, pairs / (4. * steps * n), pairs / secs, n * steps / secs, secs,
+                peak_rss_mb());
     // Where the time goes: fraction of the run spent in each phase.
     const PhaseTimes &ph = s.phase_times();
     std::printf("  phases: setup=%.3f ghosts=%.3f cells=%.3f gradients=%.3f "

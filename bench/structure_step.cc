@@ -55,16 +55,17 @@ end
     std::ostringstream log;
     Solid              solid(Parameters::from_string(body), log);
     solid.setup();
-    solid.advance(dt);   // first step: assembly and factorization
+    solid.advance(dt); // first step: assembly and factorization
     unsigned int newton = 0, factorizations = 0;
-    const auto   start  = std::chrono::steady_clock::now();
+    const auto   start = std::chrono::steady_clock::now();
     for (unsigned int k = 0; k < steps; ++k)
       {
         solid.advance(dt);
         newton += solid.last_step().newton_iterations;
         factorizations += solid.last_step().factorizations;
       }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("case=%s dofs=%u cells=%u dt=%g steps=%u ms_per_step=%.4f newton_per_step=%.2f "
                 "ms_per_newton=%.4f factorizations_per_step=%.3f bandwidth=%u\n",
                 name.c_str(), solid.n_dofs(), solid.n_cells(), dt, steps, 1e3 * s / steps,
@@ -81,15 +82,18 @@ main(int argc, char **argv)
 {
   const unsigned int steps  = argc > 1 ? std::atoi(argv[1]) : 2000;
   const std::string  filter = argc > 2 ? argv[2] : "";
-  const auto wanted = [&](const std::string &name) { return name.find(filter) != std::string::npos; };
+  const auto         wanted = [&](const std::string &name) {
+    return name.find(filter) != std::string::npos;
+  };
   if (wanted("table1_plate_linear"))
     run("table1_plate_linear", plate, 1e-6, steps);
   if (wanted("antoci_gate_linear"))
     run("antoci_gate_linear", fsi::testing::antoci_gate_case("linear elastic"), 5e-5, steps);
   if (wanted("antoci_gate_neo_hookean"))
-    run("antoci_gate_neo_hookean", fsi::testing::antoci_gate_case("neo-Hookean"), 5e-5, std::max(1u, steps / 10));
-  if (wanted("antoci_gate_neo_hookean_modified"))
-    run("antoci_gate_neo_hookean_modified", fsi::testing::antoci_gate_case("neo-Hookean", "when slow"), 5e-5,
+    run("antoci_gate_neo_hookean", fsi::testing::antoci_gate_case("neo-Hookean"), 5e-5,
         std::max(1u, steps / 10));
+  if (wanted("antoci_gate_neo_hookean_modified"))
+    run("antoci_gate_neo_hookean_modified",
+        fsi::testing::antoci_gate_case("neo-Hookean", "when slow"), 5e-5, std::max(1u, steps / 10));
   return 0;
 }

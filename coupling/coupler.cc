@@ -26,7 +26,7 @@ namespace fsi::coupling
           box.lo[0] = std::min(box.lo[0], p.x), box.hi[0] = std::max(box.hi[0], p.x);
           box.lo[1] = std::min(box.lo[1], p.y), box.hi[1] = std::max(box.hi[1], p.y);
         }
-    box.tol = 1e-9 * std::max(1., std::max(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1]));
+    box.tol   = 1e-9 * std::max(1., std::max(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1]));
     box.empty = fluid.parameters().walls.empty();
 
     for (const auto &name : prm.wet_boundaries)
@@ -83,8 +83,8 @@ namespace fsi::coupling
     // On a wet face: within 1e-6 of the face's length.
     for (const auto &f : fluid.parameters().probes)
       if (f.name == probe.name)
-        throw InputError("Probes", "probe name '" + probe.name +
-                                     "' is also a name of Fluid/Probes");
+        throw InputError("Probes",
+                         "probe name '" + probe.name + "' is also a name of Fluid/Probes");
     ProbeAnchor anchor{probe.name, 0, 0, 0.};
     double      best = std::numeric_limits<double>::max();
     for (unsigned int k = 0; k < part.size(); ++k)
@@ -94,8 +94,9 @@ namespace fsi::coupling
           {
             const auto   a = faces[f].x[0], b = faces[f].x[1];
             const double L2 = (b - a).norm_square();
-            const double s  = std::clamp(((dealii::Point<2>(probe.x, probe.y) - a) * (b - a)) / L2, 0., 1.);
-            const double d  = (dealii::Point<2>(probe.x, probe.y) - (a + s * (b - a))).norm();
+            const double s =
+              std::clamp(((dealii::Point<2>(probe.x, probe.y) - a) * (b - a)) / L2, 0., 1.);
+            const double d = (dealii::Point<2>(probe.x, probe.y) - (a + s * (b - a))).norm();
             if (d < best)
               {
                 best   = d;
@@ -130,7 +131,7 @@ namespace fsi::coupling
       {
         const auto &face = faces[anchor.part][anchor.face];
         const auto  a = face.x[0], b = face.x[1];
-        const auto x = a + anchor.s * (b - a);
+        const auto  x = a + anchor.s * (b - a);
         out.emplace_back(anchor.name, fluid.probe_pressure(sph::Vec2(x[0], x[1])));
       }
     return out;
@@ -167,7 +168,7 @@ namespace fsi::coupling
   Coupler::send_loads(const double dt)
   {
     // The fluid's loads at t^n (first RK stage of this step).
-    double P_fb = 0.;   // d E_fluid/body / dt of the eq. (44) forces and the t^n velocities
+    double P_fb = 0.; // d E_fluid/body / dt of the eq. (44) forces and the t^n velocities
     for (auto &p : part)
       {
         const auto &loads = fluid.panel_loads(p.group);
@@ -182,7 +183,7 @@ namespace fsi::coupling
                 p.forces[j]       = loads[j].averaged_pressure * sph::Vec2(t.y, -t.x);
               }
             else
-              p.forces[j] = loads[j].force;   // eq. (44)
+              p.forces[j] = loads[j].force; // eq. (44)
           }
         P_fb -= PanelMap::power(p.panels, p.forces);
       }
@@ -206,11 +207,11 @@ namespace fsi::coupling
           {
             const double e = (E_bf - E_fb + (P_bf - P_fb) * dt) / den;
             if (std::isfinite(e))
-              epsilon = std::clamp(e, -prm.epsilon_limit, prm.epsilon_limit);   // eq. (49)
+              epsilon = std::clamp(e, -prm.epsilon_limit, prm.epsilon_limit); // eq. (49)
           }
         for (auto &p : part)
           for (auto &f : p.forces)
-            f = (1. + epsilon) * f;   // eq. (45)
+            f = (1. + epsilon) * f; // eq. (45)
       }
 
     for (auto &p : part)
@@ -229,13 +230,13 @@ namespace fsi::coupling
     for (auto &p : part)
       {
         const auto &loads = fluid.panel_loads(p.group);
-        const auto  now   = map.panels(solid.interface_faces(p.name));   // t^{n+1}
+        const auto  now   = map.panels(solid.interface_faces(p.name)); // t^{n+1}
         for (std::size_t j = 0; j < p.panels.size(); ++j)
           {
             const sph::PanelKinematics &then = p.panels[j];
             PanelEnergy                &e    = p.energy[j];
-            e.body_fluid = loads[j].work;
-            e.bounces    = loads[j].bounce_work;
+            e.body_fluid                     = loads[j].work;
+            e.bounces                        = loads[j].bounce_work;
             e.ghost_force -= dt * dot(loads[j].force_rk_mean, 0.5 * (then.v_begin + then.v_end));
             const sph::Vec2 du =
               0.5 * ((now[j].x_begin - then.x_begin) + (now[j].x_end - then.x_end));
@@ -275,19 +276,19 @@ namespace fsi::coupling
     const InterfaceEnergies ie   = energies(d);
     const auto             &se   = solid.energies();
     const double            E_FS = d.E_TOT + se.total();
-    HistoryColumns          c    = {
-      {"E_fluid_body", "J/m", ie.E_fluid_body},
-      {"E_body_fluid_wet", "J/m", ie.E_body_fluid_wet},
-      {"E_interface", "J/m", ie.E_interface},
-      {"E_FS", "J/m", E_FS},
-      {"dE_FS", "J/m", E_FS - E_FS_at_start},
-      {"E_outside", "J/m", se.w_imposed},
-      {"epsilon", "1", ie.epsilon},
-      {"Fx", "N/m", ie.force.x},
-      {"Fy", "N/m", ie.force.y},
-      {"Mz", "N m/m", ie.moment},
-      {"E_interface_over_E_TOT", "1", d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.},
-      {"E_interface_over_E_V", "1", d.E_V != 0. ? ie.E_interface / d.E_V : 0.}};
+    HistoryColumns          c    = {{"E_fluid_body", "J/m", ie.E_fluid_body},
+                                    {"E_body_fluid_wet", "J/m", ie.E_body_fluid_wet},
+                                    {"E_interface", "J/m", ie.E_interface},
+                                    {"E_FS", "J/m", E_FS},
+                                    {"dE_FS", "J/m", E_FS - E_FS_at_start},
+                                    {"E_outside", "J/m", se.w_imposed},
+                                    {"epsilon", "1", ie.epsilon},
+                                    {"Fx", "N/m", ie.force.x},
+                                    {"Fy", "N/m", ie.force.y},
+                                    {"Mz", "N m/m", ie.moment},
+                                    {"E_interface_over_E_TOT", "1",
+                         d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.},
+                                    {"E_interface_over_E_V", "1", d.E_V != 0. ? ie.E_interface / d.E_V : 0.}};
     for (const auto &[name, p] : probe_values())
       c.push_back({name + "_p", "Pa", p});
     return c;

@@ -57,24 +57,29 @@ namespace fsi::coupling
 
     /** Add the wet faces to the fluid as panel groups (after fluid.initialize()),
      * and take E_FS at the start. */
-    void initialize();
+    void
+    initialize();
 
     /** t^n: the solid's wet faces become the fluid's panels (their
      * positions and velocities now). */
-    void send_panels();
+    void
+    send_panels();
 
     /** The fluid's first-stage loads of the step begun (the state at t^n),
      * by the chosen method (eqs. 1, 44, 45-49), on the solid's faces through
      * N^T, held over the step of size @p dt. */
-    void send_loads(const double dt);
+    void
+    send_loads(const double dt);
 
     /** Adds the step of size @p dt just completed by both solvers to the
      * panel ledgers. */
-    void book_step(const double dt);
+    void
+    book_step(const double dt);
 
     /** The interface ledger at the current time; @p fluid_now are the
      * fluid's diagnostics at the same time (the caller has them). */
-    InterfaceEnergies energies(const sph::Diagnostics &fluid_now) const;
+    InterfaceEnergies
+    energies(const sph::Diagnostics &fluid_now) const;
 
     /** The coupling's history columns for the fluid's diagnostics @p fluid_now
      * of the current time, (name, SI unit, value) together: E_fluid_body,
@@ -87,39 +92,45 @@ namespace fsi::coupling
     history_columns(const sph::Diagnostics &fluid_now) const;
 
     /** The coupling's parameters. */
-    const Parameters &parameters() const
+    const Parameters &
+    parameters() const
     {
       return prm;
     }
 
     /** The number of wet boundary parts (in the order of `Wet boundaries`). */
-    unsigned int n_parts() const
+    unsigned int
+    n_parts() const
     {
       return static_cast<unsigned int>(part.size());
     }
 
     /** The name of wet part @p p. */
-    const std::string &part_name(const unsigned int p) const
+    const std::string &
+    part_name(const unsigned int p) const
     {
       return part[p].name;
     }
 
     /** The panels of wet part @p p at the start of the last step. */
-    const std::vector<sph::PanelKinematics> &panels(const unsigned int p) const
+    const std::vector<sph::PanelKinematics> &
+    panels(const unsigned int p) const
     {
       return part[p].panels;
     }
 
     /** The fluid's load on each panel of part @p p over the last step [N/m]
      * (what the solid received, after the load method). */
-    const std::vector<sph::Vec2> &loads(const unsigned int p) const
+    const std::vector<sph::Vec2> &
+    loads(const unsigned int p) const
     {
       return part[p].forces;
     }
 
     /** The impulse of those loads since t = 0, sum of F dt per panel [N s/m]:
      * the mean load over [t1, t2] is (I(t2) - I(t1)) / (t2 - t1). */
-    const std::vector<sph::Vec2> &impulses(const unsigned int p) const
+    const std::vector<sph::Vec2> &
+    impulses(const unsigned int p) const
     {
       return part[p].impulse;
     }
@@ -149,26 +160,28 @@ namespace fsi::coupling
      * force times the panel's velocity), bounces that of the wall bounces,
      * ghost_force - fluid_body the part that the CPS time levels make (the
      * solid's loads and displacement against the fluid's). */
-    const std::vector<PanelEnergy> &panel_energies(const unsigned int p) const
+    const std::vector<PanelEnergy> &
+    panel_energies(const unsigned int p) const
     {
       return part[p].energy;
     }
 
     /** (name, pressure [Pa]) of each `Probes` item, read at its current
      * position on the wet face it is attached to. */
-    std::vector<std::pair<std::string, double>> probe_values() const;
+    std::vector<std::pair<std::string, double>>
+    probe_values() const;
 
   private:
     struct Part
     {
       std::string                       name;
-      unsigned int                      group = 0;   ///< fluid panel group
+      unsigned int                      group   = 0; ///< fluid panel group
       std::size_t                       n_faces = 0;
-      std::vector<sph::PanelKinematics> panels;      ///< at t^n
-      std::vector<sph::Vec2>            forces;      ///< loads applied over the step
-      std::vector<sph::Vec2>            impulse;     ///< sum of forces dt since t = 0
-      std::vector<sph::Vec2>            held;        ///< loads of the step before
-      std::vector<PanelEnergy>          energy;      ///< ledger per panel
+      std::vector<sph::PanelKinematics> panels;  ///< at t^n
+      std::vector<sph::Vec2>            forces;  ///< loads applied over the step
+      std::vector<sph::Vec2>            impulse; ///< sum of forces dt since t = 0
+      std::vector<sph::Vec2>            held;    ///< loads of the step before
+      std::vector<PanelEnergy>          energy;  ///< ledger per panel
     };
 
     /** Where a probe sits: face @p face of part @p part, at the fraction
@@ -186,21 +199,23 @@ namespace fsi::coupling
       double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
       double hi[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
       double tol   = 0.;
-      bool   empty = true;   ///< no walls: nothing to check against
+      bool   empty = true; ///< no walls: nothing to check against
     };
     /** The panels of wet boundary part @p name, whose faces must lie in @p box. */
-    void add_wet_part(const std::string &name, const WallBox &box);
+    void
+    add_wet_part(const std::string &name, const WallBox &box);
     /** Where @p probe lies on the wet faces; throws InputError if on none. */
-    ProbeAnchor anchor_of(const BodyProbe &probe) const;
+    ProbeAnchor
+    anchor_of(const BodyProbe &probe) const;
 
-    const Parameters  prm;
+    const Parameters         prm;
     std::vector<ProbeAnchor> probe_anchors;
-    structure::Solid &solid;
-    sph::Solver      &fluid;
-    PanelMap          map;
-    std::vector<Part> part;
-    double            epsilon = 0.;
-    double            E_FS_at_start = 0.; ///< E_TOT + E_S at initialize() [J/m]
+    structure::Solid        &solid;
+    sph::Solver             &fluid;
+    PanelMap                 map;
+    std::vector<Part>        part;
+    double                   epsilon       = 0.;
+    double                   E_FS_at_start = 0.; ///< E_TOT + E_S at initialize() [J/m]
   };
 } // namespace fsi::coupling
 

@@ -34,7 +34,8 @@ namespace fsi::coupling
     , solid(solid)
     , timer(timer)
     , cores(std::thread::hardware_concurrency())
-  {}
+  {
+  }
 
 
 

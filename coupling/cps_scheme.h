@@ -49,32 +49,36 @@ namespace fsi::coupling
     /** The coupled step from the current time to the current time + @p dt.
      * A failure of either solver is rethrown once the other is done with
      * its part of the step. */
-    void advance(const double dt);
+    void
+    advance(const double dt);
 
     /** The choice advance() makes from `Concurrent solid`, the fluid's
      * threads and the machine's cores. */
-    Placement placement() const;
+    Placement
+    placement() const;
 
     /** A line for the log: where the solid's step runs. */
-    const char *placement_description() const;
+    const char *
+    placement_description() const;
 
     /** Wall time of the solid's steps so far [s]: on a thread of its own,
      * the time the fluid waited for it after its RK stages; in the fluid's
      * team or after the fluid, its whole time (the fluid's phase times leave
      * it out). */
-    double solid_seconds() const
+    double
+    solid_seconds() const
     {
       return solid_time;
     }
 
   private:
-    Coupler          &coupler;
-    sph::Solver      &fluid;
-    structure::Solid &solid;
+    Coupler             &coupler;
+    sph::Solver         &fluid;
+    structure::Solid    &solid;
     dealii::TimerOutput &timer;
     /** The machine's cores (read once: std::thread::hardware_concurrency()
      * reads the system at every call). */
-    unsigned int cores = 0;
+    unsigned int cores      = 0;
     double       solid_time = 0.;
   };
 } // namespace fsi::coupling

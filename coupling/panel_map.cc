@@ -31,7 +31,7 @@ namespace fsi::coupling
         const sph::Vec2 V0 = to_sph(f.v[0]), V1 = to_sph(f.v[1]);
         for (unsigned int j = 0; j < k; ++j)
           {
-            const double s0 = double(j) / k, s1 = double(j + 1) / k;
+            const double         s0 = double(j) / k, s1 = double(j + 1) / k;
             sph::PanelKinematics p;
             // Fluid on the left: from s1 back to s0.
             p.x_begin = (1. - s1) * X0 + s1 * X1;

@@ -32,9 +32,14 @@ namespace fsi::coupling
   public:
     explicit PanelMap(const unsigned int panels_per_face)
       : k(panels_per_face)
-    {}
+    {
+    }
 
-    unsigned int panels_per_face() const { return k; }
+    unsigned int
+    panels_per_face() const
+    {
+      return k;
+    }
 
     /** The panels of @p faces, in face order (panel index f k + j). */
     std::vector<sph::PanelKinematics>

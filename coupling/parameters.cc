@@ -31,7 +31,8 @@ namespace fsi::coupling
     prm.declare_entry("Panels per face", "1", Patterns::Integer(1, 64),
                       "SPH panels per FE face (equal straight sub-panels).");
     prm.declare_entry("Load method", "force conservative",
-                      Patterns::Selection("averaged pressure|force conservative|energy conservative"),
+                      Patterns::Selection(
+                        "averaged pressure|force conservative|energy conservative"),
                       "Fluid load on the panels: 'averaged pressure' (eq. 1), 'force "
                       "conservative' (eqs. 42-44, ghost forces of the first RK stage) or "
                       "'energy conservative' (eqs. 45-49).");
@@ -63,9 +64,9 @@ namespace fsi::coupling
           throw InputError("Wet boundaries", "'" + wet_boundaries[i] + "' is listed twice");
     panels_per_face  = prm.get_integer("Panels per face");
     load_method_name = prm.get("Load method");
-    load_method      = load_method_name == "averaged pressure"  ? LoadMethod::averaged_pressure :
-                       load_method_name == "force conservative" ? LoadMethod::force_conservative :
-                                                                  LoadMethod::energy_conservative;
+    load_method      = load_method_name == "averaged pressure"    ? LoadMethod::averaged_pressure
+                       : load_method_name == "force conservative" ? LoadMethod::force_conservative
+                                                                  : LoadMethod::energy_conservative;
     epsilon_limit    = prm.get_double("Epsilon limit");
     concurrent_solid = prm.get_bool("Concurrent solid");
     probes.clear();

@@ -24,15 +24,15 @@ namespace fsi::coupling
   /** The three load transfers of the paper. */
   enum class LoadMethod
   {
-    averaged_pressure,    ///< eq. (1): F_k = -P_k S_k n_k
-    force_conservative,   ///< eqs. (42)-(44): ghost forces of the first RK stage
-    energy_conservative   ///< eqs. (45)-(49): (1 + epsilon) x the eq. (44) forces
+    averaged_pressure,  ///< eq. (1): F_k = -P_k S_k n_k
+    force_conservative, ///< eqs. (42)-(44): ghost forces of the first RK stage
+    energy_conservative ///< eqs. (45)-(49): (1 + epsilon) x the eq. (44) forces
   };
 
   /** A pressure probe attached to a wet face: it moves with the body. */
   struct BodyProbe
   {
-    std::string name;       ///< history column NAME_p
+    std::string name;           ///< history column NAME_p
     double      x = 0., y = 0.; ///< reference position on a wet face [m]
   };
 
@@ -41,8 +41,8 @@ namespace fsi::coupling
     /** Boundary parts of the FE mesh in contact with the fluid. */
     std::vector<std::string> wet_boundaries;
     /** SPH panels per FE face (each face split into equal straight panels). */
-    unsigned int panels_per_face = 1;
-    LoadMethod   load_method     = LoadMethod::force_conservative;
+    unsigned int panels_per_face  = 1;
+    LoadMethod   load_method      = LoadMethod::force_conservative;
     std::string  load_method_name = "force conservative";
     /** |epsilon| bound of eq. (49). */
     double epsilon_limit = 0.15;
@@ -53,10 +53,12 @@ namespace fsi::coupling
 
     /** Declares the entries of section "Coupling" in the current subsection
      * (the caller enters it, as for reading). */
-    static void declare_parameters(dealii::ParameterHandler &prm);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
     /** Reads the entered subsection "Coupling"; throws InputError (path
      * relative to "Coupling"). */
-    void parse_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
   };
 } // namespace fsi::coupling
 

@@ -14,11 +14,8 @@
 namespace fsi::sph
 {
   void
-  CellList::build(const std::vector<Vec2> &points,
-                  const std::size_t        n,
-                  const Real               cell_size,
-                  const std::size_t        max_cells,
-                  const int                search_range)
+  CellList::build(const std::vector<Vec2> &points, const std::size_t n, const Real cell_size,
+                  const std::size_t max_cells, const int search_range)
   {
     SPH_ASSERT(cell_size > 0., "cell size must be positive");
     SPH_ASSERT(search_range >= 1, "search range must be at least 1");
@@ -35,15 +32,15 @@ namespace fsi::sph
       }
     if (n == 0)
       lo = hi = Vec2();
-    origin = lo - Vec2(0.5 * size, 0.5 * size);
-    n_x    = static_cast<int>((hi.x - origin.x) / size) + 2;
-    n_y    = static_cast<int>((hi.y - origin.y) / size) + 2;
+    origin                    = lo - Vec2(0.5 * size, 0.5 * size);
+    n_x                       = static_cast<int>((hi.x - origin.x) / size) + 2;
+    n_y                       = static_cast<int>((hi.y - origin.y) / size) + 2;
     const std::size_t n_cells = static_cast<std::size_t>(n_x) * n_y;
     if (max_cells > 0 && n_cells > max_cells)
       {
         std::ostringstream s;
-        s << "the particles span [" << lo.x << ", " << hi.x << "] x [" << lo.y
-          << ", " << hi.y << "] m, which needs " << n_cells
+        s << "the particles span [" << lo.x << ", " << hi.x << "] x [" << lo.y << ", " << hi.y
+          << "] m, which needs " << n_cells
           << " cells; a particle has probably left the domain (add walls "
              "around the fluid or reduce the time step)";
         throw RuntimeError(s.str());
@@ -68,11 +65,8 @@ namespace fsi::sph
 
 
   void
-  CellList::build_graded(const std::vector<Vec2> &points,
-                         const std::vector<Real> &radii,
-                         const std::size_t        n,
-                         const Real               cell_size,
-                         const std::size_t        max_cells)
+  CellList::build_graded(const std::vector<Vec2> &points, const std::vector<Real> &radii,
+                         const std::size_t n, const Real cell_size, const std::size_t max_cells)
   {
     build(points, n, cell_size, max_cells, 1);
     cell_max_radius.assign(cell_start.size() - 1, 0.);
@@ -106,33 +100,31 @@ namespace fsi::sph
 
 
   void
-  CellList::find_neighbors(const std::vector<Vec2>    &points,
-                           const std::vector<Real>    &radii,
-                           const ParticleIndex         i,
-                           std::vector<ParticleIndex> &out,
-                           const Real                  skin,
-                           const Real                  skin_ratio) const
+  CellList::find_neighbors(const std::vector<Vec2> &points, const std::vector<Real> &radii,
+                           const ParticleIndex i, std::vector<ParticleIndex> &out, const Real skin,
+                           const Real skin_ratio) const
   {
     const Vec2 xi = points[i];
     const Real Ri = radii[i];
     if (graded())
       {
         SPH_ASSERT(skin == 0., "a graded list takes a relative skin only");
-        for_each_cell_near(xi, Ri, 1. + skin_ratio, [&](const std::uint32_t k0, const std::uint32_t k1) {
-          for (std::uint32_t k = k0; k < k1; ++k)
-            {
-              const ParticleIndex j = sorted[k];
-              if (j == i)
-                continue;
-              const Real Rij = 0.5 * (Ri + radii[j]) * (1. + skin_ratio);
-              if (norm_square(xi - points[j]) < Rij * Rij)
-                out.push_back(j);
-            }
-        });
+        for_each_cell_near(xi, Ri, 1. + skin_ratio,
+                           [&](const std::uint32_t k0, const std::uint32_t k1) {
+                             for (std::uint32_t k = k0; k < k1; ++k)
+                               {
+                                 const ParticleIndex j = sorted[k];
+                                 if (j == i)
+                                   continue;
+                                 const Real Rij = 0.5 * (Ri + radii[j]) * (1. + skin_ratio);
+                                 if (norm_square(xi - points[j]) < Rij * Rij)
+                                   out.push_back(j);
+                               }
+                           });
         return;
       }
     SPH_ASSERT(skin_ratio == 0., "a relative skin needs graded cells (build_graded)");
-    int        cx, cy;
+    int cx, cy;
     cell_coordinates(xi, cx, cy);
     for (int jy = std::max(cy - range, 0); jy <= std::min(cy + range, n_y - 1); ++jy)
       {
@@ -155,15 +147,11 @@ namespace fsi::sph
 
 
   void
-  NeighborList::build(const CellList          &cells,
-                      const std::vector<Vec2> &points,
-                      const std::vector<Real> &radii,
-                      const std::size_t        n_targets,
-                      const Real               skin,
-                      const Real               skin_ratio)
+  NeighborList::build(const CellList &cells, const std::vector<Vec2> &points,
+                      const std::vector<Real> &radii, const std::size_t n_targets, const Real skin,
+                      const Real skin_ratio)
   {
-    const std::size_t n_blocks =
-      (n_targets + particle_block_size - 1) / particle_block_size;
+    const std::size_t n_blocks = (n_targets + particle_block_size - 1) / particle_block_size;
     prepare(n_targets);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
@@ -173,13 +161,14 @@ namespace fsi::sph
         // with the headers of the blocks other threads fill (false sharing
         // made this loop slower on two threads than on one).
         std::vector<ParticleIndex> list, found, higher, others;
-        const std::size_t i_end = std::min(n_targets, (b + 1) * particle_block_size);
+        const std::size_t          i_end = std::min(n_targets, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
             found.clear();
             higher.clear();
             others.clear();
-            cells.find_neighbors(points, radii, static_cast<ParticleIndex>(i), found, skin, skin_ratio);
+            cells.find_neighbors(points, radii, static_cast<ParticleIndex>(i), found, skin,
+                                 skin_ratio);
             first[i] = static_cast<std::uint32_t>(list.size());
             for (const ParticleIndex j : found)
               if (j >= n_targets)

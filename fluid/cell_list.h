@@ -37,11 +37,8 @@ namespace fsi::sph
      * @p max_cells cells (a particle far away from the others).
      */
     void
-    build(const std::vector<Vec2> &points,
-          std::size_t              n,
-          Real                     cell_size,
-          std::size_t              max_cells = 0,
-          int                      search_range = 1);
+    build(const std::vector<Vec2> &points, std::size_t n, Real cell_size, std::size_t max_cells = 0,
+          int search_range = 1);
 
     /**
      * The same, for points of very different radii (resolution zones): cells
@@ -50,11 +47,8 @@ namespace fsi::sph
      * hold a neighbour (graded()). @p radii has one entry per point.
      */
     void
-    build_graded(const std::vector<Vec2> &points,
-                 const std::vector<Real> &radii,
-                 std::size_t              n,
-                 Real                     cell_size,
-                 std::size_t              max_cells = 0);
+    build_graded(const std::vector<Vec2> &points, const std::vector<Real> &radii, std::size_t n,
+                 Real cell_size, std::size_t max_cells = 0);
 
     /** Built by build_graded(). */
     bool
@@ -80,8 +74,8 @@ namespace fsi::sph
       const int  jx0 = std::max(cx - K, 0), jx1 = std::min(cx + K, n_x - 1);
       for (int jy = std::max(cy - K, 0); jy <= std::min(cy + K, n_y - 1); ++jy)
         {
-          const Real y0 = origin.y + jy * size;
-          const Real dy = std::max({y0 - x.y, x.y - (y0 + size), Real(0.)});
+          const Real        y0  = origin.y + jy * size;
+          const Real        dy  = std::max({y0 - x.y, x.y - (y0 + size), Real(0.)});
           const std::size_t row = static_cast<std::size_t>(jy) * n_x;
           // A row out of reach, or empty over the range (its cells are
           // contiguous in `sorted`), is skipped whole: the same cells are
@@ -93,8 +87,8 @@ namespace fsi::sph
               const std::size_t c = row + jx;
               if (cell_start[c] == cell_start[c + 1])
                 continue;
-              const Real x0 = origin.x + jx * size;
-              const Real dx = std::max({x0 - x.x, x.x - (x0 + size), Real(0.)});
+              const Real x0    = origin.x + jx * size;
+              const Real dx    = std::max({x0 - x.x, x.x - (x0 + size), Real(0.)});
               const Real reach = 0.5 * factor * (R + cell_max_radius[c]);
               if (dx * dx + dy * dy < reach * reach)
                 f(cell_start[c], cell_start[c + 1]);
@@ -120,20 +114,16 @@ namespace fsi::sph
      * hold such a pair, in the same cell order.
      */
     void
-    find_neighbors(const std::vector<Vec2> &points,
-                   const std::vector<Real> &radii,
-                   ParticleIndex            i,
-                   std::vector<ParticleIndex> &out,
-                   Real                     skin = 0.,
-                   Real                     skin_ratio = 0.) const;
+    find_neighbors(const std::vector<Vec2> &points, const std::vector<Real> &radii, ParticleIndex i,
+                   std::vector<ParticleIndex> &out, Real skin = 0., Real skin_ratio = 0.) const;
 
-    int                        range = 1;    ///< cells searched on each side
-    int                        n_x = 0;      ///< cells in x
-    int                        n_y = 0;      ///< cells in y
-    Real                       size = 0.;    ///< cell size [m]
-    Vec2                       origin;       ///< lower corner of cell (0, 0)
-    std::vector<std::uint32_t> cell_start;   ///< n_x n_y + 1 offsets into sorted
-    std::vector<ParticleIndex> sorted;       ///< point indices sorted by cell
+    int                        range = 1;       ///< cells searched on each side
+    int                        n_x   = 0;       ///< cells in x
+    int                        n_y   = 0;       ///< cells in y
+    Real                       size  = 0.;      ///< cell size [m]
+    Vec2                       origin;          ///< lower corner of cell (0, 0)
+    std::vector<std::uint32_t> cell_start;      ///< n_x n_y + 1 offsets into sorted
+    std::vector<ParticleIndex> sorted;          ///< point indices sorted by cell
     std::vector<Real>          cell_max_radius; ///< graded lists: largest radius per cell
     Real                       max_radius = 0.; ///< graded lists: largest radius
   };
@@ -156,12 +146,8 @@ namespace fsi::sph
     /** Build from a cell list over @p points with radii @p radii: the pairs
      * with r_ij < R_ij + @p skin (a Verlet list for @p skin > 0). */
     void
-    build(const CellList          &cells,
-          const std::vector<Vec2> &points,
-          const std::vector<Real> &radii,
-          std::size_t              n_targets,
-          Real                     skin = 0.,
-          Real                     skin_ratio = 0.);
+    build(const CellList &cells, const std::vector<Vec2> &points, const std::vector<Real> &radii,
+          std::size_t n_targets, Real skin = 0., Real skin_ratio = 0.);
 
     /** First neighbour of target i. */
     const ParticleIndex *
@@ -210,10 +196,8 @@ namespace fsi::sph
     }
 
     void
-    set_range(const std::size_t   i,
-              const std::uint32_t begin_offset,
-              const std::uint32_t upper_offset,
-              const std::uint32_t split_offset,
+    set_range(const std::size_t i, const std::uint32_t begin_offset,
+              const std::uint32_t upper_offset, const std::uint32_t split_offset,
               const std::uint32_t end_offset)
     {
       first[i]       = begin_offset;
@@ -225,10 +209,10 @@ namespace fsi::sph
 
   private:
     std::vector<std::vector<ParticleIndex>> blocks;
-    std::vector<std::uint32_t>              first;  ///< offset of i in its block
+    std::vector<std::uint32_t>              first;       ///< offset of i in its block
     std::vector<std::uint32_t>              upper_first; ///< first fluid j > i
-    std::vector<std::uint32_t>              middle; ///< first ghost, in its block
-    std::vector<std::uint32_t>              last;   ///< one past, in its block
+    std::vector<std::uint32_t>              middle;      ///< first ghost, in its block
+    std::vector<std::uint32_t>              last;        ///< one past, in its block
   };
 } // namespace fsi::sph
 

@@ -28,7 +28,8 @@ namespace fsi::sph
       : rho0(reference_density)
       , c0(speed_of_sound)
       , b(reference_density * speed_of_sound * speed_of_sound / 7.)
-    {}
+    {
+    }
 
     /** Pressure [Pa] at density rho [kg/m^3], eq. (8). */
     Real

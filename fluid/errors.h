@@ -30,7 +30,8 @@ namespace fsi::sph
       : std::runtime_error("'" + entry + "': " + message)
       , entry_name(entry)
       , text(message)
-    {}
+    {
+    }
 
     /** The entry, relative to the `Fluid` section. */
     const std::string &
@@ -57,25 +58,24 @@ namespace fsi::sph
   public:
     explicit RuntimeError(const std::string &message)
       : std::runtime_error(message)
-    {}
+    {
+    }
   };
 } // namespace fsi::sph
 
 /** Programming invariant, checked only in debug builds (compiled out under
  * NDEBUG). Throws fsi::sph::RuntimeError so that tests can observe it. */
 #ifdef NDEBUG
-#  define SPH_ASSERT(cond, msg) ((void)0)
+#define SPH_ASSERT(cond, msg) ((void)0)
 #else
-#  define SPH_ASSERT(cond, msg)                                              \
-    do                                                                       \
-      {                                                                      \
-        if (!(cond))                                                         \
-          throw ::fsi::sph::RuntimeError(std::string("assertion '") + #cond \
-                                         + "' failed: " + (msg) + " ("      \
-                                         + __FILE__ + ":"                    \
-                                         + std::to_string(__LINE__) + ")"); \
-      }                                                                      \
-    while (false)
+#define SPH_ASSERT(cond, msg)                                                                      \
+  do                                                                                               \
+    {                                                                                              \
+      if (!(cond))                                                                                 \
+        throw ::fsi::sph::RuntimeError(std::string("assertion '") + #cond + "' failed: " + (msg) + \
+                                       " (" + __FILE__ + ":" + std::to_string(__LINE__) + ")");    \
+    }                                                                                              \
+  while (false)
 #endif
 
 #endif

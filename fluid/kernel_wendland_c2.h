@@ -47,8 +47,8 @@ namespace fsi::sph
       const Real R2 = R * R;
       if (r2 >= R2)
         return 0.;
-      const Real s  = std::sqrt(r2) / R;
-      const Real q  = 1. - s;
+      const Real s = std::sqrt(r2) / R;
+      const Real q = 1. - s;
       return -gradient_constant / (R2 * R2) * q * q * q;
     }
 

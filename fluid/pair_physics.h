@@ -50,8 +50,8 @@ namespace fsi::sph
     const Vec2 *x, *v, *grad_rho, *grad_p;
     const Mat2 *grad_v;
     const Real *p, *rho, *omega, *R, *inv_R;
-    Real        c0;   ///< speed of sound C_0 [m/s]
-    Real        rho0; ///< reference density [kg/m^3]
+    Real        c0;    ///< speed of sound C_0 [m/s]
+    Real        rho0;  ///< reference density [kg/m^3]
     Real        delta; ///< delta of delta-SPH, eq. (12)
   };
 
@@ -95,8 +95,8 @@ namespace fsi::sph
     ParticleI
     particle_i(const std::size_t i) const
     {
-      return {f.x[i], f.v[i], f.R[i], f.inv_R[i], f.rho[i], f.p[i], f.omega[i], f.grad_rho[i],
-              Mat2()};
+      return {f.x[i], f.v[i],     f.R[i],        f.inv_R[i], f.rho[i],
+              f.p[i], f.omega[i], f.grad_rho[i], Mat2()};
     }
 
     /** The terms of pair (i, j) with viscosity coefficient @p alpha; with
@@ -106,15 +106,15 @@ namespace fsi::sph
     PairTerms
     operator()(const ParticleI &part_i, const std::size_t j, const Real alpha, Mirror) const
     {
-      constexpr bool                with_mirror = Mirror::value;
+      constexpr bool              with_mirror = Mirror::value;
       const PairGeometry<uniform> g(part_i, f, j);
       PairTerms                   t;
       // By component: GCC 12 does not vectorize the remainder of the pair
       // loop over a struct copy (doc/theory/sph.md, "Bits and lanes").
-      t.G.x          = g.G.x;
-      t.G.y          = g.G.y;
-      const Vec2 vj  = f.v[j];
-      const Real pj  = f.p[j], wj = f.omega[j];
+      t.G.x         = g.G.x;
+      t.G.y         = g.G.y;
+      const Vec2 vj = f.v[j];
+      const Real pj = f.p[j], wj = f.omega[j];
       t.omega        = wj;
       const Real dvG = dot(vj - part_i.v, t.G);
       // eq. (14), with x_ji = x_j - x_i in psi (Antuono et al.: diffusion
@@ -125,8 +125,9 @@ namespace fsi::sph
       const Real bracket = (f.rho[j] - part_i.rho) + 0.5 * dot(part_i.grad + f.grad_rho[j], g.xij);
       const Real psiG    = -2. * f.delta * h * f.c0 * bracket * eta * dot(g.xij, t.G);
       t.force_factor     = -(part_i.p + pj) + t.visc;
-      t.drho             = (-part_i.rho * dvG + psiG) * wj;                          // eq. (12)
-      t.dissipation      = (-(part_i.p / part_i.rho) * psiG + 0.5 * t.visc * dvG) * wj; // eqs. (25), (27)
+      t.drho             = (-part_i.rho * dvG + psiG) * wj; // eq. (12)
+      t.dissipation =
+        (-(part_i.p / part_i.rho) * psiG + 0.5 * t.visc * dvG) * wj; // eqs. (25), (27)
       if constexpr (with_mirror)
         {
           // From j: visc and dvG are the same, psiG changes sign.
@@ -156,14 +157,15 @@ namespace fsi::sph
       : f(fields)
       , Z(fields.rho0 * fields.c0)
       , half_inv_Z(0.5 / Z)
-    {}
+    {
+    }
 
     /** What the pairs of particle @p i read of it. */
     ParticleI
     particle_i(const std::size_t i) const
     {
-      ParticleI part_i{f.x[i],   f.v[i],     f.R[i], f.inv_R[i], f.rho[i],
-                       f.p[i],   f.omega[i], Vec2(), Mat2()};
+      ParticleI part_i{f.x[i], f.v[i],     f.R[i], f.inv_R[i], f.rho[i],
+                       f.p[i], f.omega[i], Vec2(), Mat2()};
       if constexpr (muscl)
         {
           part_i.grad   = f.grad_p[i];
@@ -180,13 +182,13 @@ namespace fsi::sph
     PairTerms
     operator()(const ParticleI &part_i, const std::size_t j, const Real /*alpha*/, Mirror) const
     {
-      constexpr bool                with_mirror = Mirror::value;
+      constexpr bool              with_mirror = Mirror::value;
       const PairGeometry<uniform> g(part_i, f, j);
       PairTerms                   t;
-      t.G.x          = g.G.x;
-      t.G.y          = g.G.y;
-      const Vec2 vj  = f.v[j];
-      const Real pj  = f.p[j], wj = f.omega[j];
+      t.G.x         = g.G.x;
+      t.G.y         = g.G.y;
+      const Vec2 vj = f.v[j];
+      const Real pj = f.p[j], wj = f.omega[j];
       t.omega        = wj;
       const Real dvG = dot(vj - part_i.v, t.G);
       // r = 0 gives G = 0 and e = 0, hence no contribution.
@@ -206,11 +208,11 @@ namespace fsi::sph
         }
       const RiemannState star = solve_linearized_riemann(pl, ul, pr, ur, Z, half_inv_Z);
       const Real         eG   = dot(e, t.G);
-      t.force_factor  = -2. * star.pressure;                             // eq. (33)
-      t.visc          = part_i.p + pj - 2. * star.pressure;                  // eq. (36)
-      t.drho          = -2. * part_i.rho * (star.velocity - ui) * eG * wj;   // eq. (34)
-      const Real psiG = -part_i.rho * (2. * star.velocity - ui - uj) * eG;   // eq. (35)
-      t.dissipation   = (-(part_i.p / part_i.rho) * psiG + 0.5 * t.visc * dvG) * wj; // eq. (39)
+      t.force_factor          = -2. * star.pressure;                               // eq. (33)
+      t.visc                  = part_i.p + pj - 2. * star.pressure;                // eq. (36)
+      t.drho                  = -2. * part_i.rho * (star.velocity - ui) * eG * wj; // eq. (34)
+      const Real psiG         = -part_i.rho * (2. * star.velocity - ui - uj) * eG; // eq. (35)
+      t.dissipation = (-(part_i.p / part_i.rho) * psiG + 0.5 * t.visc * dvG) * wj; // eq. (39)
       if constexpr (with_mirror)
         {
           // From j: u_i -> -u_j, u_j -> -u_i, u_e -> -u_e; P_e, eG, visc

@@ -61,9 +61,8 @@ namespace fsi::sph
       throw InputError("Panel group", "a panel group needs at least one panel.");
     for (std::size_t k = 0; k < panels.size(); ++k)
       if (!(norm(panels[k].x_end - panels[k].x_begin) > 0.))
-        throw InputError("Panel group",
-                         "panel " + std::to_string(k + 1)
-                           + " has zero length (its end points coincide).");
+        throw InputError("Panel group", "panel " + std::to_string(k + 1) +
+                                          " has zero length (its end points coincide).");
     const auto group = static_cast<std::uint32_t>(group_begin.size());
     group_begin.push_back(kinematics.size());
     kinematics.insert(kinematics.end(), panels.begin(), panels.end());
@@ -79,19 +78,16 @@ namespace fsi::sph
                                 const std::vector<PanelKinematics> &panels)
   {
     if (group >= n_groups())
-      throw RuntimeError("set_panel_kinematics: there is no panel group "
-                         + std::to_string(group));
+      throw RuntimeError("set_panel_kinematics: there is no panel group " + std::to_string(group));
     if (panels.size() != n_panels(group))
-      throw RuntimeError("set_panel_kinematics: group " + std::to_string(group)
-                         + " has " + std::to_string(n_panels(group))
-                         + " panels, but " + std::to_string(panels.size())
-                         + " were given");
+      throw RuntimeError("set_panel_kinematics: group " + std::to_string(group) + " has " +
+                         std::to_string(n_panels(group)) + " panels, but " +
+                         std::to_string(panels.size()) + " were given");
     for (std::size_t k = 0; k < panels.size(); ++k)
       {
         if (!(norm(panels[k].x_end - panels[k].x_begin) > 0.))
-          throw RuntimeError("set_panel_kinematics: panel "
-                             + std::to_string(k) + " of group "
-                             + std::to_string(group) + " has zero length");
+          throw RuntimeError("set_panel_kinematics: panel " + std::to_string(k) + " of group " +
+                             std::to_string(group) + " has zero length");
         kinematics[group_begin[group] + k] = panels[k];
       }
   }
@@ -101,8 +97,7 @@ namespace fsi::sph
   std::vector<PanelKinematics>
   PanelBoundary::group_kinematics(const unsigned int group) const
   {
-    return {kinematics.begin() + group_begin[group],
-            kinematics.begin() + group_end[group]};
+    return {kinematics.begin() + group_begin[group], kinematics.begin() + group_end[group]};
   }
 
 
@@ -150,11 +145,10 @@ namespace fsi::sph
       longest = std::max(longest, g.length);
     for (std::size_t k = 0; k < out.size(); ++k)
       {
-        const Vec2 b  = out[k].b;
-        auto       it = std::lower_bound(by_x.begin(), by_x.end(), b.x - 1e-6 * longest,
-                                         [&out](const std::int32_t p, const Real x) {
-                                           return out[p].a.x < x;
-                                         });
+        const Vec2 b = out[k].b;
+        auto       it =
+          std::lower_bound(by_x.begin(), by_x.end(), b.x - 1e-6 * longest,
+                           [&out](const std::int32_t p, const Real x) { return out[p].a.x < x; });
         for (; it != by_x.end() && out[*it].a.x <= b.x + 1e-6 * longest; ++it)
           {
             const std::int32_t q   = *it;
@@ -230,11 +224,9 @@ namespace fsi::sph
     constexpr Real cos_120 = -0.5;
 
     void
-    push_ghost(GhostSet &gs, const Vec2 &x, const Vec2 &v, const Real p,
-               const Real rho, const Real omega, const Real R,
-               const ParticleIndex mother, const std::int32_t pa,
-               const std::int32_t pb, const Mat2 &M, const Vec2 &wa,
-               const Vec2 &wb)
+    push_ghost(GhostSet &gs, const Vec2 &x, const Vec2 &v, const Real p, const Real rho,
+               const Real omega, const Real R, const ParticleIndex mother, const std::int32_t pa,
+               const std::int32_t pb, const Mat2 &M, const Vec2 &wa, const Vec2 &wb)
     {
       gs.position.push_back(x);
       gs.velocity.push_back(v);
@@ -268,14 +260,10 @@ namespace fsi::sph
      * @p from (m -> panel index, m < n_from) in its ascending order. */
     template <class From>
     void
-    panels_near(const std::vector<PanelGeometry>  &geometry,
-                const ParticleView                &particles,
-                const PanelBoundary::GhostOptions &options,
-                const std::size_t                  i0,
-                const std::size_t                  i1,
-                const From                        &from,
-                const std::size_t                  n_from,
-                std::vector<std::uint32_t>        &out)
+    panels_near(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
+                const PanelBoundary::GhostOptions &options, const std::size_t i0,
+                const std::size_t i1, const From &from, const std::size_t n_from,
+                std::vector<std::uint32_t> &out)
     {
       const Vec2 *const x  = particles.x;
       const Real *const R  = particles.R;
@@ -283,22 +271,22 @@ namespace fsi::sph
       Real              reach = 0.;
       for (std::size_t i = i0; i < i1; ++i)
         {
-          lo.x               = std::min(lo.x, x[i].x);
-          lo.y               = std::min(lo.y, x[i].y);
-          hi.x               = std::max(hi.x, x[i].x);
-          hi.y               = std::max(hi.y, x[i].y);
-          const Real partner = options.partner_radius ? (*options.partner_radius)[i] :
-                                                        options.cutoff_extra;
-          reach              = std::max(reach, std::max(0.5 * (R[i] + partner), R[i]));
+          lo.x = std::min(lo.x, x[i].x);
+          lo.y = std::min(lo.y, x[i].y);
+          hi.x = std::max(hi.x, x[i].x);
+          hi.y = std::max(hi.y, x[i].y);
+          const Real partner =
+            options.partner_radius ? (*options.partner_radius)[i] : options.cutoff_extra;
+          reach = std::max(reach, std::max(0.5 * (R[i] + partner), R[i]));
         }
       out.clear();
       for (std::size_t m = 0; m < n_from; ++m)
         {
           const std::uint32_t  k  = from(m);
           const PanelGeometry &pg = geometry[k];
-          if (std::min(pg.a.x, pg.b.x) - reach <= hi.x && std::max(pg.a.x, pg.b.x) + reach >= lo.x
-              && std::min(pg.a.y, pg.b.y) - reach <= hi.y
-              && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
+          if (std::min(pg.a.x, pg.b.x) - reach <= hi.x &&
+              std::max(pg.a.x, pg.b.x) + reach >= lo.x &&
+              std::min(pg.a.y, pg.b.y) - reach <= hi.y && std::max(pg.a.y, pg.b.y) + reach >= lo.y)
             out.push_back(k);
         }
     }
@@ -311,14 +299,9 @@ namespace fsi::sph
      * only the closer one (ties: the lower index). With @p psum, also the
      * sums of eq. (1) over the panels within R_i. */
     void
-    mirror_panels(const std::vector<PanelGeometry> &geometry,
-                  const ParticleView               &particles,
-                  const std::size_t                 i,
-                  const Real                        cutoff,
-                  const std::vector<std::uint32_t> &near,
-                  Real *const                       psum,
-                  std::uint32_t *const              pcount,
-                  std::vector<Candidate>           &cand)
+    mirror_panels(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
+                  const std::size_t i, const Real cutoff, const std::vector<std::uint32_t> &near,
+                  Real *const psum, std::uint32_t *const pcount, std::vector<Candidate> &cand)
     {
       const Vec2 xi = particles.x[i];
       const Real Ri = particles.R[i];
@@ -345,8 +328,8 @@ namespace fsi::sph
         }
       for (std::size_t a = 0; a < cand.size(); ++a)
         for (std::size_t b = a + 1; b < cand.size(); ++b)
-          if (cand[a].panel >= 0 && cand[b].panel >= 0
-              && dot(geometry[cand[a].panel].normal, geometry[cand[b].panel].normal) > cos_45)
+          if (cand[a].panel >= 0 && cand[b].panel >= 0 &&
+              dot(geometry[cand[a].panel].normal, geometry[cand[b].panel].normal) > cos_45)
             {
               if (cand[b].d < cand[a].d)
                 cand[a].panel = -1;
@@ -364,13 +347,9 @@ namespace fsi::sph
      * images, eqs. (16)-(17), and at a corner (two panels between 45 and
      * 120 degrees apart) the double mirror image across both. */
     void
-    push_ghosts_of(const std::vector<PanelGeometry> &geometry,
-                   const ParticleView               &particles,
-                   const std::size_t                 i,
-                   const std::vector<Candidate>     &cand,
-                   const Vec2                       &gravity,
-                   const TaitEquationOfState        &eos,
-                   GhostSet                         &gs)
+    push_ghosts_of(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
+                   const std::size_t i, const std::vector<Candidate> &cand, const Vec2 &gravity,
+                   const TaitEquationOfState &eos, GhostSet &gs)
     {
       const Vec2          xi     = particles.x[i];
       const Vec2          vi     = particles.v[i];
@@ -447,12 +426,10 @@ namespace fsi::sph
 
   void
   PanelBoundary::build_ghosts(const std::vector<PanelGeometry> &geometry,
-                              const ParticleView               &particles,
-                              const GhostOptions               &options,
-                              GhostSet                         &ghosts,
-                              std::vector<Real>                *pressure_sum,
-                              std::vector<std::uint32_t>       *pressure_count,
-                              std::vector<GhostSet>            *scratch) const
+                              const ParticleView &particles, const GhostOptions &options,
+                              GhostSet &ghosts, std::vector<Real> *pressure_sum,
+                              std::vector<std::uint32_t> *pressure_count,
+                              std::vector<GhostSet>      *scratch) const
   {
     const TaitEquationOfState eos(options.rho0, options.c0);
     const std::size_t         n        = particles.n;
@@ -480,20 +457,19 @@ namespace fsi::sph
         // along a plate of 1 mm panels its box meets some 90 of them, a
         // run's a sixth of that). The same panels in the same order as a
         // test of every panel.
-        panels_near(geometry, particles, options, i_begin, i_end,
-                    [](const std::size_t m) { return static_cast<std::uint32_t>(m); }, n_panels,
-                    near_block);
+        panels_near(
+          geometry, particles, options, i_begin, i_end,
+          [](const std::size_t m) { return static_cast<std::uint32_t>(m); }, n_panels, near_block);
         constexpr std::size_t run = 32;
         for (std::size_t i = i_begin; i < i_end; ++i)
           {
             if ((i - i_begin) % run == 0)
-              panels_near(geometry, particles, options, i, std::min(i_end, i + run),
-                          [](const std::size_t m) { return near_block[m]; }, near_block.size(),
-                          near);
+              panels_near(
+                geometry, particles, options, i, std::min(i_end, i + run),
+                [](const std::size_t m) { return near_block[m]; }, near_block.size(), near);
             const Real cutoff =
-              0.5 * (particles.R[i]
-                     + (options.partner_radius ? (*options.partner_radius)[i] :
-                                                 options.cutoff_extra));
+              0.5 * (particles.R[i] + (options.partner_radius ? (*options.partner_radius)[i]
+                                                              : options.cutoff_extra));
             mirror_panels(geometry, particles, i, cutoff, near,
                           average ? block_psum.data() + blk * n_panels : nullptr,
                           average ? block_pcount.data() + blk * n_panels : nullptr, cand);
@@ -520,13 +496,10 @@ namespace fsi::sph
   PanelBoundary::BounceResult
   PanelBoundary::bounce_slivers(const std::vector<PanelGeometry> &before,
                                 const std::vector<PanelGeometry> &after,
-                                const std::vector<Vec2>          &x_before,
-                                std::vector<Vec2>                &x_after,
-                                std::vector<Vec2>                &v,
-                                const std::vector<Real>          &mass,
-                                const std::vector<Real>          &slack,
-                                const Vec2                       &gravity,
-                                const std::size_t                 n) const
+                                const std::vector<Vec2> &x_before, std::vector<Vec2> &x_after,
+                                std::vector<Vec2> &v, const std::vector<Real> &mass,
+                                const std::vector<Real> &slack, const Vec2 &gravity,
+                                const std::size_t n) const
   {
     BounceResult result;
     result.panel_energy.assign(after.size(), 0.);
@@ -588,11 +561,9 @@ namespace fsi::sph
   void
   PanelBoundary::check_crossing(const std::vector<PanelGeometry> &before,
                                 const std::vector<PanelGeometry> &after,
-                                const std::vector<Vec2>          &x_before,
-                                const std::vector<Vec2>          &x_after,
-                                const std::vector<std::uint32_t> &id,
-                                const std::size_t                 n,
-                                const Real                        time) const
+                                const std::vector<Vec2> &x_before, const std::vector<Vec2> &x_after,
+                                const std::vector<std::uint32_t> &id, const std::size_t n,
+                                const Real time) const
   {
     // Smallest offending particle index: deterministic message.
     std::size_t     bad = n, bad_panel = 0;
@@ -621,8 +592,8 @@ namespace fsi::sph
     std::ostringstream s;
     s.precision(8);
     s << "particle " << id[bad] << " crossed panel " << bad_panel << " (group "
-      << after[bad_panel].group << ") at t = " << time << " s (x = "
-      << x_after[bad].x << ", y = " << x_after[bad].y
+      << after[bad_panel].group << ") at t = " << time << " s (x = " << x_after[bad].x
+      << ", y = " << x_after[bad].y
       << "); reduce the time step or refine the particles near that wall";
     throw RuntimeError(s.str());
   }

@@ -27,17 +27,17 @@ namespace fsi::sph
   /** A panel at one instant, with derived geometry. */
   struct PanelGeometry
   {
-    Vec2          a, b;      ///< end points [m]
-    Vec2          va, vb;    ///< end-point velocities [m/s]
-    Vec2          tangent;   ///< unit vector from a to b
-    Vec2          normal;    ///< unit normal into the fluid (left of tangent)
-    Real          length;    ///< |b - a| [m]
-    std::uint32_t group;     ///< panel group
+    Vec2          a, b;    ///< end points [m]
+    Vec2          va, vb;  ///< end-point velocities [m/s]
+    Vec2          tangent; ///< unit vector from a to b
+    Vec2          normal;  ///< unit normal into the fluid (left of tangent)
+    Real          length;  ///< |b - a| [m]
+    std::uint32_t group;   ///< panel group
     /** The panel whose b is this panel's a (of any group), or -1: a free
      * end, where no panel continues the wall. */
-    std::int32_t  prev = -1;
+    std::int32_t prev = -1;
     /** The panel whose a is this panel's b, or -1 (a free end). */
-    std::int32_t  next = -1;
+    std::int32_t next = -1;
   };
 
   /**
@@ -47,18 +47,18 @@ namespace fsi::sph
    */
   struct GhostSet
   {
-    std::vector<Vec2>          position;  ///< x_G [m]
-    std::vector<Vec2>          velocity;  ///< v_G, eq. (17) [m/s]
-    std::vector<Real>          pressure;  ///< P_G, eq. (16) [Pa]
-    std::vector<Real>          density;   ///< EOS inverse of P_G [kg/m^3]
-    std::vector<Real>          volume;    ///< omega of the mother [m^2]
-    std::vector<Real>          radius;    ///< R of the mother [m]
-    std::vector<ParticleIndex> mother;    ///< the mirrored fluid particle
-    std::vector<std::int32_t>  panel_a;   ///< first mirror panel
-    std::vector<std::int32_t>  panel_b;   ///< second mirror panel or -1
-    std::vector<Mat2>          mirror;    ///< M with x_G - c = M (x_i - c)
-    std::vector<Vec2>          wall_a;    ///< wall part of v_G due to panel a
-    std::vector<Vec2>          wall_b;    ///< wall part of v_G due to panel b
+    std::vector<Vec2>          position; ///< x_G [m]
+    std::vector<Vec2>          velocity; ///< v_G, eq. (17) [m/s]
+    std::vector<Real>          pressure; ///< P_G, eq. (16) [Pa]
+    std::vector<Real>          density;  ///< EOS inverse of P_G [kg/m^3]
+    std::vector<Real>          volume;   ///< omega of the mother [m^2]
+    std::vector<Real>          radius;   ///< R of the mother [m]
+    std::vector<ParticleIndex> mother;   ///< the mirrored fluid particle
+    std::vector<std::int32_t>  panel_a;  ///< first mirror panel
+    std::vector<std::int32_t>  panel_b;  ///< second mirror panel or -1
+    std::vector<Mat2>          mirror;   ///< M with x_G - c = M (x_i - c)
+    std::vector<Vec2>          wall_a;   ///< wall part of v_G due to panel a
+    std::vector<Vec2>          wall_b;   ///< wall part of v_G due to panel b
 
     /** Number of ghosts. */
     std::size_t
@@ -139,13 +139,13 @@ namespace fsi::sph
     /** Parameters of the ghost construction. */
     struct GhostOptions
     {
-      Vec2 gravity;            ///< g [m/s^2], for the hydrostatic term of eq. (16)
-      Real cutoff_extra = 0.;  ///< ghosts for 0 <= d < (R_i + cutoff_extra)/2
+      Vec2 gravity;           ///< g [m/s^2], for the hydrostatic term of eq. (16)
+      Real cutoff_extra = 0.; ///< ghosts for 0 <= d < (R_i + cutoff_extra)/2
       /** If set, per particle instead of cutoff_extra: the largest radius of
        * a particle that can be within reach of particle i (mixed radii). */
       const std::vector<Real> *partner_radius = nullptr;
-      Real rho0 = 1000.;       ///< rho_0 [kg/m^3] of eq. (8)
-      Real c0   = 30.;         ///< C_0 [m/s] of eq. (8)
+      Real                     rho0           = 1000.; ///< rho_0 [kg/m^3] of eq. (8)
+      Real                     c0             = 30.;   ///< C_0 [m/s] of eq. (8)
     };
 
     /**
@@ -168,13 +168,10 @@ namespace fsi::sph
      * to the next (no allocation once they have grown).
      */
     void
-    build_ghosts(const std::vector<PanelGeometry> &geometry,
-                 const ParticleView               &particles,
-                 const GhostOptions               &options,
-                 GhostSet                         &ghosts,
-                 std::vector<Real>                *pressure_sum,
-                 std::vector<std::uint32_t>       *pressure_count,
-                 std::vector<GhostSet>            *scratch = nullptr) const;
+    build_ghosts(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
+                 const GhostOptions &options, GhostSet &ghosts, std::vector<Real> *pressure_sum,
+                 std::vector<std::uint32_t> *pressure_count,
+                 std::vector<GhostSet>      *scratch = nullptr) const;
 
     /**
      * Whether a fluid particle at @p x sees the single mirror ghosts across
@@ -195,10 +192,10 @@ namespace fsi::sph
     /** What bounce_slivers() did. */
     struct BounceResult
     {
-      std::size_t       n_bounced = 0; ///< particles put back
-      Real              dE_K = 0.;     ///< change of sum 1/2 m v^2 [J/m]
-      Real              dE_P = 0.;     ///< change of -sum m g . x [J/m]
-      std::vector<Real> panel_energy;  ///< dE_K + dE_P per panel [J/m]
+      std::size_t       n_bounced = 0;  ///< particles put back
+      Real              dE_K      = 0.; ///< change of sum 1/2 m v^2 [J/m]
+      Real              dE_P      = 0.; ///< change of -sum m g . x [J/m]
+      std::vector<Real> panel_energy;   ///< dE_K + dE_P per panel [J/m]
       /** Some particle crossed a panel by more than its slack: the caller
        * runs check_crossing() (which throws) only then. */
       bool deeper_crossing = false;
@@ -217,14 +214,9 @@ namespace fsi::sph
      */
     BounceResult
     bounce_slivers(const std::vector<PanelGeometry> &before,
-                   const std::vector<PanelGeometry> &after,
-                   const std::vector<Vec2>          &x_before,
-                   std::vector<Vec2>                &x_after,
-                   std::vector<Vec2>                &v,
-                   const std::vector<Real>          &mass,
-                   const std::vector<Real>          &slack,
-                   const Vec2                       &gravity,
-                   std::size_t                       n) const;
+                   const std::vector<PanelGeometry> &after, const std::vector<Vec2> &x_before,
+                   std::vector<Vec2> &x_after, std::vector<Vec2> &v, const std::vector<Real> &mass,
+                   const std::vector<Real> &slack, const Vec2 &gravity, std::size_t n) const;
 
     /**
      * Throw RuntimeError if a particle went from the wet side of a panel
@@ -234,12 +226,9 @@ namespace fsi::sph
      */
     void
     check_crossing(const std::vector<PanelGeometry> &before,
-                   const std::vector<PanelGeometry> &after,
-                   const std::vector<Vec2>          &x_before,
-                   const std::vector<Vec2>          &x_after,
-                   const std::vector<std::uint32_t> &id,
-                   std::size_t                       n,
-                   Real                              time) const;
+                   const std::vector<PanelGeometry> &after, const std::vector<Vec2> &x_before,
+                   const std::vector<Vec2> &x_after, const std::vector<std::uint32_t> &id,
+                   std::size_t n, Real time) const;
 
   private:
     std::vector<PanelKinematics> kinematics;

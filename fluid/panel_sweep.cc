@@ -12,8 +12,8 @@
 namespace fsi::sph
 {
   Real
-  crossing_depth(const PanelGeometry &before, const PanelGeometry &after,
-                 const Vec2 &x_before, const Vec2 &x_after)
+  crossing_depth(const PanelGeometry &before, const PanelGeometry &after, const Vec2 &x_before,
+                 const Vec2 &x_after)
   {
     const Real d0 = dot(x_before - before.a, before.normal);
     const Real d1 = dot(x_after - after.a, after.normal);
@@ -86,13 +86,11 @@ namespace fsi::sph
 
   void
   SweptPanelIndex::build(const std::vector<PanelGeometry> &before,
-                         const std::vector<PanelGeometry> &after,
-                         const std::vector<Vec2>          &x_before,
-                         const std::vector<Vec2>          &x_after,
-                         const std::size_t                 n)
+                         const std::vector<PanelGeometry> &after, const std::vector<Vec2> &x_before,
+                         const std::vector<Vec2> &x_after, const std::size_t n)
   {
-    path_begin = &x_before;
-    path_end   = &x_after;
+    path_begin           = &x_before;
+    path_end             = &x_after;
     const std::size_t np = after.size();
 
     // The grid covers the paths (panels outside them are clipped to it).
@@ -105,7 +103,7 @@ namespace fsi::sph
         lo.y = std::min({lo.y, x_before[i].y, x_after[i].y});
         hi.x = std::max({hi.x, x_before[i].x, x_after[i].x});
         hi.y = std::max({hi.y, x_before[i].y, x_after[i].y});
-        P2 = std::max(P2, norm_square(x_after[i] - x_before[i]));
+        P2   = std::max(P2, norm_square(x_after[i] - x_before[i]));
       }
     if (n == 0)
       lo = hi = Vec2();
@@ -114,12 +112,13 @@ namespace fsi::sph
     // About 16 sqrt(panels) cells along the longer side (at most 1024): a
     // few panels per cell where they are dense; at least a path long.
     const Real per_side = std::clamp(16. * std::sqrt(static_cast<Real>(np)), 1., 1024.);
-    size   = std::max(extent / per_side, P);
-    origin = lo;
-    n_x    = static_cast<int>((hi.x - lo.x) / size) + 1;
-    n_y    = static_cast<int>((hi.y - lo.y) / size) + 1;
-    const Real eps = 1e-9 * (1. + extent + std::max(std::abs(lo.x) + std::abs(lo.y),
-                                                    std::abs(hi.x) + std::abs(hi.y)));
+    size                = std::max(extent / per_side, P);
+    origin              = lo;
+    n_x                 = static_cast<int>((hi.x - lo.x) / size) + 1;
+    n_y                 = static_cast<int>((hi.y - lo.y) / size) + 1;
+    const Real eps =
+      1e-9 *
+      (1. + extent + std::max(std::abs(lo.x) + std::abs(lo.y), std::abs(hi.x) + std::abs(hi.y)));
 
     // Each panel's cell range, then a counting sort by cell (panels in
     // ascending order within each cell).
@@ -127,7 +126,7 @@ namespace fsi::sph
     for (std::size_t k = 0; k < np; ++k)
       {
         const PanelGeometry &g0 = before[k], &g1 = after[k];
-        const Real m = crossing_offset_bound(g0, g1, P) + eps;
+        const Real           m = crossing_offset_bound(g0, g1, P) + eps;
         if (!std::isfinite(m))
           {
             range[4 * k]     = 0;
@@ -142,7 +141,7 @@ namespace fsi::sph
                        std::max({g0.a.y, g0.b.y, g1.a.y, g1.b.y}) + m};
         if (phi.x < lo.x || phi.y < lo.y || plo.x > hi.x || plo.y > hi.y)
           {
-            range[4 * k] = 1; // empty: no path comes near
+            range[4 * k]     = 1; // empty: no path comes near
             range[4 * k + 1] = 0;
             range[4 * k + 2] = 0;
             range[4 * k + 3] = 0;
@@ -173,7 +172,7 @@ namespace fsi::sph
   {
     out.clear();
     const Vec2 &p = (*path_begin)[i], &q = (*path_end)[i];
-    int x0, x1, y0, y1;
+    int         x0, x1, y0, y1;
     cell_range({std::min(p.x, q.x), std::min(p.y, q.y)}, {std::max(p.x, q.x), std::max(p.y, q.y)},
                x0, x1, y0, y1);
     for (int y = y0; y <= y1; ++y)

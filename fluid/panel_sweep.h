@@ -25,8 +25,8 @@ namespace fsi::sph
    * the step's time.
    */
   Real
-  crossing_depth(const PanelGeometry &before, const PanelGeometry &after,
-                 const Vec2 &x_before, const Vec2 &x_after);
+  crossing_depth(const PanelGeometry &before, const PanelGeometry &after, const Vec2 &x_before,
+                 const Vec2 &x_after);
 
   /**
    * How far the crossing point of crossing_depth() (on a path no longer
@@ -59,11 +59,8 @@ namespace fsi::sph
      * x_before[i] -> x_after[i], i < n. Keeps references to the four
      * vectors: they must outlive the index and not change. */
     void
-    build(const std::vector<PanelGeometry> &before,
-          const std::vector<PanelGeometry> &after,
-          const std::vector<Vec2>          &x_before,
-          const std::vector<Vec2>          &x_after,
-          std::size_t                       n);
+    build(const std::vector<PanelGeometry> &before, const std::vector<PanelGeometry> &after,
+          const std::vector<Vec2> &x_before, const std::vector<Vec2> &x_after, std::size_t n);
 
     /** The panels path @p i may cross, ascending and without repeats, into
      * @p out (cleared first). */
@@ -86,7 +83,7 @@ namespace fsi::sph
     Vec2                       origin;
     Real                       size = 1.;
     int                        n_x = 0, n_y = 0;
-    std::vector<std::uint32_t> cell_start; ///< n_x n_y + 1 offsets into cell_panels
+    std::vector<std::uint32_t> cell_start;  ///< n_x n_y + 1 offsets into cell_panels
     std::vector<std::uint32_t> cell_panels; ///< panel indices by cell, ascending in each
   };
 } // namespace fsi::sph

@@ -34,8 +34,8 @@ namespace fsi::sph
     std::string
     str(const Rectangle &r)
     {
-      return "[" + str(r.lower.x) + ", " + str(r.upper.x) + "] x ["
-             + str(r.lower.y) + ", " + str(r.upper.y) + "]";
+      return "[" + str(r.lower.x) + ", " + str(r.upper.x) + "] x [" + str(r.lower.y) + ", " +
+             str(r.upper.y) + "]";
     }
 
     bool
@@ -48,29 +48,26 @@ namespace fsi::sph
     require_positive(const Real x, const char *entry, const char *what)
     {
       if (!(std::isfinite(x) && x > 0.))
-        throw InputError(entry,
-                         std::string(what) + " must be a finite number > 0, "
-                           + "but is " + str(x) + ".");
+        throw InputError(entry, std::string(what) + " must be a finite number > 0, " + "but is " +
+                                  str(x) + ".");
     }
 
     void
     require_in_unit_interval(const Real x, const char *entry)
     {
       if (!(std::isfinite(x) && x > 0. && x <= 1.))
-        throw InputError(entry,
-                         "must lie in (0, 1], but is " + str(x)
-                           + "; the paper uses 0.375 for the CFL number.");
+        throw InputError(entry, "must lie in (0, 1], but is " + str(x) +
+                                  "; the paper uses 0.375 for the CFL number.");
     }
 
     void
     check_rectangle(const Rectangle &r, const char *entry, const std::string &which)
     {
-      if (!finite(r.lower) || !finite(r.upper) || !(r.lower.x < r.upper.x)
-          || !(r.lower.y < r.upper.y))
-        throw InputError(entry,
-                         which + " " + str(r)
-                           + " is empty: give the lower corner first, then "
-                             "the upper corner, with lower < upper in x and y.");
+      if (!finite(r.lower) || !finite(r.upper) || !(r.lower.x < r.upper.x) ||
+          !(r.lower.y < r.upper.y))
+        throw InputError(entry, which + " " + str(r) +
+                                  " is empty: give the lower corner first, then "
+                                  "the upper corner, with lower < upper in x and y.");
     }
 
     /** Whether the segment [a, b] meets the open rectangle r (Liang-Barsky
@@ -78,10 +75,10 @@ namespace fsi::sph
     bool
     segment_meets_interior(const Vec2 &a, const Vec2 &b, const Rectangle &r)
     {
-      const Real eps = 1e-9 * std::max(r.upper.x - r.lower.x, r.upper.y - r.lower.y);
+      const Real eps  = 1e-9 * std::max(r.upper.x - r.lower.x, r.upper.y - r.lower.y);
       const Real xmin = r.lower.x + eps, xmax = r.upper.x - eps;
       const Real ymin = r.lower.y + eps, ymax = r.upper.y - eps;
-      const Vec2 d    = b - a;
+      const Vec2 d  = b - a;
       Real       t0 = 0., t1 = 1.;
       const Real p[4] = {-d.x, d.x, -d.y, d.y};
       const Real q[4] = {a.x - xmin, xmax - a.x, a.y - ymin, ymax - a.y};
@@ -107,15 +104,15 @@ namespace fsi::sph
     bool
     contains(const Rectangle &outer, const Rectangle &inner)
     {
-      return outer.lower.x <= inner.lower.x && outer.lower.y <= inner.lower.y
-             && inner.upper.x <= outer.upper.x && inner.upper.y <= outer.upper.y;
+      return outer.lower.x <= inner.lower.x && outer.lower.y <= inner.lower.y &&
+             inner.upper.x <= outer.upper.x && inner.upper.y <= outer.upper.y;
     }
 
     bool
     interiors_intersect(const Rectangle &a, const Rectangle &b)
     {
-      return a.lower.x < b.upper.x && b.lower.x < a.upper.x
-             && a.lower.y < b.upper.y && b.lower.y < a.upper.y;
+      return a.lower.x < b.upper.x && b.lower.x < a.upper.x && a.lower.y < b.upper.y &&
+             b.lower.y < a.upper.y;
     }
   } // namespace
 
@@ -132,8 +129,7 @@ namespace fsi::sph
   Reconstruction
   Parameters::reconstruction_type() const
   {
-    return reconstruction == "first order" ? Reconstruction::first_order :
-                                             Reconstruction::muscl;
+    return reconstruction == "first order" ? Reconstruction::first_order : Reconstruction::muscl;
   }
 
 
@@ -165,9 +161,8 @@ namespace fsi::sph
             // Prefer segments whose interior is closest; at a shared
             // end point the larger |signed distance| decides.
             const Real signed_d = dot(p - a, left_normal(t)) / norm(t);
-            if (d < best - 1e-12 * (1. + d)
-                || (std::abs(d - best) <= 1e-12 * (1. + d)
-                    && std::abs(signed_d) > std::abs(side)))
+            if (d < best - 1e-12 * (1. + d) ||
+                (std::abs(d - best) <= 1e-12 * (1. + d) && std::abs(signed_d) > std::abs(side)))
               {
                 best = d;
                 side = signed_d;
@@ -184,16 +179,13 @@ namespace fsi::sph
     {
       if (prm.scheme != "Riemann" && prm.scheme != "delta-SPH")
         throw InputError("Scheme",
-                         "unknown scheme '" + prm.scheme
-                           + "'; choose 'Riemann' or 'delta-SPH'.");
+                         "unknown scheme '" + prm.scheme + "'; choose 'Riemann' or 'delta-SPH'.");
       if (prm.reconstruction != "first order" && prm.reconstruction != "MUSCL")
-        throw InputError("Reconstruction",
-                         "unknown reconstruction '" + prm.reconstruction
-                           + "'; choose 'first order' or 'MUSCL'.");
+        throw InputError("Reconstruction", "unknown reconstruction '" + prm.reconstruction +
+                                             "'; choose 'first order' or 'MUSCL'.");
       if (prm.limiter != "minmod" && prm.limiter != "van Leer")
         throw InputError("Limiter",
-                         "unknown limiter '" + prm.limiter
-                           + "'; choose 'minmod' or 'van Leer'.");
+                         "unknown limiter '" + prm.limiter + "'; choose 'minmod' or 'van Leer'.");
 
       require_positive(prm.reference_density, "Reference density", "the density rho_0");
       require_positive(prm.speed_of_sound, "Speed of sound", "the speed of sound C_0");
@@ -203,19 +195,17 @@ namespace fsi::sph
         throw InputError("Potential energy datum",
                          "must be a finite point, but is " + str(prm.potential_datum) + ".");
       require_positive(prm.particle_spacing, "Particle spacing", "the particle spacing");
-      if (!(std::isfinite(prm.kernel_radius_ratio) && prm.kernel_radius_ratio >= 2.
-            && prm.kernel_radius_ratio <= 8.))
-        throw InputError("Kernel radius ratio",
-                         "R / Delta x must lie in [2, 8], but is "
-                           + str(prm.kernel_radius_ratio)
-                           + "; below 2 the Wendland kernel has too few "
-                             "neighbours (the paper uses 3 and 4).");
+      if (!(std::isfinite(prm.kernel_radius_ratio) && prm.kernel_radius_ratio >= 2. &&
+            prm.kernel_radius_ratio <= 8.))
+        throw InputError("Kernel radius ratio", "R / Delta x must lie in [2, 8], but is " +
+                                                  str(prm.kernel_radius_ratio) +
+                                                  "; below 2 the Wendland kernel has too few "
+                                                  "neighbours (the paper uses 3 and 4).");
       require_in_unit_interval(prm.cfl, "CFL number");
       require_in_unit_interval(prm.body_force_cfl, "Body force CFL number");
       if (!(std::isfinite(prm.fixed_time_step) && prm.fixed_time_step >= 0.))
-        throw InputError("Fixed time step",
-                         "must be >= 0 (0 selects eq. (9)), but is "
-                           + str(prm.fixed_time_step) + ".");
+        throw InputError("Fixed time step", "must be >= 0 (0 selects eq. (9)), but is " +
+                                              str(prm.fixed_time_step) + ".");
       if (!(std::isfinite(prm.alpha_delta) && prm.alpha_delta >= 0.))
         throw InputError("Artificial viscosity alpha",
                          "must be >= 0, but is " + str(prm.alpha_delta) + ".");
@@ -223,7 +213,8 @@ namespace fsi::sph
         throw InputError("Free wall ends",
                          "unknown choice '" + prm.free_wall_ends + "' (closed or open)");
       if (!(prm.wall_bounce_tolerance >= 0. && prm.wall_bounce_tolerance <= 0.5))
-        throw InputError("Wall bounce tolerance", "must be in [0, 0.5] (a fraction of the particle spacing)");
+        throw InputError("Wall bounce tolerance",
+                         "must be in [0, 0.5] (a fraction of the particle spacing)");
       if (!std::isfinite(prm.wall_alpha))
         throw InputError("Wall viscosity alpha",
                          "must be finite (negative: use 'Artificial viscosity alpha').");
@@ -246,19 +237,15 @@ namespace fsi::sph
           const auto &pts = prm.walls[w].points;
           if (pts.size() < 2)
             throw InputError("Walls",
-                             "wall " + std::to_string(w + 1)
-                               + " has fewer than two points.");
+                             "wall " + std::to_string(w + 1) + " has fewer than two points.");
           for (std::size_t k = 0; k < pts.size(); ++k)
             {
               if (!finite(pts[k]))
-                throw InputError("Walls",
-                                 "wall " + std::to_string(w + 1)
-                                   + " has a point that is not finite.");
+                throw InputError("Walls", "wall " + std::to_string(w + 1) +
+                                            " has a point that is not finite.");
               if (k > 0 && norm(pts[k] - pts[k - 1]) <= 0.)
-                throw InputError("Walls",
-                                 "wall " + std::to_string(w + 1)
-                                   + " repeats the point " + str(pts[k])
-                                   + " (a segment of zero length).");
+                throw InputError("Walls", "wall " + std::to_string(w + 1) + " repeats the point " +
+                                            str(pts[k]) + " (a segment of zero length).");
             }
           if (!finite(prm.walls[w].velocity))
             throw InputError("Wall velocities",
@@ -283,15 +270,14 @@ namespace fsi::sph
           check_rectangle(zone.region, "Resolution zones", which);
           if (!(std::isfinite(zone.spacing) && zone.spacing > 0.))
             throw InputError("Resolution zones",
-                             which + " has spacing " + str(zone.spacing)
-                               + "; it must be > 0.");
+                             which + " has spacing " + str(zone.spacing) + "; it must be > 0.");
         }
       for (std::size_t a = 0; a < prm.resolution_zones.size(); ++a)
         {
           const auto &za = prm.resolution_zones[a];
           // The parent is the smallest zone that contains za, else the case.
-          Real        parent_spacing = prm.particle_spacing;
-          Real        parent_area    = std::numeric_limits<Real>::max();
+          Real parent_spacing = prm.particle_spacing;
+          Real parent_area    = std::numeric_limits<Real>::max();
           for (std::size_t b = 0; b < prm.resolution_zones.size(); ++b)
             {
               if (a == b)
@@ -303,33 +289,30 @@ namespace fsi::sph
               const bool b_in_a = contains(za.region, zb.region);
               if (a_in_b && b_in_a)
                 throw InputError("Resolution zones",
-                                 "zones " + std::to_string(std::min(a, b) + 1)
-                                   + " and " + std::to_string(std::max(a, b) + 1)
-                                   + " are the same rectangle.");
+                                 "zones " + std::to_string(std::min(a, b) + 1) + " and " +
+                                   std::to_string(std::max(a, b) + 1) + " are the same rectangle.");
               if (!a_in_b && !b_in_a)
                 throw InputError("Resolution zones",
-                                 "zones " + std::to_string(std::min(a, b) + 1)
-                                   + " " + str(prm.resolution_zones[std::min(a, b)].region)
-                                   + " and " + std::to_string(std::max(a, b) + 1)
-                                   + " " + str(prm.resolution_zones[std::max(a, b)].region)
-                                   + " overlap; zones must be disjoint or nested.");
-              const Real area = (zb.region.upper.x - zb.region.lower.x)
-                                * (zb.region.upper.y - zb.region.lower.y);
+                                 "zones " + std::to_string(std::min(a, b) + 1) + " " +
+                                   str(prm.resolution_zones[std::min(a, b)].region) + " and " +
+                                   std::to_string(std::max(a, b) + 1) + " " +
+                                   str(prm.resolution_zones[std::max(a, b)].region) +
+                                   " overlap; zones must be disjoint or nested.");
+              const Real area =
+                (zb.region.upper.x - zb.region.lower.x) * (zb.region.upper.y - zb.region.lower.y);
               if (a_in_b && area < parent_area)
                 {
                   parent_area    = area;
                   parent_spacing = zb.spacing;
                 }
             }
-          const Real ratio = std::max(parent_spacing / za.spacing,
-                                      za.spacing / parent_spacing);
+          const Real ratio = std::max(parent_spacing / za.spacing, za.spacing / parent_spacing);
           if (ratio > 2. + 1e-12)
-            throw InputError("Resolution zones",
-                             "zone " + std::to_string(a + 1) + " has spacing "
-                               + str(za.spacing) + " inside a spacing of "
-                               + str(parent_spacing)
-                               + ": the ratio must not exceed 2; nest "
-                                 "intermediate zones to grade the spacing.");
+            throw InputError("Resolution zones", "zone " + std::to_string(a + 1) + " has spacing " +
+                                                   str(za.spacing) + " inside a spacing of " +
+                                                   str(parent_spacing) +
+                                                   ": the ratio must not exceed 2; nest "
+                                                   "intermediate zones to grade the spacing.");
         }
     }
 
@@ -352,15 +335,13 @@ namespace fsi::sph
           for (std::size_t w = 0; w < prm.walls.size(); ++w)
             for (std::size_t k = 0; k + 1 < prm.walls[w].points.size(); ++k)
               if (segment_meets_interior(prm.walls[w].points[k], prm.walls[w].points[k + 1], r))
-                throw InputError("Fluid blocks",
-                                 which + " " + str(r) + " is cut by segment "
-                                   + std::to_string(k + 1) + " of wall "
-                                   + std::to_string(w + 1) + ".");
+                throw InputError("Fluid blocks", which + " " + str(r) + " is cut by segment " +
+                                                   std::to_string(k + 1) + " of wall " +
+                                                   std::to_string(w + 1) + ".");
           // Sample points: the centre and the four corners moved inwards.
-          const Vec2 c     = 0.5 * (r.lower + r.upper);
-          const Vec2 h     = 0.5 * (r.upper - r.lower);
-          const Vec2 samples[5] = {c,
-                                   c + Vec2(-0.99 * h.x, -0.99 * h.y),
+          const Vec2 c          = 0.5 * (r.lower + r.upper);
+          const Vec2 h          = 0.5 * (r.upper - r.lower);
+          const Vec2 samples[5] = {c, c + Vec2(-0.99 * h.x, -0.99 * h.y),
                                    c + Vec2(0.99 * h.x, -0.99 * h.y),
                                    c + Vec2(0.99 * h.x, 0.99 * h.y),
                                    c + Vec2(-0.99 * h.x, 0.99 * h.y)};
@@ -368,12 +349,10 @@ namespace fsi::sph
             {
               const Real side = side_of_walls(prm.walls, p);
               if (side < 0.)
-                throw InputError("Fluid blocks",
-                                 which + " " + str(r)
-                                   + " lies outside the walls: the point "
-                                   + str(p)
-                                   + " is on the dry side of the closest wall "
-                                     "(walls keep the fluid on their left).");
+                throw InputError("Fluid blocks", which + " " + str(r) +
+                                                   " lies outside the walls: the point " + str(p) +
+                                                   " is on the dry side of the closest wall "
+                                                   "(walls keep the fluid on their left).");
             }
         }
     }
@@ -388,16 +367,14 @@ namespace fsi::sph
       std::set<std::string> names;
       for (const auto &probe : prm.probes)
         {
-          if (probe.name.empty()
-              || probe.name.find_first_of(" ,\t\"") != std::string::npos)
-            throw InputError("Probes",
-                             "probe name '" + probe.name
-                               + "' must be non-empty without spaces or commas.");
+          if (probe.name.empty() || probe.name.find_first_of(" ,\t\"") != std::string::npos)
+            throw InputError("Probes", "probe name '" + probe.name +
+                                         "' must be non-empty without spaces or commas.");
           if (!names.insert(probe.name).second)
             throw InputError("Probes", "probe name '" + probe.name + "' is used twice.");
           if (!finite(probe.position) || !finite(probe.velocity))
-            throw InputError("Probes", "probe '" + probe.name
-                                         + "' has no finite position or velocity.");
+            throw InputError("Probes",
+                             "probe '" + probe.name + "' has no finite position or velocity.");
         }
     }
 
@@ -415,9 +392,9 @@ namespace fsi::sph
             dx_min = std::min(dx_min, zone.spacing);
           const Real limit = prm.kernel_radius_ratio * dx_min / prm.speed_of_sound;
           if (prm.fixed_time_step > limit)
-            throw InputError("Fixed time step",
-                             str(prm.fixed_time_step) + " s exceeds min R / C_0 = "
-                               + str(limit) + " s (eq. (9) with CFL = 1).");
+            throw InputError("Fixed time step", str(prm.fixed_time_step) +
+                                                  " s exceeds min R / C_0 = " + str(limit) +
+                                                  " s (eq. (9) with CFL = 1).");
         }
     }
   } // namespace

@@ -56,7 +56,7 @@ namespace fsi::sph
   struct Probe
   {
     std::string name;
-    Vec2        position; ///< at t = 0 [m]
+    Vec2        position;          ///< at t = 0 [m]
     Vec2        velocity = Vec2(); ///< [m/s]
   };
 

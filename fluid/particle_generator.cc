@@ -18,15 +18,14 @@ namespace fsi::sph
     bool
     inside(const Rectangle &r, const Vec2 &x)
     {
-      return r.lower.x <= x.x && x.x <= r.upper.x && r.lower.y <= x.y
-             && x.y <= r.upper.y;
+      return r.lower.x <= x.x && x.x <= r.upper.x && r.lower.y <= x.y && x.y <= r.upper.y;
     }
 
     bool
     contains(const Rectangle &outer, const Rectangle &inner)
     {
-      return outer.lower.x <= inner.lower.x && outer.lower.y <= inner.lower.y
-             && inner.upper.x <= outer.upper.x && inner.upper.y <= outer.upper.y;
+      return outer.lower.x <= inner.lower.x && outer.lower.y <= inner.lower.y &&
+             inner.upper.x <= outer.upper.x && inner.upper.y <= outer.upper.y;
     }
 
     bool
@@ -34,8 +33,8 @@ namespace fsi::sph
     {
       // A tolerance of 1e-9 cell keeps touching cells from counting.
       const Real eps = 1e-9 * std::max(a.upper.x - a.lower.x, a.upper.y - a.lower.y);
-      return a.lower.x < b.upper.x - eps && b.lower.x < a.upper.x - eps
-             && a.lower.y < b.upper.y - eps && b.lower.y < a.upper.y - eps;
+      return a.lower.x < b.upper.x - eps && b.lower.x < a.upper.x - eps &&
+             a.lower.y < b.upper.y - eps && b.lower.y < a.upper.y - eps;
     }
 
     Real
@@ -49,7 +48,8 @@ namespace fsi::sph
 
   ParticleGenerator::ParticleGenerator(const Parameters &parameters)
     : prm(parameters)
-  {}
+  {
+  }
 
 
 
@@ -79,8 +79,8 @@ namespace fsi::sph
         const Rectangle &br = block.region;
         // The highest corner of the block along -g: the free surface.
         Vec2 top = br.lower;
-        for (const Vec2 &c : {br.lower, br.upper, Vec2(br.lower.x, br.upper.y),
-                              Vec2(br.upper.x, br.lower.y)})
+        for (const Vec2 &c :
+             {br.lower, br.upper, Vec2(br.lower.x, br.upper.y), Vec2(br.upper.x, br.lower.y)})
           if (dot(prm.gravity, c) < dot(prm.gravity, top))
             top = c;
 
@@ -108,8 +108,8 @@ namespace fsi::sph
                 if (c == z)
                   continue;
                 const Rectangle &cr = prm.resolution_zones[c].region;
-                if (z < 0 || (contains(prm.resolution_zones[z].region, cr)
-                              && !contains(cr, prm.resolution_zones[z].region)))
+                if (z < 0 || (contains(prm.resolution_zones[z].region, cr) &&
+                              !contains(cr, prm.resolution_zones[z].region)))
                   holes.push_back(cr);
               }
             const long nx = std::max(1L, std::lround((region.upper.x - region.lower.x) / dx));
@@ -117,10 +117,9 @@ namespace fsi::sph
             for (long j = 0; j < ny; ++j)
               for (long i = 0; i < nx; ++i)
                 {
-                  const Vec2 x = region.lower + Vec2((i + 0.5) * dx, (j + 0.5) * dx);
-                  const Rectangle cell{x - Vec2(0.5 * dx, 0.5 * dx),
-                                       x + Vec2(0.5 * dx, 0.5 * dx)};
-                  bool keep = true;
+                  const Vec2      x = region.lower + Vec2((i + 0.5) * dx, (j + 0.5) * dx);
+                  const Rectangle cell{x - Vec2(0.5 * dx, 0.5 * dx), x + Vec2(0.5 * dx, 0.5 * dx)};
+                  bool            keep = true;
                   for (const Rectangle &h : holes)
                     if (interiors_intersect(cell, h))
                       {

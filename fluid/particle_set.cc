@@ -25,12 +25,8 @@ namespace fsi::sph
 
 
   void
-  ParticleSet::add_owned(const Vec2 &x,
-                         const Vec2 &v,
-                         const Real  rho,
-                         const Real  p,
-                         const Real  m,
-                         const Real  R)
+  ParticleSet::add_owned(const Vec2 &x, const Vec2 &v, const Real rho, const Real p, const Real m,
+                         const Real R)
   {
     SPH_ASSERT(n_halo() == 0, "owned particles must be added before the halo");
     id.push_back(static_cast<std::uint32_t>(position.size()));

@@ -70,15 +70,15 @@ namespace fsi::sph
     void
     reorder(const std::vector<ParticleIndex> &permutation);
 
-    std::vector<Vec2>         position; ///< x_i [m]
-    std::vector<Vec2>         velocity; ///< v_i [m/s]
-    std::vector<Real>         density;  ///< rho_i [kg/m^3]
-    std::vector<Real>         pressure; ///< P_i [Pa], from eq. (8)
-    std::vector<Real>         volume;   ///< omega_i = m_i / rho_i [m^2]
-    std::vector<Real>         mass;     ///< m_i [kg/m] (per unit depth)
-    std::vector<Real>         radius;   ///< kernel support radius R_i [m]
-    std::vector<std::uint8_t> flags;    ///< Flag
-    std::vector<std::uint32_t> id;      ///< creation index, kept by reorder()
+    std::vector<Vec2>          position; ///< x_i [m]
+    std::vector<Vec2>          velocity; ///< v_i [m/s]
+    std::vector<Real>          density;  ///< rho_i [kg/m^3]
+    std::vector<Real>          pressure; ///< P_i [Pa], from eq. (8)
+    std::vector<Real>          volume;   ///< omega_i = m_i / rho_i [m^2]
+    std::vector<Real>          mass;     ///< m_i [kg/m] (per unit depth)
+    std::vector<Real>          radius;   ///< kernel support radius R_i [m]
+    std::vector<std::uint8_t>  flags;    ///< Flag
+    std::vector<std::uint32_t> id;       ///< creation index, kept by reorder()
 
   private:
     std::size_t owned = 0;

@@ -34,11 +34,8 @@ namespace fsi::sph
    * reversing the direction returns the same P_e and -u_e, bit for bit.
    */
   inline RiemannState
-  solve_linearized_riemann(const Real p_left,
-                           const Real u_left,
-                           const Real p_right,
-                           const Real u_right,
-                           const Real impedance,
+  solve_linearized_riemann(const Real p_left, const Real u_left, const Real p_right,
+                           const Real u_right, const Real impedance,
                            const Real half_inverse_impedance)
   {
     return {0.5 * (p_left + p_right) + 0.5 * impedance * (u_left - u_right),
@@ -47,14 +44,10 @@ namespace fsi::sph
 
   /** The same with the impedance only (one division more). */
   inline RiemannState
-  solve_linearized_riemann(const Real p_left,
-                           const Real u_left,
-                           const Real p_right,
-                           const Real u_right,
-                           const Real impedance)
+  solve_linearized_riemann(const Real p_left, const Real u_left, const Real p_right,
+                           const Real u_right, const Real impedance)
   {
-    return solve_linearized_riemann(p_left, u_left, p_right, u_right, impedance,
-                                    0.5 / impedance);
+    return solve_linearized_riemann(p_left, u_left, p_right, u_right, impedance, 0.5 / impedance);
   }
 
   /** Slope limiters for the MUSCL reconstruction. */

@@ -62,8 +62,8 @@ namespace fsi::sph
           {
             const Vec2 a = wall.points[i], b = wall.points[i + 1];
             const Real h = prm.moving_wall_panel_length;
-            const long n = (moving && h > 0.) ? std::max(1L, long(std::ceil(norm(b - a) / h - 1e-9)))
-                                              : 1L;
+            const long n =
+              (moving && h > 0.) ? std::max(1L, long(std::ceil(norm(b - a) / h - 1e-9))) : 1L;
             for (long j = 0; j < n; ++j)
               {
                 // The last panel ends exactly on b (no gap at the joint).
@@ -81,17 +81,17 @@ namespace fsi::sph
   void
   Solver::initialize()
   {
-    state.particles = ParticleGenerator(prm).generate();
+    state.particles  = ParticleGenerator(prm).generate();
     candidates_valid = false;
     if (state.particles.n_owned() == 0)
       throw InputError("Fluid blocks", "the fluid blocks contain no particle.");
-    radius_min = *std::min_element(state.particles.radius.begin(), state.particles.radius.end());
-    radius_max = *std::max_element(state.particles.radius.begin(), state.particles.radius.end());
-    verlet_skin = verlet_skin_ratio * radius_max;
+    radius_min    = *std::min_element(state.particles.radius.begin(), state.particles.radius.end());
+    radius_max    = *std::max_element(state.particles.radius.begin(), state.particles.radius.end());
+    verlet_skin   = verlet_skin_ratio * radius_max;
     state.time    = 0.;
     state.n_steps = 0;
     state.n_pairs = 0;
-    times        = PhaseTimes();
+    times         = PhaseTimes();
     reorder_particles();
     for (auto &group : state.loads)
       std::fill(group.begin(), group.end(), PanelLoad());
@@ -112,8 +112,7 @@ namespace fsi::sph
 
 
   void
-  Solver::set_panel_kinematics(const unsigned int                  group,
-                               const std::vector<PanelKinematics> &k)
+  Solver::set_panel_kinematics(const unsigned int group, const std::vector<PanelKinematics> &k)
   {
     state.panels.set_kinematics(group, k);
   }
@@ -308,7 +307,6 @@ namespace fsi::sph
 
 
 
-
   // Every particle loop runs with dynamic chunks: a thread that the OS
   // deschedules (another process on the machine) then delays only its chunk,
   // not a whole static half of the loop. Each iteration writes only its own
@@ -340,9 +338,9 @@ namespace fsi::sph
       throw RuntimeError("step: the time step must be positive and finite");
     if (step_open)
       throw RuntimeError("begin_step: the step begun before was not finished");
-    step_dt           = dt;
-    step_wall_start   = omp_get_wtime();
-    step_phases_start = phase_seconds();
+    step_dt             = dt;
+    step_wall_start     = omp_get_wtime();
+    step_phases_start   = phase_seconds();
     const std::size_t n = state.particles.n_owned();
     x0.assign(state.particles.position.begin(), state.particles.position.begin() + n);
     v0.assign(state.particles.velocity.begin(), state.particles.velocity.begin() + n);
@@ -366,8 +364,8 @@ namespace fsi::sph
   double
   Solver::phase_seconds() const
   {
-    return times.stage_setup + times.ghosts + times.cells + times.gradients + times.interactions
-           + times.alongside;
+    return times.stage_setup + times.ghosts + times.cells + times.gradients + times.interactions +
+           times.alongside;
   }
 
 
@@ -413,7 +411,7 @@ namespace fsi::sph
     if (!step_open)
       throw RuntimeError("finish_step: no step was begun");
     step_open = false;
-    std::exception_ptr task_error;
+    std::exception_ptr          task_error;
     const std::function<void()> guarded = [&]() {
       try
         {
@@ -497,8 +495,9 @@ namespace fsi::sph
         const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
         for (std::size_t i = 0; i < n; ++i)
           bounce_slack[i] = f * state.particles.radius[i];
-        const auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position, state.particles.velocity,
-                                             state.particles.mass, bounce_slack, prm.gravity, n);
+        const auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position,
+                                                   state.particles.velocity, state.particles.mass,
+                                                   bounce_slack, prm.gravity, n);
         if (b.n_bounced > 0)
           {
             state.n_wall_bounces += b.n_bounced;
@@ -517,7 +516,8 @@ namespace fsi::sph
         check = b.deeper_crossing;
       }
     if (check)
-      state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id, n, state.time);
+      state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id,
+                                  n, state.time);
   }
 
 
@@ -531,9 +531,9 @@ namespace fsi::sph
           const std::size_t gk = state.panels.first_panel(g) + k;
           PanelLoad        &l  = state.loads[g][k];
           l.n_averaged         = pressure_count[gk];
-          l.averaged_pressure  = pressure_count[gk] > 0 ? pressure_sum[gk] / pressure_count[gk] : 0.;
-          l.force              = stage_force[gk];
-          l.power_first_stage  = stage_power[gk];
+          l.averaged_pressure = pressure_count[gk] > 0 ? pressure_sum[gk] / pressure_count[gk] : 0.;
+          l.force             = stage_force[gk];
+          l.power_first_stage = stage_power[gk];
         }
   }
 
@@ -574,10 +574,10 @@ namespace fsi::sph
     opt.cutoff_extra = radius_max;
     if (radius_min != radius_max)
       opt.partner_radius = &partner_radius;
-    opt.rho0         = prm.reference_density;
-    opt.c0           = prm.speed_of_sound;
-    const ParticleView fluid{all_x.data(),     all_v.data(), all_rho.data(), all_p.data(),
-                             all_omega.data(), all_R.data(), n};
+    opt.rho0 = prm.reference_density;
+    opt.c0   = prm.speed_of_sound;
+    const ParticleView fluid{
+      all_x.data(), all_v.data(), all_rho.data(), all_p.data(), all_omega.data(), all_R.data(), n};
     state.panels.build_ghosts(geometry, fluid, opt, ghost, first_stage ? &pressure_sum : nullptr,
                               first_stage ? &pressure_count : nullptr, &ghost_scratch);
     if (first_stage && pressure_sum.size() != state.panels.n_panels())
@@ -603,8 +603,8 @@ namespace fsi::sph
   Solver::evaluate_stage(const Real tau, const bool first_stage,
                          const std::function<void()> *team_task)
   {
-    const std::size_t n  = state.particles.n_owned();
-    double            t0 = omp_get_wtime();
+    const std::size_t n   = state.particles.n_owned();
+    double            t0  = omp_get_wtime();
     const auto        lap = [&t0](double &phase) {
       const double t1 = omp_get_wtime();
       phase += t1 - t0;
@@ -654,21 +654,21 @@ namespace fsi::sph
   Solver::diagnostics() const
   {
     Diagnostics d;
-    d.time              = state.time;
-    d.E_P               = state.ledger.E_P;
-    d.E_K               = state.ledger.E_K;
-    d.E_C               = state.ledger.E_C;
-    d.E_V               = state.ledger.E_V;
-    d.E_TOT             = state.ledger.total();
-    d.E_M               = state.ledger.mechanical();
-    d.E_body_fluid      = state.ledger.E_bf;
-    d.closure           = state.ledger.closure();
-    d.n_wall_bounces    = state.n_wall_bounces;
-    d.E_wall_bounces    = state.E_wall_bounces;
-    d.boundary_force    = state.boundary_force;
-    d.n_particles       = state.particles.n_owned();
-    d.n_ghosts          = ghost.size();
-    d.n_steps           = state.n_steps;
+    d.time                = state.time;
+    d.E_P                 = state.ledger.E_P;
+    d.E_K                 = state.ledger.E_K;
+    d.E_C                 = state.ledger.E_C;
+    d.E_V                 = state.ledger.E_V;
+    d.E_TOT               = state.ledger.total();
+    d.E_M                 = state.ledger.mechanical();
+    d.E_body_fluid        = state.ledger.E_bf;
+    d.closure             = state.ledger.closure();
+    d.n_wall_bounces      = state.n_wall_bounces;
+    d.E_wall_bounces      = state.E_wall_bounces;
+    d.boundary_force      = state.boundary_force;
+    d.n_particles         = state.particles.n_owned();
+    d.n_ghosts            = ghost.size();
+    d.n_steps             = state.n_steps;
     d.n_pair_interactions = state.n_pairs;
 
     // Sums over fixed blocks, added in block order (thread independent).
@@ -734,7 +734,7 @@ namespace fsi::sph
     Real num = 0., den = 0.;
     for (std::size_t j = 0; j < state.particles.n_owned(); ++j)
       {
-        const Real R = state.particles.radius[j];
+        const Real R  = state.particles.radius[j];
         const Real r2 = norm_square(point - state.particles.position[j]);
         if (r2 >= R * R)
           continue;

@@ -53,28 +53,29 @@ namespace fsi::sph
   /** Global quantities of the fluid at the current time. */
   struct Diagnostics
   {
-    Real time = 0.;         ///< [s]
-    Real E_P  = 0.;         ///< potential energy from y = 0, eq. (18) [J/m]
-    Real E_K  = 0.;         ///< kinetic energy, eq. (21) [J/m]
-    Real E_C  = 0.;         ///< compressible energy, eq. (26) [J/m]
-    Real E_V  = 0.;         ///< dissipated energy, eq. (27) / (39) [J/m]
-    Real E_TOT = 0.;        ///< E_P + E_K + E_C + E_V, eq. (10) [J/m]
-    Real E_M   = 0.;        ///< E_P + E_K [J/m]
-    Real E_body_fluid = 0.; ///< eq. (29) / (40) integrated [J/m]
-    Real closure = 0.;      ///< (E_TOT - E_TOT(0)) - E_body_fluid, eq. (28) [J/m]
-    Real E_K_state = 0.;    ///< sum 1/2 m v^2 from the particles [J/m]
-    Real E_P_state = 0.;    ///< -sum m g . (x - datum) from the particles [J/m]
-    Real mass = 0.;         ///< sum m_i [kg/m]
-    Vec2 momentum;          ///< sum m_i v_i [kg/s per m]
-    Vec2 boundary_force;    ///< force of the ghosts on the fluid at the first
-                            ///< RK stage of the last step: sum m_i (a_i - g) [N/m]
-    Real v_max   = 0.;      ///< largest particle speed [m/s]
-    Real front_x = 0.;      ///< largest x of a fluid particle [m]
-    std::size_t n_particles = 0;        ///< fluid particles
-    std::size_t n_ghosts    = 0;        ///< ghosts at the last stage
-    unsigned long long n_steps = 0;     ///< RK4 steps taken
-    unsigned long long n_wall_bounces = 0; ///< particles put back from a sliver beyond a wall
-    Real E_wall_bounces = 0.; ///< the energy those bounces gave the fluid, part of E_body_fluid [J/m]
+    Real time         = 0.;                 ///< [s]
+    Real E_P          = 0.;                 ///< potential energy from y = 0, eq. (18) [J/m]
+    Real E_K          = 0.;                 ///< kinetic energy, eq. (21) [J/m]
+    Real E_C          = 0.;                 ///< compressible energy, eq. (26) [J/m]
+    Real E_V          = 0.;                 ///< dissipated energy, eq. (27) / (39) [J/m]
+    Real E_TOT        = 0.;                 ///< E_P + E_K + E_C + E_V, eq. (10) [J/m]
+    Real E_M          = 0.;                 ///< E_P + E_K [J/m]
+    Real E_body_fluid = 0.;                 ///< eq. (29) / (40) integrated [J/m]
+    Real closure      = 0.;                 ///< (E_TOT - E_TOT(0)) - E_body_fluid, eq. (28) [J/m]
+    Real E_K_state    = 0.;                 ///< sum 1/2 m v^2 from the particles [J/m]
+    Real E_P_state    = 0.;                 ///< -sum m g . (x - datum) from the particles [J/m]
+    Real mass         = 0.;                 ///< sum m_i [kg/m]
+    Vec2 momentum;                          ///< sum m_i v_i [kg/s per m]
+    Vec2 boundary_force;                    ///< force of the ghosts on the fluid at the first
+                                            ///< RK stage of the last step: sum m_i (a_i - g) [N/m]
+    Real               v_max          = 0.; ///< largest particle speed [m/s]
+    Real               front_x        = 0.; ///< largest x of a fluid particle [m]
+    std::size_t        n_particles    = 0;  ///< fluid particles
+    std::size_t        n_ghosts       = 0;  ///< ghosts at the last stage
+    unsigned long long n_steps        = 0;  ///< RK4 steps taken
+    unsigned long long n_wall_bounces = 0;  ///< particles put back from a sliver beyond a wall
+    Real               E_wall_bounces =
+      0.; ///< the energy those bounces gave the fluid, part of E_body_fluid [J/m]
     unsigned long long n_pair_interactions = 0; ///< ordered pairs (i, j), r_ij < R_ij,
                                                 ///< over all stages since the start
   };
@@ -254,16 +255,16 @@ namespace fsi::sph
      * as one such member, so that a saved state cannot miss a field. */
     struct State
     {
-      ParticleSet                         particles;
-      PanelBoundary                       panels;
-      EnergyLedger                        ledger;
-      Real                                time    = 0.; ///< [s]
-      unsigned long long                  n_steps = 0;  ///< RK4 steps taken
-      unsigned long long                  n_pairs = 0;  ///< pair interactions, all stages
+      ParticleSet        particles;
+      PanelBoundary      panels;
+      EnergyLedger       ledger;
+      Real               time    = 0.; ///< [s]
+      unsigned long long n_steps = 0;  ///< RK4 steps taken
+      unsigned long long n_pairs = 0;  ///< pair interactions, all stages
       /** Force of the ghosts on the fluid at the first stage of the last step [N/m]. */
       Vec2                                boundary_force;
-      std::vector<std::vector<PanelLoad>> loads;        ///< per panel group, per panel
-      unsigned long long                  n_wall_bounces = 0; ///< see Diagnostics
+      std::vector<std::vector<PanelLoad>> loads;               ///< per panel group, per panel
+      unsigned long long                  n_wall_bounces = 0;  ///< see Diagnostics
       Real                                E_wall_bounces = 0.; ///< see Diagnostics [J/m]
     };
 
@@ -441,9 +442,9 @@ namespace fsi::sph
 
     State state;
 
-    std::vector<Real>  bounce_slack;
-    Real               radius_min   = 0.;
-    Real               radius_max   = 0.;
+    std::vector<Real> bounce_slack;
+    Real              radius_min = 0.;
+    Real              radius_max = 0.;
 
     // Runge-Kutta state: start of step, accumulated slopes, stage state.
     std::vector<Vec2> x0, v0, dx_acc, dv_acc;
@@ -452,16 +453,16 @@ namespace fsi::sph
     std::vector<Real> rhos;
 
     // Stage data of fluid [0, n) and ghosts [n, n + n_ghosts).
-    std::vector<Vec2> all_x, all_v, grad_rho, grad_p;
-    std::vector<Mat2> grad_v;
-    std::vector<Real> all_rho, all_p, all_omega, all_R, all_inv_R;
-    std::vector<Vec2> accel;
-    std::vector<Real> drho;
-    GhostSet          ghost;
+    std::vector<Vec2>     all_x, all_v, grad_rho, grad_p;
+    std::vector<Mat2>     grad_v;
+    std::vector<Real>     all_rho, all_p, all_omega, all_R, all_inv_R;
+    std::vector<Vec2>     accel;
+    std::vector<Real>     drho;
+    GhostSet              ghost;
     std::vector<GhostSet> ghost_scratch; ///< per-block ghost buffers, reused
-    CellList          cells;       ///< fluid particles, at the last candidate build
-    CellList          ghost_cells; ///< ghosts of the stage
-    NeighborList      neighbors;   ///< exact neighbours of the stage
+    CellList              cells;         ///< fluid particles, at the last candidate build
+    CellList              ghost_cells;   ///< ghosts of the stage
+    NeighborList          neighbors;     ///< exact neighbours of the stage
     // Verlet candidates: fluid pairs with r_ij < R_ij + verlet_skin at the
     // positions x_verlet; exact while no particle has moved by skin/2.
     NeighborList      candidates;
@@ -472,15 +473,15 @@ namespace fsi::sph
      * reach R_i + 2 s_i. */
     std::vector<Real> verlet_skin_i;
     std::vector<Real> verlet_reach;
-    Real              step_dt = 0.; ///< the time step being taken [s]
-    bool              step_open = false; ///< between begin_step() and finish_step()
-    double            step_wall_start   = 0.; ///< wall clock at begin_step() [s]
-    double            step_phases_start = 0.; ///< phase_seconds() at begin_step() [s]
-    std::vector<Vec2> step_force_sum; ///< per panel, sum of RK4 weight x stage force
-    std::vector<Real> step_power_sum; ///< per panel, sum of RK4 weight x stage power
+    Real              step_dt           = 0.;    ///< the time step being taken [s]
+    bool              step_open         = false; ///< between begin_step() and finish_step()
+    double            step_wall_start   = 0.;    ///< wall clock at begin_step() [s]
+    double            step_phases_start = 0.;    ///< phase_seconds() at begin_step() [s]
+    std::vector<Vec2> step_force_sum;            ///< per panel, sum of RK4 weight x stage force
+    std::vector<Real> step_power_sum;            ///< per panel, sum of RK4 weight x stage power
     /** Per fluid particle, the largest radius among its candidates and itself
      * (mixed radii: the reach of its ghosts). */
-    std::vector<Real> partner_radius;
+    std::vector<Real>          partner_radius;
     std::vector<PanelGeometry> geometry;
 
     // Symmetric interaction sweep (solver_sweeps.cc): per block, one past
@@ -491,17 +492,17 @@ namespace fsi::sph
     std::vector<PairSums>    mirror_sums, own_sums;
 
     // Per-block partial sums, reduced in block order.
-    std::vector<EnergyRates> block_rates;
-    std::vector<Vec2>        block_force;       ///< n_blocks x n_panels
-    std::vector<Real>        block_power;       ///< n_blocks x n_panels
-    std::vector<Vec2>        block_boundary;    ///< n_blocks
-    EnergyRates              stage_rates;
-    std::vector<Vec2>        stage_force;       ///< per panel
-    std::vector<Real>        stage_power;       ///< per panel
-    std::vector<Real>        pressure_sum;
+    std::vector<EnergyRates>   block_rates;
+    std::vector<Vec2>          block_force;    ///< n_blocks x n_panels
+    std::vector<Real>          block_power;    ///< n_blocks x n_panels
+    std::vector<Vec2>          block_boundary; ///< n_blocks
+    EnergyRates                stage_rates;
+    std::vector<Vec2>          stage_force; ///< per panel
+    std::vector<Real>          stage_power; ///< per panel
+    std::vector<Real>          pressure_sum;
     std::vector<std::uint32_t> pressure_count;
 
-    PhaseTimes                          times;
+    PhaseTimes times;
   };
 } // namespace fsi::sph
 

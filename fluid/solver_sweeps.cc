@@ -165,20 +165,19 @@ namespace fsi::sph
     const std::size_t n = state.particles.n_owned();
     if (all_x.size() == n)
       return;
-    constexpr Real    behind    = 0.5;
-    const bool        open_ends = prm.open_wall_ends();
-    const Vec2        xi        = all_x[i];
-    const Real        Ri        = all_R[i];
-    const auto take_ghosts = [&](const std::uint32_t k0, const std::uint32_t k1) {
+    constexpr Real behind      = 0.5;
+    const bool     open_ends   = prm.open_wall_ends();
+    const Vec2     xi          = all_x[i];
+    const Real     Ri          = all_R[i];
+    const auto     take_ghosts = [&](const std::uint32_t k0, const std::uint32_t k1) {
       for (std::uint32_t k = k0; k < k1; ++k)
         {
           const std::uint32_t g   = ghost_cells.sorted[k];
           const auto          j   = static_cast<ParticleIndex>(n + g);
           const Real          Rij = 0.5 * (Ri + all_R[j]);
-          if (norm_square(xi - all_x[j]) < Rij * Rij
-              && (ghost.panel_b[g] >= 0
-                  || PanelBoundary::sees_ghost(geometry, ghost.panel_a[g], xi, behind * Ri,
-                                               open_ends)))
+          if (norm_square(xi - all_x[j]) < Rij * Rij &&
+              (ghost.panel_b[g] >= 0 ||
+               PanelBoundary::sees_ghost(geometry, ghost.panel_a[g], xi, behind * Ri, open_ends)))
             list.push_back(j);
         }
     };
@@ -208,14 +207,13 @@ namespace fsi::sph
     // A = sum_j grad_i W_ij (x_j - x_i)^T omega_j and the gradient sums of
     // the density or of pressure and velocity.
     thread_local std::vector<std::size_t> wide; // see widen()
-    const Vec2 *X = all_x.data(), *V = all_v.data();
-    const Real *RR = all_R.data(), *RHO = all_rho.data(), *P = all_p.data(),
-               *W  = all_omega.data();
-    const Vec2           xi = X[i], vi = V[i];
-    const Real           Ri = RR[i], inv_Ri = all_inv_R[i], rhoi = RHO[i], p_i = P[i];
-    Real                 axx = 0., axy = 0., ayx = 0., ayy = 0.;
-    Real                 s0x = 0., s0y = 0., s1x = 0., s1y = 0., s2x = 0., s2y = 0.;
-    const std::ptrdiff_t nl = widen(list, static_cast<std::ptrdiff_t>(n_list), i, wide);
+    const Vec2                           *X = all_x.data(), *V = all_v.data();
+    const Real *RR = all_R.data(), *RHO = all_rho.data(), *P = all_p.data(), *W = all_omega.data();
+    const Vec2  xi = X[i], vi = V[i];
+    const Real  Ri = RR[i], inv_Ri = all_inv_R[i], rhoi = RHO[i], p_i = P[i];
+    Real        axx = 0., axy = 0., ayx = 0., ayy = 0.;
+    Real        s0x = 0., s0y = 0., s1x = 0., s1y = 0., s2x = 0., s2y = 0.;
+    const std::ptrdiff_t     nl = widen(list, static_cast<std::ptrdiff_t>(n_list), i, wide);
     const std::size_t *const jl = wide.data();
 #pragma omp simd reduction(+ : axx, axy, ayx, ayy, s0x, s0y, s1x, s1y, s2x, s2y)
     for (std::ptrdiff_t k = 0; k < nl; ++k)
@@ -231,9 +229,9 @@ namespace fsi::sph
             inv_Rij       = (Rj == Ri) ? inv_Ri : 2. / (Ri + Rj);
           }
         const Vec2 G =
-          (WendlandC2Kernel::gradient_factor_from_distance(std::sqrt(norm_square(xij)), inv_Rij)
-           * W[j])
-          * xij;
+          (WendlandC2Kernel::gradient_factor_from_distance(std::sqrt(norm_square(xij)), inv_Rij) *
+           W[j]) *
+          xij;
         axx -= G.x * xij.x;
         axy -= G.x * xij.y;
         ayx -= G.y * xij.x;
@@ -268,7 +266,7 @@ namespace fsi::sph
       {
         grad_p[i]     = L * Vec2(s0x, s0y);
         const Vec2 gx = L * Vec2(s1x, s1y), gy = L * Vec2(s2x, s2y);
-        grad_v[i]     = {gx.x, gx.y, gy.x, gy.y};
+        grad_v[i] = {gx.x, gx.y, gy.x, gy.y};
       }
   }
 
@@ -304,21 +302,27 @@ namespace fsi::sph
 
 
 
-  template void Solver::neighbor_sweep<true, true, false>();
-  template void Solver::neighbor_sweep<true, false, false>();
-  template void Solver::neighbor_sweep<false, false, false>();
-  template void Solver::neighbor_sweep<true, true, true>();
-  template void Solver::neighbor_sweep<true, false, true>();
-  template void Solver::neighbor_sweep<false, false, true>();
+  template void
+  Solver::neighbor_sweep<true, true, false>();
+  template void
+  Solver::neighbor_sweep<true, false, false>();
+  template void
+  Solver::neighbor_sweep<false, false, false>();
+  template void
+  Solver::neighbor_sweep<true, true, true>();
+  template void
+  Solver::neighbor_sweep<true, false, true>();
+  template void
+  Solver::neighbor_sweep<false, false, true>();
 
 
 
   PairFields
   Solver::pair_fields() const
   {
-    return {all_x.data(),     all_v.data(),   grad_rho.data(),  grad_p.data(),
-            grad_v.data(),    all_p.data(),   all_rho.data(),   all_omega.data(),
-            all_R.data(),     all_inv_R.data(), prm.speed_of_sound, prm.reference_density,
+    return {all_x.data(),   all_v.data(),     grad_rho.data(),    grad_p.data(),
+            grad_v.data(),  all_p.data(),     all_rho.data(),     all_omega.data(),
+            all_R.data(),   all_inv_R.data(), prm.speed_of_sound, prm.reference_density,
             prm.delta_delta};
   }
 
@@ -374,8 +378,8 @@ namespace fsi::sph
         // Loaded once here: read inside the pair loop they were gathered at
         // every vector of pairs.
         const ParticleI part_i = pair.particle_i(i);
-        PairSums       sums = fluid_pairs(pair, part_i, i, base, buffer, alpha);
-        const Real     boundary_power =
+        PairSums        sums   = fluid_pairs(pair, part_i, i, base, buffer, alpha);
+        const Real      boundary_power =
           ghost_pairs(pair, part_i, i, panel_force, panel_power, alpha_w, sums);
         own_sums[i] = sums;
         rates.body_fluid += part_i.omega * boundary_power; // eq. (29) / (40)
@@ -398,9 +402,9 @@ namespace fsi::sph
     Real fx = 0., fy = 0., drho_i = 0., dissipation = 0.;
 
     // Fluid neighbours j > i, both sides of each pair.
-    const ParticleIndex *jb = neighbors.upper(i), *js = neighbors.split(i);
-    const std::ptrdiff_t nu = js - jb;
-    const std::ptrdiff_t nf = widen(jb, nu, i, wide);
+    const ParticleIndex     *jb = neighbors.upper(i), *js = neighbors.split(i);
+    const std::ptrdiff_t     nu = js - jb;
+    const std::ptrdiff_t     nf = widen(jb, nu, i, wide);
     const std::size_t *const jw = wide.data();
     if (j_fx.size() < static_cast<std::size_t>(nf))
       {
@@ -460,12 +464,12 @@ namespace fsi::sph
         sums.fy += t.force_factor * wj * t.G.y;
         sums.drho += t.drho;
         sums.dissipation += t.dissipation;
-        const Vec2        vj = all_v[j];
-        const Real        pj = all_p[j];
-        const std::size_t gi = j - n;
-        const Real        pair_power =
-          (-(part_i.p * dot(vj, t.G) + pj * dot(part_i.v, t.G)) + 0.5 * t.visc * dot(vj + part_i.v, t.G)) *
-          wj;
+        const Vec2        vj         = all_v[j];
+        const Real        pj         = all_p[j];
+        const std::size_t gi         = j - n;
+        const Real        pair_power = (-(part_i.p * dot(vj, t.G) + pj * dot(part_i.v, t.G)) +
+                                 0.5 * t.visc * dot(vj + part_i.v, t.G)) *
+                                wj;
         boundary_power += pair_power;
         const Vec2 f_on_body = (-t.force_factor * part_i.omega * wj) * t.G;
         const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
@@ -524,10 +528,10 @@ namespace fsi::sph
         const Vec2 ai = Vec2(s.fx, s.fy) / rhoi + g; // eq. (13) / (33)
         accel[i]      = ai;
         drho[i]       = s.drho;
-        rates.potential += -mi * dot(vi, g);                  // eq. (18)
-        rates.kinetic += mi * dot(vi, ai);                    // eq. (21)
-        rates.compressible += wi * all_p[i] / rhoi * s.drho;  // eq. (26)
-        rates.viscous += wi * s.dissipation;                  // eq. (27) / (39)
+        rates.potential += -mi * dot(vi, g);                 // eq. (18)
+        rates.kinetic += mi * dot(vi, ai);                   // eq. (21)
+        rates.compressible += wi * all_p[i] / rhoi * s.drho; // eq. (26)
+        rates.viscous += wi * s.dissipation;                 // eq. (27) / (39)
         if (first_stage)
           boundary += (wi * rhoi) * (ai - g);
       }
@@ -570,12 +574,11 @@ namespace fsi::sph
     // radii (equal radii: R_ij = R_i without a division).
     const PairFields f       = pair_fields();
     const bool       uniform = (radius_min == radius_max);
-    const auto       run     = [&](const auto &pair) {
-      interaction_sweep(pair, first_stage, team_task);
-    };
+    const auto run     = [&](const auto &pair) { interaction_sweep(pair, first_stage, team_task); };
     const auto riemann = [&](auto muscl, auto limiter, auto equal_radii) {
-      run(RiemannPair<decltype(muscl)::value, decltype(limiter)::value,
-                      decltype(equal_radii)::value>(f));
+      run(
+        RiemannPair<decltype(muscl)::value, decltype(limiter)::value, decltype(equal_radii)::value>(
+          f));
     };
     using minmod   = std::integral_constant<Limiter, Limiter::minmod>;
     using van_leer = std::integral_constant<Limiter, Limiter::van_leer>;

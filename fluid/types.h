@@ -43,7 +43,8 @@ namespace fsi::sph
     constexpr Vec2(const Real x_, const Real y_)
       : x(x_)
       , y(y_)
-    {}
+    {
+    }
 
     constexpr Vec2 &
     operator+=(const Vec2 &b)
@@ -157,9 +158,7 @@ namespace fsi::sph
   constexpr Mat2
   operator*(const Mat2 &a, const Mat2 &b)
   {
-    return {a.xx * b.xx + a.xy * b.yx,
-            a.xx * b.xy + a.xy * b.yy,
-            a.yx * b.xx + a.yy * b.yx,
+    return {a.xx * b.xx + a.xy * b.yx, a.xx * b.xy + a.xy * b.yy, a.yx * b.xx + a.yy * b.yx,
             a.yx * b.xy + a.yy * b.yy};
   }
   /** Transpose. */
@@ -178,10 +177,7 @@ namespace fsi::sph
   constexpr Mat2
   reflection(const Vec2 &n)
   {
-    return {1. - 2. * n.x * n.x,
-            -2. * n.x * n.y,
-            -2. * n.y * n.x,
-            1. - 2. * n.y * n.y};
+    return {1. - 2. * n.x * n.x, -2. * n.x * n.y, -2. * n.y * n.x, 1. - 2. * n.y * n.y};
   }
 
   /** A read-only view of the fields of particles [0, n) in structure-of-arrays

@@ -42,7 +42,7 @@ namespace fsi::structure
             }
         for (int j = 0; j < n && banded; ++j)
           {
-            double *const Lj = &band[j * w];   // Lj[k - j + kd] = L(j, k)
+            double *const Lj = &band[j * w]; // Lj[k - j + kd] = L(j, k)
             const int     k0 = std::max(0, j - kd);
             // diagonal: L(j,j) = sqrt(A(j,j) - sum_k L(j,k)^2)
             double d = Lj[kd];
@@ -50,16 +50,16 @@ namespace fsi::structure
               d -= Lj[k - j + kd] * Lj[k - j + kd];
             if (!(d > 0.))
               {
-                banded = false;   // not positive definite: sparse LU below
+                banded = false; // not positive definite: sparse LU below
                 break;
               }
-            d         = std::sqrt(d);
-            Lj[kd]    = d;
+            d                = std::sqrt(d);
+            Lj[kd]           = d;
             const double inv = 1. / d;
             const int    i1  = std::min(n - 1, j + kd);
             for (int i = j + 1; i <= i1; ++i)
               {
-                double *const Li = &band[i * w];   // Li[k - i + kd] = L(i, k)
+                double *const Li = &band[i * w]; // Li[k - i + kd] = L(i, k)
                 const int     ks = std::max(0, i - kd);
                 double        s  = Li[j - i + kd];
                 const double *a  = &Li[ks - i + kd];

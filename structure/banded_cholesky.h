@@ -24,20 +24,30 @@ namespace fsi::structure
   {
   public:
     /** Factorizes @p matrix (symmetric); falls back to UMFPACK if it is not positive definite. */
-    void factorize(const dealii::SparseMatrix<double> &matrix);
+    void
+    factorize(const dealii::SparseMatrix<double> &matrix);
 
     /** Solves in place. */
-    void solve(dealii::Vector<double> &rhs) const;
+    void
+    solve(dealii::Vector<double> &rhs) const;
 
     /** True when the last factorization used the band Cholesky path. */
-    bool is_banded() const { return banded; }
+    bool
+    is_banded() const
+    {
+      return banded;
+    }
 
-    unsigned int bandwidth() const { return kd; }
+    unsigned int
+    bandwidth() const
+    {
+      return kd;
+    }
 
   private:
     bool                        banded = false;
     int                         n = 0, kd = 0;
-    std::vector<double>         band;   ///< L by rows: row i holds L(i, i-kd .. i)
+    std::vector<double>         band; ///< L by rows: row i holds L(i, i-kd .. i)
     dealii::SparseDirectUMFPACK fallback;
   };
 } // namespace fsi::structure

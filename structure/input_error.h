@@ -31,7 +31,8 @@ namespace fsi
     InputError(const std::string &path, const std::string &message)
       : std::runtime_error(message)
       , entry_path(path)
-    {}
+    {
+    }
 
     /** The entry's path, "/"-separated. */
     const std::string &

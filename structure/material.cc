@@ -28,7 +28,8 @@ namespace fsi::structure
   LinearElastic::LinearElastic(const double E, const double nu)
     : lambda(E * nu / ((1. + nu) * (1. - 2. * nu)))
     , mu(E / (2. * (1. + nu)))
-  {}
+  {
+  }
 
 
 
@@ -59,7 +60,8 @@ namespace fsi::structure
   StVenantKirchhoff::StVenantKirchhoff(const double E, const double nu)
     : lambda(E * nu / ((1. + nu) * (1. - 2. * nu)))
     , mu(E / (2. * (1. + nu)))
-  {}
+  {
+  }
 
 
 
@@ -77,7 +79,7 @@ namespace fsi::structure
       for (unsigned int j = 0; j < 2; ++j)
         S[i][j] = lambda * trE * delta(i, j) + 2. * mu * E[i][j];
     out.P      = F * S;
-    out.P33    = lambda * trE;   // S33 with F33 = 1, E33 = 0
+    out.P33    = lambda * trE; // S33 with F33 = 1, E33 = 0
     out.energy = 0.5 * lambda * trE * trE + mu * scalar_product(E, E);
     if (tangent)
       {
@@ -98,7 +100,8 @@ namespace fsi::structure
     : c10(c10)
     , c01(c01)
     , kappa(kappa)
-  {}
+  {
+  }
 
 
 
@@ -109,7 +112,8 @@ namespace fsi::structure
     , kappa(kappa)
     , fit(fit)
     , curve_file(curve_file)
-  {}
+  {
+  }
 
 
 
@@ -140,12 +144,12 @@ namespace fsi::structure
   MooneyRivlin::evaluate(const Tensor2 &F, MaterialResponse &out, const bool tangent) const
   {
     // Plane strain: the 3D gradient is diag(F, 1). Invariants include the 33 terms.
-    const double  J  = determinant(F);
-    const Tensor2 G  = transpose(invert(F));   // F^{-T}, in-plane block (G33 = 1)
-    const Tensor2 C  = transpose(F) * F;
-    const double  I1 = trace(C) + 1.;
+    const double  J    = determinant(F);
+    const Tensor2 G    = transpose(invert(F)); // F^{-T}, in-plane block (G33 = 1)
+    const Tensor2 C    = transpose(F) * F;
+    const double  I1   = trace(C) + 1.;
     const double  trC2 = scalar_product(C, C) + 1.;
-    const double  I2 = 0.5 * (I1 * I1 - trC2);
+    const double  I2   = 0.5 * (I1 * I1 - trC2);
     const double  Jm23 = std::pow(J, -2. / 3.);
     const double  Jm43 = Jm23 * Jm23;
 
@@ -153,9 +157,9 @@ namespace fsi::structure
     //                             P2 = 2 C01 J^{-4/3} (H - 2/3 I2 G),  H = I1 F - F C
     const Tensor2 FC = F * C;
     const Tensor2 H  = I1 * F - FC;
-    out.P   = 2. * c10 * Jm23 * (F - (I1 / 3.) * G) + 2. * c01 * Jm43 * (H - (2. / 3.) * I2 * G);
+    out.P = 2. * c10 * Jm23 * (F - (I1 / 3.) * G) + 2. * c01 * Jm43 * (H - (2. / 3.) * I2 * G);
     // 33 component: F33 = G33 = 1, H33 = I1 - C33 = I1 - 1
-    out.P33 = 2. * c10 * Jm23 * (1. - I1 / 3.) + 2. * c01 * Jm43 * ((I1 - 1.) - (2. / 3.) * I2);
+    out.P33    = 2. * c10 * Jm23 * (1. - I1 / 3.) + 2. * c01 * Jm43 * ((I1 - 1.) - (2. / 3.) * I2);
     out.energy = c10 * (Jm23 * I1 - 3.) + c01 * (Jm43 * I2 - 3.);
 
     if (!tangent)
@@ -166,7 +170,7 @@ namespace fsi::structure
         for (unsigned int k = 0; k < 2; ++k)
           for (unsigned int l = 0; l < 2; ++l)
             {
-              const double dGij = -G[i][l] * G[k][j];   // d G_ij / d F_kl
+              const double dGij = -G[i][l] * G[k][j]; // d G_ij / d F_kl
               // neo-Hookean part
               const double a1 = -(2. / 3.) * G[k][l] * (F[i][j] - (I1 / 3.) * G[i][j]) +
                                 delta(i, k) * delta(j, l) - (2. / 3.) * F[k][l] * G[i][j] -
@@ -196,7 +200,7 @@ namespace fsi::structure
     std::unique_ptr<Material>
     create_rubber(const MaterialParameters &p)
     {
-      using Model = MaterialParameters::Model;
+      using Model                 = MaterialParameters::Model;
       double                  c10 = p.c10, c01 = p.c01;
       std::optional<CurveFit> fit;
       switch (p.constants_from)
@@ -226,8 +230,8 @@ namespace fsi::structure
       if (!(c10 + c01 > 0.) || c10 < 0. || c01 < 0.)
         throw InputError("Material/C10",
                          "C10 and C01 must be non-negative with C10 + C01 > 0 (got C10 = " +
-                           dealii::Utilities::to_string(c10) + ", C01 = " +
-                           dealii::Utilities::to_string(c01) + ")");
+                           dealii::Utilities::to_string(c10) +
+                           ", C01 = " + dealii::Utilities::to_string(c01) + ")");
       const double kappa = bulk_modulus(2. * (c10 + c01), p.poisson_ratio);
       if (fit)
         return std::make_unique<MooneyRivlin>(c10, c01, kappa, *fit, p.curve_file);
@@ -269,12 +273,12 @@ namespace fsi::structure
     else
       {
         const double J = determinant(F);
-        s   = (1. / J) * P * transpose(F);
-        s33 = P33 / J;
+        s              = (1. / J) * P * transpose(F);
+        s33            = P33 / J;
       }
     const double sxx = s[0][0], syy = s[1][1], sxy = 0.5 * (s[0][1] + s[1][0]);
-    return std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - s33) * (syy - s33) +
-                            (s33 - sxx) * (s33 - sxx)) +
-                     3. * sxy * sxy);
+    return std::sqrt(
+      0.5 * ((sxx - syy) * (sxx - syy) + (syy - s33) * (syy - s33) + (s33 - sxx) * (s33 - sxx)) +
+      3. * sxy * sxy);
   }
 } // namespace fsi::structure

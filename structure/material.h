@@ -29,10 +29,11 @@ namespace fsi::structure
   /** What a law returns at one point. */
   struct MaterialResponse
   {
-    double  energy = 0.;   ///< strain energy density per reference volume [J/m^3] (isochoric part for mixed laws)
-    Tensor2 P;             ///< in-plane first Piola-Kirchhoff stress [Pa]
-    double  P33 = 0.;      ///< out-of-plane first Piola-Kirchhoff stress [Pa]
-    Tensor4 A;             ///< dP/dF [Pa]
+    double energy =
+      0.; ///< strain energy density per reference volume [J/m^3] (isochoric part for mixed laws)
+    Tensor2 P;        ///< in-plane first Piola-Kirchhoff stress [Pa]
+    double  P33 = 0.; ///< out-of-plane first Piola-Kirchhoff stress [Pa]
+    Tensor4 A;        ///< dP/dF [Pa]
   };
 
 
@@ -75,7 +76,8 @@ namespace fsi::structure
     /** Writes the law's constants (one line each, indented) to the log. */
     virtual void
     describe(std::ostream & /*log*/) const
-    {}
+    {
+    }
   };
 
 
@@ -139,8 +141,8 @@ namespace fsi::structure
 
   private:
     double                  c10, c01, kappa;
-    std::optional<CurveFit> fit;          ///< when fitted to a uniaxial curve
-    std::string             curve_file;   ///< the curve fitted
+    std::optional<CurveFit> fit;        ///< when fitted to a uniaxial curve
+    std::string             curve_file; ///< the curve fitted
   };
 
 

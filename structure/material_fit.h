@@ -17,10 +17,10 @@ namespace fsi::structure
 
   struct CurveFit
   {
-    double c10;              ///< [Pa]
-    double c01;              ///< [Pa], 0 for neo-Hookean
-    double rms_error;        ///< [Pa] root mean square of the residual
-    double relative_error;   ///< rms_error / max |nominal stress|
+    double c10;            ///< [Pa]
+    double c01;            ///< [Pa], 0 for neo-Hookean
+    double rms_error;      ///< [Pa] root mean square of the residual
+    double relative_error; ///< rms_error / max |nominal stress|
   };
 
   /** Reads "stretch, nominal stress" rows; skips '#' comments and a header row. */

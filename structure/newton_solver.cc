@@ -12,7 +12,8 @@ namespace fsi::structure
 {
   NewtonSolver::NewtonSolver(const NonlinearSolverParameters &prm)
     : prm(prm)
-  {}
+  {
+  }
 
 
 
@@ -26,8 +27,8 @@ namespace fsi::structure
 
 
   NewtonSolver::Result
-  NewtonSolver::solve(const Problem &problem, dealii::Vector<double> &u,
-                      dealii::Vector<double> &du, const bool linear, const std::string &step) const
+  NewtonSolver::solve(const Problem &problem, dealii::Vector<double> &u, dealii::Vector<double> &du,
+                      const bool linear, const std::string &step) const
   {
     dealii::Vector<double> r(u.size());
     double                 r0 = 0., rnorm = 0., r_last = 0.;
@@ -36,9 +37,9 @@ namespace fsi::structure
         const double forces = problem.residual(it, r);
         rnorm               = r.l2_norm();
         r0                  = std::max({r0, rnorm, forces});
-        if ((linear && it == 1) || rnorm <= prm.absolute_tolerance
-            || rnorm <= prm.relative_tolerance * r0
-            || (it > 1 && du.linfty_norm() <= prm.displacement_tolerance))
+        if ((linear && it == 1) || rnorm <= prm.absolute_tolerance ||
+            rnorm <= prm.relative_tolerance * r0 ||
+            (it > 1 && du.linfty_norm() <= prm.displacement_tolerance))
           return {it, rnorm};
         if (it >= prm.max_iterations)
           {

@@ -34,10 +34,10 @@ namespace fsi::structure
     /** dt of the effective matrix in the factorization (K once per dt for
      * the linear law, the kept tangent of modified Newton), -1 when it holds
      * another matrix. */
-    double factorized_dt = -1.;
+    double factorized_dt          = -1.;
     bool   linear_stiffness_ready = false; ///< the linear law's K is assembled
-    bool   tangent_at_u = false;           ///< the stiffness is the tangent at u
-    bool   force_at_u   = false;           ///< f_int and the elastic energy are those at u
+    bool   tangent_at_u           = false; ///< the stiffness is the tangent at u
+    bool   force_at_u             = false; ///< f_int and the elastic energy are those at u
 
     /** After a failed evaluation or step: nothing at u is known. */
     void
@@ -73,7 +73,7 @@ namespace fsi::structure
       /** Whether to build and factorize J before the solve of iteration
        * @p it (@p rnorm its residual, @p r_last the previous one). */
       std::function<bool(unsigned int it, double rnorm, double r_last)> jacobian_is_stale;
-      std::function<void()> setup_jacobian;
+      std::function<void()>                                             setup_jacobian;
       /** @p x = J^{-1} x, 0 on constrained dofs. */
       std::function<void(dealii::Vector<double> &x)> solve_with_jacobian;
       /** Before NewtonFailure is thrown: back to the start of the step. */

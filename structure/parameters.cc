@@ -74,15 +74,16 @@ namespace fsi::structure
 
     /** Checks that a "f1; f2" vector function of (x, y[, t]) parses. */
     void
-    check_vector_function(const std::string &expr, const std::string &vars, const std::string &entry)
+    check_vector_function(const std::string &expr, const std::string &vars,
+                          const std::string &entry)
     {
       const auto parts = dealii::Utilities::split_string_list(expr, ';');
       if (parts.size() != 2)
         throw InputError(entry,
                          "expected two ';'-separated component expressions, got '" + expr + "'");
       if (!expression_parses(expr, 2, vars))
-        throw InputError(entry, "cannot parse the expression '" + expr + "' (variables: " + vars +
-                                  ")");
+        throw InputError(entry,
+                         "cannot parse the expression '" + expr + "' (variables: " + vars + ")");
     }
   } // namespace
 
@@ -143,18 +144,19 @@ namespace fsi::structure
   MeshParameters::parse_parameters(ParameterHandler &prm, const std::string &input_dir)
   {
     prm.enter_subsection("Mesh");
-    const std::string t = prm.get("Type");
-    type     = (t == "rectangle") ? Type::rectangle :
-               (t == "quadrilateral") ? Type::quadrilateral : Type::gmsh;
-    length   = prm.get_double("Length");
-    thickness = prm.get_double("Thickness");
-    n_along  = prm.get_integer("Subdivisions along length");
-    n_across = prm.get_integer("Subdivisions across thickness");
-    origin   = Tools::Convert<Point>::to_value(prm.get("Origin"));
-    rotation_deg = prm.get_double("Rotation angle");
+    const std::string t      = prm.get("Type");
+    type                     = (t == "rectangle")       ? Type::rectangle
+                               : (t == "quadrilateral") ? Type::quadrilateral
+                                                        : Type::gmsh;
+    length                   = prm.get_double("Length");
+    thickness                = prm.get_double("Thickness");
+    n_along                  = prm.get_integer("Subdivisions along length");
+    n_across                 = prm.get_integer("Subdivisions across thickness");
+    origin                   = Tools::Convert<Point>::to_value(prm.get("Origin"));
+    rotation_deg             = prm.get_double("Rotation angle");
     const auto corner_points = Tools::Convert<Points>::to_value(prm.get("Corners"));
-    file = resolve(prm.get("File"), input_dir);
-    boundary_names = Tools::Convert<NamedIds>::to_value(prm.get("Boundary names"));
+    file                     = resolve(prm.get("File"), input_dir);
+    boundary_names           = Tools::Convert<NamedIds>::to_value(prm.get("Boundary names"));
     prm.leave_subsection();
 
     if (n_along == 0)
@@ -171,7 +173,7 @@ namespace fsi::structure
       {
         if (corner_points.size() != 4)
           throw InputError("Mesh/Corners", "expected four corners 'x, y' separated by ';'");
-        corners = corner_points;
+        corners      = corner_points;
         double area2 = 0.;
         for (unsigned int i = 0; i < 4; ++i)
           {
@@ -234,33 +236,37 @@ namespace fsi::structure
   MaterialParameters::parse_parameters(ParameterHandler &prm, const std::string &input_dir)
   {
     prm.enter_subsection("Material");
-    const std::string m = prm.get("Model");
-    model = (m == "linear elastic")        ? Model::linear_elastic :
-            (m == "St Venant-Kirchhoff")   ? Model::st_venant_kirchhoff :
-            (m == "neo-Hookean")           ? Model::neo_hookean : Model::mooney_rivlin;
-    density       = prm.get_double("Density");
-    young_modulus = prm.get_double("Young's modulus");
-    poisson_ratio = prm.get_double("Poisson's ratio");
+    const std::string m  = prm.get("Model");
+    model                = (m == "linear elastic")        ? Model::linear_elastic
+                           : (m == "St Venant-Kirchhoff") ? Model::st_venant_kirchhoff
+                           : (m == "neo-Hookean")         ? Model::neo_hookean
+                                                          : Model::mooney_rivlin;
+    density              = prm.get_double("Density");
+    young_modulus        = prm.get_double("Young's modulus");
+    poisson_ratio        = prm.get_double("Poisson's ratio");
     const std::string cf = prm.get("Constants from");
-    constants_from = (cf == "Young's modulus") ? ConstantsFrom::young_modulus :
-                     (cf == "coefficients")    ? ConstantsFrom::coefficients : ConstantsFrom::curve;
-    c10        = prm.get_double("C10");
-    c01        = prm.get_double("C01");
-    curve_file = resolve(prm.get("Curve file"), input_dir);
+    constants_from       = (cf == "Young's modulus") ? ConstantsFrom::young_modulus
+                           : (cf == "coefficients")  ? ConstantsFrom::coefficients
+                                                     : ConstantsFrom::curve;
+    c10                  = prm.get_double("C10");
+    c01                  = prm.get_double("C01");
+    curve_file           = resolve(prm.get("Curve file"), input_dir);
     prm.leave_subsection();
 
     if (!(density > 0.))
-      throw InputError("Material/Density", "must be positive, but is " +
-                                             dealii::Utilities::to_string(density));
+      throw InputError("Material/Density",
+                       "must be positive, but is " + dealii::Utilities::to_string(density));
     if (!(poisson_ratio < 0.5))
       throw InputError("Material/Poisson's ratio",
                        "must be below 0.5 (0.5 is incompressible: use a rubber model with "
-                       "0.49 to 0.4999), but is " + dealii::Utilities::to_string(poisson_ratio));
+                       "0.49 to 0.4999), but is " +
+                         dealii::Utilities::to_string(poisson_ratio));
     if (!is_rubber() || constants_from == ConstantsFrom::young_modulus)
       {
         if (!(young_modulus > 0.))
           throw InputError("Material/Young's modulus",
-                           "must be positive, but is " + dealii::Utilities::to_string(young_modulus));
+                           "must be positive, but is " +
+                             dealii::Utilities::to_string(young_modulus));
       }
     if (is_rubber() && constants_from == ConstantsFrom::curve)
       {
@@ -302,11 +308,12 @@ namespace fsi::structure
   {
     prm.enter_subsection("Time integration");
     const std::string s = prm.get("Scheme");
-    scheme       = (s == "Newmark") ? Scheme::newmark :
-                   (s == "HHT") ? Scheme::hht : Scheme::generalized_alpha;
-    alpha_s      = prm.get_double("Alpha s");
-    rho_infinity = prm.get_double("Spectral radius at infinity");
-    quasi_static = prm.get_bool("Quasi-static");
+    scheme              = (s == "Newmark") ? Scheme::newmark
+                          : (s == "HHT")   ? Scheme::hht
+                                           : Scheme::generalized_alpha;
+    alpha_s             = prm.get_double("Alpha s");
+    rho_infinity        = prm.get_double("Spectral radius at infinity");
+    quasi_static        = prm.get_bool("Quasi-static");
     prm.leave_subsection();
 
     if (alpha_s < -0.3 - 1e-14 || alpha_s > 0.)
@@ -354,9 +361,9 @@ namespace fsi::structure
   NonlinearSolverParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Nonlinear solver");
-    max_iterations     = prm.get_integer("Maximum iterations");
-    relative_tolerance = prm.get_double("Relative residual tolerance");
-    absolute_tolerance = prm.get_double("Absolute residual tolerance");
+    max_iterations         = prm.get_integer("Maximum iterations");
+    relative_tolerance     = prm.get_double("Relative residual tolerance");
+    absolute_tolerance     = prm.get_double("Absolute residual tolerance");
     displacement_tolerance = prm.get_double("Displacement tolerance");
     modified_newton        = prm.get("Tangent") == "when slow";
     prm.leave_subsection();
@@ -397,14 +404,15 @@ namespace fsi::structure
   BoundaryParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Boundary conditions");
-    clamped                = Tools::Convert<Names>::to_value(prm.get("Clamped"));
-    imposed_velocity_parts = Tools::Convert<Names>::to_value(prm.get("Imposed velocity boundaries"));
-    imposed_velocity       = prm.get("Imposed velocity");
-    traction_parts         = Tools::Convert<Names>::to_value(prm.get("Traction boundaries"));
-    traction               = prm.get("Traction");
-    pressure_parts         = Tools::Convert<Names>::to_value(prm.get("Pressure boundaries"));
-    pressure               = prm.get("Pressure");
-    gravity                = Tools::Convert<Point>::to_value(prm.get("Gravity"));
+    clamped = Tools::Convert<Names>::to_value(prm.get("Clamped"));
+    imposed_velocity_parts =
+      Tools::Convert<Names>::to_value(prm.get("Imposed velocity boundaries"));
+    imposed_velocity = prm.get("Imposed velocity");
+    traction_parts   = Tools::Convert<Names>::to_value(prm.get("Traction boundaries"));
+    traction         = prm.get("Traction");
+    pressure_parts   = Tools::Convert<Names>::to_value(prm.get("Pressure boundaries"));
+    pressure         = prm.get("Pressure");
+    gravity          = Tools::Convert<Point>::to_value(prm.get("Gravity"));
     prm.leave_subsection();
 
     check_vector_function(imposed_velocity, "x,y,t", "Boundary conditions/Imposed velocity");
@@ -462,7 +470,8 @@ namespace fsi::structure
     for (const auto &[name, position] : points)
       {
         if (name.empty() || name.find_first_of(" ,") != std::string::npos)
-          throw InputError("Monitor points/Points", "a point name must be one word, got '" + name + "'");
+          throw InputError("Monitor points/Points",
+                           "a point name must be one word, got '" + name + "'");
         monitor_points.push_back({name, position});
       }
     monitor_deflections.clear();

@@ -37,19 +37,21 @@ namespace fsi::structure
       gmsh
     };
 
-    Type                       type;
-    double                     length;         ///< [m] along the local x axis (rectangle)
-    double                     thickness;      ///< [m] along the local y axis (rectangle)
-    unsigned int               n_along;        ///< cells along the length
-    unsigned int               n_across;       ///< cells across the thickness
-    dealii::Point<2>           origin;         ///< [m] corner (0,0) of the rectangle
-    double                     rotation_deg;   ///< [degree] counter-clockwise about the origin
-    std::vector<dealii::Point<2>> corners;     ///< quadrilateral: 4 corners, counter-clockwise
-    std::string                file;           ///< gmsh .msh file (path relative to the prm file)
+    Type                          type;
+    double                        length;       ///< [m] along the local x axis (rectangle)
+    double                        thickness;    ///< [m] along the local y axis (rectangle)
+    unsigned int                  n_along;      ///< cells along the length
+    unsigned int                  n_across;     ///< cells across the thickness
+    dealii::Point<2>              origin;       ///< [m] corner (0,0) of the rectangle
+    double                        rotation_deg; ///< [degree] counter-clockwise about the origin
+    std::vector<dealii::Point<2>> corners;      ///< quadrilateral: 4 corners, counter-clockwise
+    std::string                   file;         ///< gmsh .msh file (path relative to the prm file)
     std::vector<std::pair<std::string, unsigned int>> boundary_names; ///< gmsh: name -> physical id
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void        parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
   };
 
 
@@ -72,18 +74,21 @@ namespace fsi::structure
     };
 
     Model         model;
-    double        density;          ///< [kg/m^3]
-    double        young_modulus;    ///< [Pa]
-    double        poisson_ratio;    ///< [-], < 0.5; for rubbers sets the bulk modulus
-    ConstantsFrom constants_from;   ///< rubbers: how C10, C01 are obtained (create_material)
-    double        c10;              ///< [Pa] Mooney-Rivlin / neo-Hookean coefficient, as entered
-    double        c01;              ///< [Pa] Mooney-Rivlin coefficient (0 for neo-Hookean), as entered
-    std::string   curve_file;       ///< CSV: stretch, nominal stress [Pa] (uniaxial)
+    double        density;        ///< [kg/m^3]
+    double        young_modulus;  ///< [Pa]
+    double        poisson_ratio;  ///< [-], < 0.5; for rubbers sets the bulk modulus
+    ConstantsFrom constants_from; ///< rubbers: how C10, C01 are obtained (create_material)
+    double        c10;            ///< [Pa] Mooney-Rivlin / neo-Hookean coefficient, as entered
+    double        c01;        ///< [Pa] Mooney-Rivlin coefficient (0 for neo-Hookean), as entered
+    std::string   curve_file; ///< CSV: stretch, nominal stress [Pa] (uniaxial)
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void        parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
 
-    bool   is_rubber() const
+    bool
+    is_rubber() const
     {
       return model == Model::neo_hookean || model == Model::mooney_rivlin;
     }
@@ -106,12 +111,14 @@ namespace fsi::structure
     };
 
     Scheme scheme;
-    double alpha_s;        ///< Newmark/HHT dissipation in [-0.3, 0] (paper, section 2.3)
-    double rho_infinity;   ///< generalized-alpha spectral radius at infinity in [0, 1]
-    bool   quasi_static;   ///< drop inertia: solve f_int(u) = f_ext(t) at each step
+    double alpha_s;      ///< Newmark/HHT dissipation in [-0.3, 0] (paper, section 2.3)
+    double rho_infinity; ///< generalized-alpha spectral radius at infinity in [0, 1]
+    bool   quasi_static; ///< drop inertia: solve f_int(u) = f_ext(t) at each step
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void        parse_parameters(dealii::ParameterHandler &prm);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
   };
 
 
@@ -120,13 +127,15 @@ namespace fsi::structure
   struct NonlinearSolverParameters
   {
     unsigned int max_iterations;
-    double       relative_tolerance;   ///< on the residual norm, relative to the step's first
-    double       absolute_tolerance;   ///< [N/m] on the residual norm
-    double       displacement_tolerance;   ///< [m] on the max norm of the last Newton correction
-    bool         modified_newton;          ///< keep the factorized tangent while it converges
+    double       relative_tolerance;     ///< on the residual norm, relative to the step's first
+    double       absolute_tolerance;     ///< [N/m] on the residual norm
+    double       displacement_tolerance; ///< [m] on the max norm of the last Newton correction
+    bool         modified_newton;        ///< keep the factorized tangent while it converges
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void        parse_parameters(dealii::ParameterHandler &prm);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
   };
 
 
@@ -140,11 +149,13 @@ namespace fsi::structure
     std::vector<std::string> traction_parts;         ///< boundary names with a dead traction
     std::string              traction;               ///< "tx; ty" functions of x, y, t [Pa]
     std::vector<std::string> pressure_parts;         ///< boundary names with a dead pressure
-    std::string              pressure;               ///< p(x, y, t) [Pa], along -n of the reference face
-    dealii::Tensor<1, 2>     gravity;                ///< [m/s^2]
+    std::string              pressure; ///< p(x, y, t) [Pa], along -n of the reference face
+    dealii::Tensor<1, 2>     gravity;  ///< [m/s^2]
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void        parse_parameters(dealii::ParameterHandler &prm);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
   };
 
 
@@ -153,7 +164,7 @@ namespace fsi::structure
   struct MonitorPoint
   {
     std::string      name;
-    dealii::Point<2> position;   ///< [m] in the reference configuration
+    dealii::Point<2> position; ///< [m] in the reference configuration
   };
 
 
@@ -172,28 +183,31 @@ namespace fsi::structure
   /** All of "Structure". */
   struct Parameters
   {
-    unsigned int              fe_degree;
-    std::string               initial_velocity;   ///< "vx; vy" functions of x, y [m/s]
-    MeshParameters            mesh;
-    MaterialParameters        material;
-    TimeIntegrationParameters time_integration;
-    NonlinearSolverParameters nonlinear_solver;
-    BoundaryParameters        boundary;
-    std::vector<MonitorPoint> monitor_points;
+    unsigned int                   fe_degree;
+    std::string                    initial_velocity; ///< "vx; vy" functions of x, y [m/s]
+    MeshParameters                 mesh;
+    MaterialParameters             material;
+    TimeIntegrationParameters      time_integration;
+    NonlinearSolverParameters      nonlinear_solver;
+    BoundaryParameters             boundary;
+    std::vector<MonitorPoint>      monitor_points;
     std::vector<MonitorDeflection> monitor_deflections;
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
     /**
      * Reads every subsection; @p input_dir resolves relative file names.
      * Throws InputError for inconsistent input.
      */
-    void parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &input_dir);
 
     /**
      * Parameters from the body of a "Structure" section given as text (for
      * tests and benchmarks); unset entries keep their defaults.
      */
-    static Parameters from_string(const std::string &structure_body);
+    static Parameters
+    from_string(const std::string &structure_body);
   };
 } // namespace fsi::structure
 

@@ -26,7 +26,7 @@ namespace fsi::structure
     unsigned int
     n_local_modes(const unsigned int degree)
     {
-      return degree == 1 ? 1 : (degree * (degree + 1)) / 2;   // dim P_{k-1} in 2D
+      return degree == 1 ? 1 : (degree * (degree + 1)) / 2; // dim P_{k-1} in 2D
     }
 
 
@@ -47,18 +47,18 @@ namespace fsi::structure
   void
   Solid::project_dilatation(const unsigned int c, const std::vector<std::vector<double>> &Nl,
                             const std::vector<double> &Jq, const std::vector<double> &JxW,
-                            ThreeFieldScratch &s, std::vector<double> &pt,
-                            std::vector<double> &d2U, double &energy) const
+                            ThreeFieldScratch &s, std::vector<double> &pt, std::vector<double> &d2U,
+                            double &energy) const
   {
     // doc/theory/solid.md eqs. (10)-(12): J~ = P(J), p~ = P(U'(J~)) with the
     // L2 projection P onto the element's P_{k-1}; adds the cell's
     // volumetric energy to @p energy.
-    const unsigned int  nq = Jq.size(), nl = s.Mloc.m();
-    FullMatrix<double> &Mloc = s.Mloc, &Minv = s.Minv;
-    Vector<double>     &bJ = s.bJ, &bp = s.bp, &cJ = s.cJ, &cp = s.cp;
+    const unsigned int   nq = Jq.size(), nl = s.Mloc.m();
+    FullMatrix<double>  &Mloc = s.Mloc, &Minv = s.Minv;
+    Vector<double>      &bJ = s.bJ, &bp = s.bp, &cJ = s.cJ, &cp = s.cp;
     std::vector<double> &Jt = s.Jt;
-    Mloc = 0.;
-    bJ   = 0.;
+    Mloc                    = 0.;
+    bJ                      = 0.;
     for (unsigned int q = 0; q < nq; ++q)
       for (unsigned int a_ = 0; a_ < nl; ++a_)
         {
@@ -164,7 +164,7 @@ namespace fsi::structure
           for (unsigned int i = 0; i < s.dpc; ++i)
             for (unsigned int j = 0; j < s.dpc; ++j)
               s.K(i, j) = j >= i ? s.Kl[i * s.dpc + j] : s.Kl[j * s.dpc + i];
-        if (need_tangent && s.mixed)   // doc/theory/solid.md eq. (13)
+        if (need_tangent && s.mixed) // doc/theory/solid.md eq. (13)
           condense_pressure(s.Kup, s.three_field.Minv, s.KJJ, s.MKM, s.K);
 
         for (unsigned int i = 0; i < s.dpc; ++i)
@@ -213,10 +213,10 @@ namespace fsi::structure
   Solid::add_point_to_cell(const unsigned int c, const unsigned int q, const bool need_tangent,
                            CellScratch &s, double &energy_sum) const
   {
-    const unsigned int        dpc = s.dpc, nl = s.nl;
-    const Tensor<1, 2> *const cg  = &cell_grads[c * s.nq * dpc];
-    const double              JxW = s.JxW[q], J = s.Jq[q];
-    const std::vector<double> &Nl = s.Nl[q];
+    const unsigned int         dpc = s.dpc, nl = s.nl;
+    const Tensor<1, 2> *const  cg  = &cell_grads[c * s.nq * dpc];
+    const double               JxW = s.JxW[q], J = s.Jq[q];
+    const std::vector<double> &Nl   = s.Nl[q];
     MaterialResponse          &resp = s.resp;
     material->evaluate(s.F[q], resp, need_tangent);
     energy_sum += resp.energy * JxW;
@@ -277,22 +277,22 @@ namespace fsi::structure
   {
     // Gravity (time independent) plus tractions and pressures at time t on
     // the reference faces; the face quadrature data are built on first use.
-    f = f_dead_unit;
+    f             = f_dead_unit;
     const auto &b = prm.boundary;
     if (b.traction_parts.empty() && b.pressure_parts.empty())
       return;
     if (load_points.empty())
       {
-        FEFaceValues<2> fv(*fe, face_quadrature,
-                           update_values | update_quadrature_points | update_normal_vectors |
-                             update_JxW_values);
-        const unsigned int dpc = fe->n_dofs_per_cell();
+        FEFaceValues<2>                      fv(*fe, face_quadrature,
+                                                update_values | update_quadrature_points | update_normal_vectors |
+                                                  update_JxW_values);
+        const unsigned int                   dpc = fe->n_dofs_per_cell();
         std::vector<types::global_dof_index> dofs(dpc);
         const auto add_part = [&](const std::string &name, const bool is_pressure) {
           for (const auto &fr : faces_of.at(name))
             {
               const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
-                                                                     &dof_handler);
+                                                                      &dof_handler);
               fv.reinit(cell, fr.face);
               cell->get_dof_indices(dofs);
               for (const unsigned int q : fv.quadrature_point_indices())
@@ -346,10 +346,10 @@ namespace fsi::structure
                              bool &swapped) const
   {
     const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, cell_index,
-                                                           &dof_handler);
-    const auto    face = cell->face(face_no);
-    InterfaceFace f;
-    Point<2>      centre;
+                                                            &dof_handler);
+    const auto                                         face = cell->face(face_no);
+    InterfaceFace                                      f;
+    Point<2>                                           centre;
     for (const unsigned int vtx : cell->vertex_indices())
       {
         Point<2> p = cell->vertex(vtx);
@@ -398,7 +398,7 @@ namespace fsi::structure
 
 
   void
-  Solid::set_interface_loads(const std::string &name,
+  Solid::set_interface_loads(const std::string                     &name,
                              const std::vector<std::array<Vec, 2>> &end_forces)
   {
     const auto it = faces_of.find(name);
@@ -406,10 +406,10 @@ namespace fsi::structure
     AssertThrow(end_forces.size() == it->second.size(),
                 ExcMessage("set_interface_loads: " + std::to_string(end_forces.size()) +
                            " face loads for " + std::to_string(it->second.size()) + " faces"));
-    const unsigned int dpc = fe->n_dofs_per_cell();
+    const unsigned int                   dpc = fe->n_dofs_per_cell();
     std::vector<types::global_dof_index> dofs(dpc);
-    FEFaceValues<2> fv(*fe, face_quadrature,
-                       update_values | update_quadrature_points | update_JxW_values);
+    FEFaceValues<2>                      fv(*fe, face_quadrature,
+                                            update_values | update_quadrature_points | update_JxW_values);
 
     // Replace this part's previous loads; other parts keep theirs.
     auto &stored = interface_loads_of[name];
@@ -423,8 +423,8 @@ namespace fsi::structure
         bool        swapped;
         make_interface_face(fr.cell, fr.face, swapped);
         const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
-                                                               &dof_handler);
-        const auto face = cell->face(fr.face);
+                                                                &dof_handler);
+        const auto                                         face = cell->face(fr.face);
         fv.reinit(cell, fr.face);
         cell->get_dof_indices(dofs);
         // End forces at the face's vertex 0 and 1, and the linear traction
@@ -455,12 +455,12 @@ namespace fsi::structure
   double
   Solid::compute_von_mises_max() const
   {
-    FEValues<2> fe_values(*fe, quadrature, update_gradients);
-    const unsigned int dpc = fe->n_dofs_per_cell();
+    FEValues<2>                          fe_values(*fe, quadrature, update_gradients);
+    const unsigned int                   dpc = fe->n_dofs_per_cell();
     std::vector<types::global_dof_index> dofs(dpc);
-    MaterialResponse resp;
-    double           vm_max = 0.;
-    const bool       mixed  = material->is_mixed();
+    MaterialResponse                     resp;
+    double                               vm_max = 0.;
+    const bool                           mixed  = material->is_mixed();
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         fe_values.reinit(cell);

@@ -63,11 +63,11 @@ namespace fsi::structure
   {
     // Cell fields: von Mises stress and pressure (-tr sigma / 3, 3D plane strain),
     // averaged over the quadrature points of each cell.
-    Vector<double> vm(triangulation.n_active_cells()), pressure(triangulation.n_active_cells());
-    FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
+    Vector<double>     vm(triangulation.n_active_cells()), pressure(triangulation.n_active_cells());
+    FEValues<2>        fe_values(*fe, quadrature, update_gradients | update_JxW_values);
     const unsigned int dpc = fe->n_dofs_per_cell();
     std::vector<types::global_dof_index> dofs(dpc);
-    MaterialResponse resp;
+    MaterialResponse                     resp;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         fe_values.reinit(cell);
@@ -81,16 +81,16 @@ namespace fsi::structure
             material->evaluate(F, resp, false);
             if (material->is_mixed())
               {
-                double U, dU, d2U;
+                double       U, dU, d2U;
                 const double J = determinant(F);
                 material->volumetric(J, U, dU, d2U);
                 resp.P += dU * J * transpose(invert(F));
                 resp.P33 += dU * J;
               }
-            const bool small = material->is_linear();
-            const double J   = small ? 1. : determinant(F);
-            const Tensor2 s  = small ? resp.P : (1. / J) * resp.P * transpose(F);
-            const double w   = fe_values.JxW(q);
+            const bool    small = material->is_linear();
+            const double  J     = small ? 1. : determinant(F);
+            const Tensor2 s     = small ? resp.P : (1. / J) * resp.P * transpose(F);
+            const double  w     = fe_values.JxW(q);
             vm_sum += von_mises(F, resp.P, resp.P33, small) * w;
             p_sum += -(s[0][0] + s[1][1] + resp.P33 / J) / 3. * w;
             vol += w;
@@ -105,8 +105,8 @@ namespace fsi::structure
       2, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(u, std::vector<std::string>(2, "displacement"),
                              DataOut<2>::type_dof_data, vec);
-    data_out.add_data_vector(v, std::vector<std::string>(2, "velocity"),
-                             DataOut<2>::type_dof_data, vec);
+    data_out.add_data_vector(v, std::vector<std::string>(2, "velocity"), DataOut<2>::type_dof_data,
+                             vec);
     data_out.add_data_vector(vm, "von_mises", DataOut<2>::type_cell_data);
     data_out.add_data_vector(pressure, "pressure", DataOut<2>::type_cell_data);
     data_out.build_patches(prm.fe_degree);

@@ -58,8 +58,8 @@ namespace fsi::structure
             const bool rect = m.type == MeshParameters::Type::rectangle;
             GridGenerator::subdivided_hyper_rectangle(triangulation, {m.n_along, m.n_across},
                                                       Point<2>(0., 0.),
-                                                      rect ? Point<2>(m.length, m.thickness) :
-                                                             Point<2>(1., 1.),
+                                                      rect ? Point<2>(m.length, m.thickness)
+                                                           : Point<2>(1., 1.),
                                                       /*colorize=*/true);
             if (rect)
               {
@@ -144,8 +144,7 @@ namespace fsi::structure
         if (!inside)
           throw InputError("Monitor points/Points",
                            "point '" + mp.name + "' at (" + Utilities::to_string(mp.position[0]) +
-                             ", " + Utilities::to_string(mp.position[1]) +
-                             ") is outside the mesh");
+                             ", " + Utilities::to_string(mp.position[1]) + ") is outside the mesh");
       }
   }
 
@@ -218,16 +217,17 @@ namespace fsi::structure
     system.reinit(sparsity);
 
     const unsigned int n = dof_handler.n_dofs();
-    for (auto *vec : {&u, &v, &a, &Ma, &f_int, &f_ext, &reaction, &f_interface, &f_interface_in_f_ext, &f_dead_unit})
+    for (auto *vec : {&u, &v, &a, &Ma, &f_int, &f_ext, &reaction, &f_interface,
+                      &f_interface_in_f_ext, &f_dead_unit})
       vec->reinit(n);
 
     const auto &mp = prm.material;
-    log << "Structure: " << triangulation.n_active_cells() << " cells, " << n
-        << " dofs, FE_Q(" << prm.fe_degree << ")^2, law '"
-        << (mp.model == MaterialParameters::Model::linear_elastic      ? "linear elastic" :
-            mp.model == MaterialParameters::Model::st_venant_kirchhoff ? "St Venant-Kirchhoff" :
-            mp.model == MaterialParameters::Model::neo_hookean         ? "neo-Hookean" :
-                                                                         "Mooney-Rivlin")
+    log << "Structure: " << triangulation.n_active_cells() << " cells, " << n << " dofs, FE_Q("
+        << prm.fe_degree << ")^2, law '"
+        << (mp.model == MaterialParameters::Model::linear_elastic        ? "linear elastic"
+            : mp.model == MaterialParameters::Model::st_venant_kirchhoff ? "St Venant-Kirchhoff"
+            : mp.model == MaterialParameters::Model::neo_hookean         ? "neo-Hookean"
+                                                                         : "Mooney-Rivlin")
         << "'\n";
     material->describe(log);
 
@@ -246,7 +246,7 @@ namespace fsi::structure
     // Number the dofs along the body's long axis (principal axis of the
     // vertices): slender bodies then get the narrowest band for the band
     // Cholesky solver (Cuthill-McKee gives twice the bandwidth on 4 x 40).
-    double mx = 0., my = 0.;
+    double      mx = 0., my = 0.;
     const auto &vs = triangulation.get_vertices();
     for (const auto &p : vs)
       {
@@ -260,7 +260,7 @@ namespace fsi::structure
         cxy += (p[0] - mx) * (p[1] - my);
         cyy += (p[1] - my) * (p[1] - my);
       }
-    const double angle = 0.5 * std::atan2(2. * cxy, cxx - cyy);
+    const double       angle = 0.5 * std::atan2(2. * cxy, cxx - cyy);
     const Tensor<1, 2> axis({std::cos(angle), std::sin(angle)});
     DoFRenumbering::downstream(dof_handler, axis, /*dof_wise_renumbering=*/true);
   }
@@ -270,9 +270,9 @@ namespace fsi::structure
   void
   Solid::store_cell_geometry()
   {
-    FEValues<2> fe_values(*fe, quadrature, update_gradients | update_JxW_values);
+    FEValues<2>        fe_values(*fe, quadrature, update_gradients | update_JxW_values);
     const unsigned int dpc = fe->n_dofs_per_cell(), nq = quadrature.size();
-    const unsigned int nc  = triangulation.n_active_cells();
+    const unsigned int nc = triangulation.n_active_cells();
     cell_dofs.resize(nc * dpc);
     cell_JxW.resize(nc * nq);
     cell_grads.resize(nc * nq * dpc);
@@ -316,10 +316,10 @@ namespace fsi::structure
     monitors.clear();
     for (const auto &mpnt : prm.monitor_points)
       {
-        const auto found = GridTools::find_active_cell_around_point(MappingQ1<2>(), dof_handler,
-                                                                    mpnt.position);
-        const auto &cell = found.first;
-        const auto &ref  = found.second;
+        const auto found =
+          GridTools::find_active_cell_around_point(MappingQ1<2>(), dof_handler, mpnt.position);
+        const auto                          &cell = found.first;
+        const auto                          &ref  = found.second;
         std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
         cell->get_dof_indices(dofs);
         MonitorEvaluation me;
@@ -379,16 +379,16 @@ namespace fsi::structure
   Solid::setup_constraints()
   {
     const auto dofs_on = [&](const std::vector<std::string> &parts) {
-      if (parts.empty())   // (an empty id set would mean every boundary)
+      if (parts.empty()) // (an empty id set would mean every boundary)
         return IndexSet(dof_handler.n_dofs());
       std::set<types::boundary_id> ids;
       for (const auto &name : parts)
         ids.insert(boundary_id(name));
       return DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), ids);
     };
-    const IndexSet clamped = dofs_on(prm.boundary.clamped);
-    IndexSet       dirichlet = dofs_on(prm.boundary.imposed_velocity_parts);
-    IndexSet       free_imposed = dirichlet;   // a dof both clamped and imposed is clamped
+    const IndexSet clamped      = dofs_on(prm.boundary.clamped);
+    IndexSet       dirichlet    = dofs_on(prm.boundary.imposed_velocity_parts);
+    IndexSet       free_imposed = dirichlet; // a dof both clamped and imposed is clamped
     free_imposed.subtract_set(clamped);
     dirichlet.add_indices(clamped);
 
@@ -416,7 +416,7 @@ namespace fsi::structure
     for (unsigned int k = 0; k < imposed.size(); ++k)
       {
         const unsigned int i = imposed[k];
-        values[k] = imposed_velocity_function->value(support_points[i], component_of[i]);
+        values[k]            = imposed_velocity_function->value(support_points[i], component_of[i]);
       }
   }
 
@@ -425,14 +425,14 @@ namespace fsi::structure
   void
   Solid::assemble_mass()
   {
-    FEValues<2> fe_values(*fe, quadrature, update_values | update_JxW_values);
+    FEValues<2>        fe_values(*fe, quadrature, update_values | update_JxW_values);
     const unsigned int dpc = fe->n_dofs_per_cell();
     FullMatrix<double> cell_mass(dpc, dpc);
     Vector<double>     cell_gravity(dpc);
     std::vector<types::global_dof_index> dofs(dpc);
-    const double rho = prm.material.density;
-    mass = 0.;
-    f_dead_unit = 0.;
+    const double                         rho = prm.material.density;
+    mass                                     = 0.;
+    f_dead_unit                              = 0.;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         fe_values.reinit(cell);

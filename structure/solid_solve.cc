@@ -39,15 +39,15 @@ namespace fsi::structure
             if (halvings == 8 || du.l2_norm() == 0.)
               {
                 // Give up: back to the start of the step (the tangent is stale).
-                u                  = u_old;
-                f_int              = f_int_old;
+                u     = u_old;
+                f_int = f_int_old;
                 cache.forget_iterate();
-                throw NewtonFailure(std::string(e.what()) + " at t = " +
-                                    Utilities::to_string(current_time) +
+                throw NewtonFailure(std::string(e.what()) +
+                                    " at t = " + Utilities::to_string(current_time) +
                                     " s; reduce the time step or load increment");
               }
             du *= 0.5;
-            u -= du;   // back to the midpoint of the last increment
+            u -= du; // back to the midpoint of the last increment
           }
       }
   }
@@ -73,7 +73,7 @@ namespace fsi::structure
   Solid::factorize(const SparseMatrix<double> &matrix)
   {
     solver.factorize(matrix);
-    cache.factorized_dt = -1.;   // the caller says when it holds an effective matrix of a dt
+    cache.factorized_dt = -1.; // the caller says when it holds an effective matrix of a dt
   }
 
 
@@ -98,7 +98,7 @@ namespace fsi::structure
     increment_constraints.set_zero(rhs);
     system.copy_from(mass);
     increment_constraints.condense(system);
-    factorize(system);   // M, not an effective matrix
+    factorize(system); // M, not an effective matrix
     a = rhs;
     solver.solve(a);
     a += a_d;
@@ -176,10 +176,10 @@ namespace fsi::structure
     // only when an iteration reduces the residual by less than
     // NewtonSolver::contraction; the iterates then evaluate the residual
     // alone.
-    const bool     modified = !linear && prm.nonlinear_solver.modified_newton;
-    Vector<double> du(n), acc(n), Macc(n);
-    double         strain_energy  = 0.;
-    bool           stiffness_at_u = false; // stiffness is the tangent at the iterate u
+    const bool            modified = !linear && prm.nonlinear_solver.modified_newton;
+    Vector<double>        du(n), acc(n), Macc(n);
+    double                strain_energy  = 0.;
+    bool                  stiffness_at_u = false; // stiffness is the tangent at the iterate u
     NewtonSolver::Problem step;
     step.residual = [&](const unsigned int it, Vector<double> &r) {
       ti.acceleration(u, u_hat, dt, acc);
@@ -205,8 +205,7 @@ namespace fsi::structure
       return force_scale(f_int, f_ext_new);
     };
     step.jacobian_is_stale = [&](const unsigned int it, const double rnorm, const double r_last) {
-      return !linear
-             && (!modified || NewtonSolver::tangent_is_stale(cache, dt, it, rnorm, r_last));
+      return !linear && (!modified || NewtonSolver::tangent_is_stale(cache, dt, it, rnorm, r_last));
     };
     step.setup_jacobian = [&]() {
       if (!stiffness_at_u)
@@ -335,8 +334,8 @@ namespace fsi::structure
   void
   Solid::advance_quasi_static(const double dt)
   {
-    const unsigned int n  = dof_handler.n_dofs();
-    const double       t1 = current_time + dt;
+    const unsigned int n      = dof_handler.n_dofs();
+    const double       t1     = current_time + dt;
     const bool         linear = material->is_linear();
     Vector<double>     u_old(u), f_int_old(f_int), f_ext_new(n);
     external_force(t1, f_ext_new);
@@ -430,6 +429,6 @@ namespace fsi::structure
 
     reaction        = reaction_new;
     f_ext           = f_ext_new;
-    kinetic_current = false;   // 1/2 v^T M v on demand, in energies()
+    kinetic_current = false; // 1/2 v^T M v on demand, in energies()
   }
 } // namespace fsi::structure

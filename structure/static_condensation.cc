@@ -12,7 +12,7 @@ namespace fsi::structure
                     const dealii::FullMatrix<double> &KJJ, dealii::FullMatrix<double> &MKM,
                     dealii::FullMatrix<double> &K)
   {
-    MKM.reinit(Kup.n(), Kup.n()); // triple_product adds to it
+    MKM.reinit(Kup.n(), Kup.n());                 // triple_product adds to it
     MKM.triple_product(KJJ, Minv, Minv);          // M^-1 KJJ M^-1
     K.triple_product(MKM, Kup, Kup, false, true); // K += Kup MKM Kup^T
   }

@@ -21,7 +21,8 @@ namespace fsi::testing
     return R"(
 set Finite element degree = 2
 subsection Nonlinear solver
-  set Tangent = )" + tangent + R"(
+  set Tangent = )" +
+           tangent + R"(
 end
 subsection Mesh
   set Length = 0.079
@@ -32,7 +33,8 @@ subsection Mesh
   set Rotation angle = -90
 end
 subsection Material
-  set Model = )" + model + R"(
+  set Model = )" +
+           model + R"(
   set Density = 1100
   set Young's modulus = 12e6
   set Poisson's ratio = 0.4999

@@ -5,11 +5,11 @@
  *        receives is the fluid's first-stage load by the chosen method
  *        (eq. 1, eq. 44, eqs. 45-49 with the clamp of eq. 49).
  */
+#include "common/solid_fixtures.h"
 #include "coupling/coupler.h"
 #include "fluid/solver.h"
 #include "structure/parameters.h"
 #include "structure/solid.h"
-#include "common/solid_fixtures.h"
 
 #include <gtest/gtest.h>
 

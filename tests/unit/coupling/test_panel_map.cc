@@ -4,10 +4,10 @@
  * @brief The FE-face <-> SPH-panel map: geometry (N), loads (N^T), and the
  *        interface power being the same on both sides to round-off.
  */
+#include "common/solid_fixtures.h"
 #include "coupling/panel_map.h"
 #include "structure/parameters.h"
 #include "structure/solid.h"
-#include "common/solid_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -116,7 +116,7 @@ TEST(PanelMap, LoadsKeepTheTotalForceThePowerAndTheMomentForAnyVelocities)
       EXPECT_NEAR(m_faces, m_panels, 1e-14 * (1. + std::abs(m_panels)));
       // And it is the moment: a force at a known panel alone gives x_mid x F.
       std::vector<sph::Vec2> one(panels.size());
-      one[3] = sph::Vec2(2., -1.);
+      one[3]              = sph::Vec2(2., -1.);
       const sph::Vec2 mid = 0.5 * (panels[3].x_begin + panels[3].x_end);
       EXPECT_DOUBLE_EQ(PanelMap::moment(panels, one), mid.x * -1. - mid.y * 2.);
     }

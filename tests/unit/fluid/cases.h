@@ -34,10 +34,8 @@ namespace fsi::sph::test
    * column carries a water layer of that many particle rows.
    */
   inline Parameters
-  dam_break(const std::string &scheme,
-            const Real         L              = 0.146,
-            const int          n_across       = 15,
-            const int          wet_bed_layers = 0)
+  dam_break(const std::string &scheme, const Real L = 0.146, const int n_across = 15,
+            const int wet_bed_layers = 0)
   {
     Parameters p;
     p.scheme              = scheme;

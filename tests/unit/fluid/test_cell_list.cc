@@ -36,7 +36,7 @@ namespace
 
 TEST(CellList, FindsTheSameNeighborsAsBruteForceWithMixedRadii)
 {
-  const RandomCloud c = make_cloud(3000, 1234);
+  const RandomCloud c    = make_cloud(3000, 1234);
   const Real        Rmax = *std::max_element(c.R.begin(), c.R.end());
   CellList          cells;
   cells.build(c.x, c.x.size(), Rmax);
@@ -65,7 +65,7 @@ TEST(NeighborList, MatchesCellListAndIsSymmetric)
   cells.build(c.x, c.x.size(), 0.04);
   NeighborList list;
   list.build(cells, c.x, c.R, c.x.size());
-  std::size_t total = 0;
+  std::size_t                             total = 0;
   std::vector<std::vector<ParticleIndex>> nb(c.x.size());
   for (std::size_t i = 0; i < c.x.size(); ++i)
     {
@@ -76,8 +76,8 @@ TEST(NeighborList, MatchesCellListAndIsSymmetric)
       // order; upper(i) is the first j > i.
       std::stable_partition(ref.begin(), ref.end(), [i](const ParticleIndex j) { return j < i; });
       ASSERT_EQ(nb[i], ref);
-      const auto n_lower = std::count_if(ref.begin(), ref.end(),
-                                         [i](const ParticleIndex j) { return j < i; });
+      const auto n_lower =
+        std::count_if(ref.begin(), ref.end(), [i](const ParticleIndex j) { return j < i; });
       ASSERT_EQ(list.upper(i) - list.begin(i), n_lower);
       ASSERT_EQ(list.split(i), list.end(i)); // no ghosts here
       total += nb[i].size();

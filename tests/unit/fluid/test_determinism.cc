@@ -126,11 +126,11 @@ TEST(Determinism, TeamTaskRunsOncePerStepInTheTeamAndChangesNothing)
       Solver     plain(p), with(p);
       plain.initialize();
       with.initialize();
-      int  calls = 0, calls_in_team = 0;
-      bool after_first_stage_first = true;
-      bool first_stage_done        = false;
-      double busy                  = 0.;
-      const std::function<void()> side  = [&]() {
+      int                         calls = 0, calls_in_team = 0;
+      bool                        after_first_stage_first = true;
+      bool                        first_stage_done        = false;
+      double                      busy                    = 0.;
+      const std::function<void()> side                    = [&]() {
         ++calls;
         if (omp_in_parallel() && omp_get_num_threads() == threads)
           ++calls_in_team;
@@ -170,8 +170,8 @@ TEST(Determinism, AnExceptionOfTheTeamTaskIsRethrownAndTheStepNotTaken)
       Solver s(test::dam_break("Riemann"));
       s.initialize();
       s.step(s.stable_time_step());
-      const Real              t0 = s.time();
-      const std::vector<Vec2> x0 = s.particles().position;
+      const Real                  t0   = s.time();
+      const std::vector<Vec2>     x0   = s.particles().position;
       const std::function<void()> fail = []() { throw std::runtime_error("solid failed"); };
       try
         {

@@ -18,12 +18,9 @@ namespace
   /** Runs the dam break to T = 2.5, checks eq. (28) and the energies, and
    * returns the final diagnostics. */
   Diagnostics
-  check_dam_break_closure(const std::string &scheme,
-                          const std::string &reconstruction,
-                          const int          wet_bed_layers,
-                          const Real         min_front_over_L,
-                          const Real         wall_alpha = -1.,
-                          const std::string &limiter    = "minmod")
+  check_dam_break_closure(const std::string &scheme, const std::string &reconstruction,
+                          const int wet_bed_layers, const Real min_front_over_L,
+                          const Real wall_alpha = -1., const std::string &limiter = "minmod")
   {
     Parameters p     = test::dam_break(scheme, 0.146, 15, wet_bed_layers);
     p.reconstruction = reconstruction;
@@ -31,9 +28,9 @@ namespace
     p.limiter        = limiter;
     Solver s(p);
     s.initialize();
-    const Real  T_end = 2.5; // T = t sqrt(2 g / L)
-    const Real  t_end = T_end / std::sqrt(2. * 9.81 / 0.146);
-    Real        max_closure = 0., max_em = std::abs(s.diagnostics().E_M);
+    const Real T_end       = 2.5; // T = t sqrt(2 g / L)
+    const Real t_end       = T_end / std::sqrt(2. * 9.81 / 0.146);
+    Real       max_closure = 0., max_em = std::abs(s.diagnostics().E_M);
     while (s.time() < t_end)
       {
         s.step(s.stable_time_step());
@@ -123,7 +120,7 @@ TEST(EnergyLedger, FixedFlatWallsWithoutGravityExchangeNoEnergy)
       p.fluid_blocks        = {{{{0., 0.}, {0.2, 0.3}}, {0.5, 0.}}};
       Solver s(p);
       s.initialize();
-      const Real ek0 = s.diagnostics().E_K;
+      const Real ek0     = s.diagnostics().E_K;
       Real       max_ebf = 0., max_closure = 0.;
       for (int k = 0; k < 300; ++k)
         {
@@ -165,8 +162,8 @@ TEST(EnergyLedger, PistonWorkEqualsBodyFluidEnergyAndForcesBalanceMomentum)
       p.speed_of_sound      = 20.;
       p.particle_spacing    = 0.01;
       p.kernel_radius_ratio = 3.;
-      p.walls = {{{{0., 0.}, {1., 0.}, {1., 0.15}, {0., 0.15}}}}; // floor, end, ceiling
-      p.fluid_blocks        = {{{{0.1, 0.}, {0.4, 0.15}}, {0., 0.}}};
+      p.walls        = {{{{0., 0.}, {1., 0.}, {1., 0.15}, {0., 0.15}}}}; // floor, end, ceiling
+      p.fluid_blocks = {{{{0.1, 0.}, {0.4, 0.15}}, {0., 0.}}};
       Solver s(p);
       s.initialize();
       const Real                   V0 = 0.5, T = 0.1, x_p = 0.1, top = 0.4;
@@ -180,7 +177,7 @@ TEST(EnergyLedger, PistonWorkEqualsBodyFluidEnergyAndForcesBalanceMomentum)
       Real pressure_avg_max = 0.;
       while (s.time() < T - 1e-12)
         {
-          const Real V  = V0 * std::sin(M_PI * s.time() / T);
+          const Real V   = V0 * std::sin(M_PI * s.time() / T);
           auto       kin = s.panel_kinematics(g);
           for (auto &k : kin)
             k.v_begin = k.v_end = {V, 0.};
@@ -204,11 +201,11 @@ TEST(EnergyLedger, PistonWorkEqualsBodyFluidEnergyAndForcesBalanceMomentum)
             }
           // The fluid feels -F: d(momentum)/dt = -sum_k F_k (no gravity).
           const Vec2 dmom = d.momentum - mom_before;
-          max_mom_err = std::max(max_mom_err, norm(dmom + dt * f_all_mean) / dt);
-          max_f1_err  = std::max(max_f1_err, norm(d.boundary_force + f_all_first));
-          max_ebf     = std::max(max_ebf, std::abs(d.E_body_fluid));
+          max_mom_err     = std::max(max_mom_err, norm(dmom + dt * f_all_mean) / dt);
+          max_f1_err      = std::max(max_f1_err, norm(d.boundary_force + f_all_first));
+          max_ebf         = std::max(max_ebf, std::abs(d.E_body_fluid));
         }
-      const Diagnostics d = s.diagnostics();
+      const Diagnostics d           = s.diagnostics();
       Real              piston_work = 0.;
       for (const PanelLoad &l : s.panel_loads(g))
         piston_work += l.work;
@@ -235,8 +232,8 @@ TEST(EnergyLedger, ThePotentialEnergyDatumShiftsEPByMassTimesGDotDatumAndNothing
 {
   // E_P = -sum m g . (x - datum): moving the datum adds M g . datum to E_P and
   // E_TOT at every step; the motion, E_K and the closure are the same.
-  Parameters a = test::dam_break("Riemann");
-  Parameters b = a;
+  Parameters a      = test::dam_break("Riemann");
+  Parameters b      = a;
   b.potential_datum = {0.3, -1.0};
   Solver sa(a), sb(b);
   sa.initialize();

@@ -22,7 +22,7 @@ namespace
     Solver s(p);
     s.initialize();
     const Real H = 0.14, g = 9.81, t_end = 0.5;
-    const Real p_exact = 1000. * g * (H - 0.02);
+    const Real p_exact    = 1000. * g * (H - 0.02);
     Real       v_max_late = 0.;
     while (s.time() < t_end - 1e-12)
       {
@@ -30,12 +30,13 @@ namespace
         if (s.time() > 0.25)
           v_max_late = std::max(v_max_late, s.diagnostics().v_max);
       }
-    const Real p_probe = s.probe_values().at(0).second;
-    const Diagnostics d = s.diagnostics();
-    std::printf("[ %s/%s ] probe p = %.3f Pa (exact %.3f, error %.3f %%), v_max(t>0.25) = %.3e m/s, "
-                "closure = %.3e J/m, E_V = %.3e J/m\n",
-                scheme.c_str(), reconstruction.c_str(), p_probe, p_exact,
-                100. * (p_probe - p_exact) / p_exact, v_max_late, d.closure, d.E_V);
+    const Real        p_probe = s.probe_values().at(0).second;
+    const Diagnostics d       = s.diagnostics();
+    std::printf(
+      "[ %s/%s ] probe p = %.3f Pa (exact %.3f, error %.3f %%), v_max(t>0.25) = %.3e m/s, "
+      "closure = %.3e J/m, E_V = %.3e J/m\n",
+      scheme.c_str(), reconstruction.c_str(), p_probe, p_exact,
+      100. * (p_probe - p_exact) / p_exact, v_max_late, d.closure, d.E_V);
     // 2 %: the coarse column (dx = H/28) settles by a fraction of a particle
     // near the free surface; the 1 % is for dx = 2.5 mm.
     EXPECT_NEAR(p_probe, p_exact, 0.02 * p_exact);
@@ -50,7 +51,7 @@ namespace
     // (rows at 2.5 ... 17.5 mm, mean 10 mm) average rho g (H - 0.01).
     const auto &loads  = s.panel_loads(0);
     const Real  weight = d.mass * g, thrust = 0.5 * 1000. * g * H * H;
-    const Real  p_avg  = 1000. * g * (H - 0.01);
+    const Real  p_avg = 1000. * g * (H - 0.01);
     std::printf("[ %s ] bottom force (%.4f, %.4f) N/m (weight %.4f), left wall (%.4f, %.4f), "
                 "right wall (%.4f, %.4f) N/m (thrust %.4f); bottom P_k = %.2f Pa (%.2f) from %u "
                 "particles\n",

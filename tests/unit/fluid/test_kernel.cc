@@ -84,8 +84,9 @@ TEST(WendlandC2Kernel, GradientIsDerivativeOfValue)
   const Real R = 0.03;
   for (const Real s : {0.1, 0.3, 0.5, 0.8, 0.95})
     {
-      const Real r  = s * R, h = 1e-6 * R;
-      const Real fd = (WendlandC2Kernel::value(r + h, R) - WendlandC2Kernel::value(r - h, R)) / (2. * h);
+      const Real r = s * R, h = 1e-6 * R;
+      const Real fd =
+        (WendlandC2Kernel::value(r + h, R) - WendlandC2Kernel::value(r - h, R)) / (2. * h);
       EXPECT_NEAR(WendlandC2Kernel::radial_derivative(r, R), fd, 1e-6 * std::abs(fd));
       // grad W = dW/dr x/r, i.e. F = (dW/dr)/r.
       EXPECT_NEAR(WendlandC2Kernel::gradient_factor(r * r, R) * r, fd, 1e-6 * std::abs(fd));

@@ -27,7 +27,8 @@ namespace
       , p{500.}
       , omega{1e-4}
       , R{radius}
-    {}
+    {
+    }
   };
 
   GhostSet
@@ -39,9 +40,9 @@ namespace
     PanelBoundary::GhostOptions opt;
     opt.gravity      = g;
     opt.cutoff_extra = q.R[0];
-    GhostSet gs;
-    const ParticleView one{q.x.data(), q.v.data(), q.rho.data(), q.p.data(),
-                           q.omega.data(), q.R.data(), 1};
+    GhostSet           gs;
+    const ParticleView one{q.x.data(), q.v.data(), q.rho.data(), q.p.data(), q.omega.data(),
+                           q.R.data(), 1};
     pb.build_ghosts(geo, one, opt, gs, psum, pcount);
     return gs;
   }
@@ -127,7 +128,7 @@ TEST(PanelBoundary, GhostVelocityIsMirroredAboutTheWallVelocity)
 
 TEST(PanelBoundary, AveragesPressureOverParticlesWithinRadiusOnWetSide)
 {
-  const PanelBoundary       pb = corner_walls();
+  const PanelBoundary        pb = corner_walls();
   std::vector<Real>          psum;
   std::vector<std::uint32_t> pcount;
   ghosts_of(pb, OneParticle({0.8, 0.1}, {}, 0.3), Vec2(), &psum, &pcount);
@@ -143,7 +144,7 @@ TEST(PanelBoundary, DetectsAParticleCrossingAPanel)
   std::vector<PanelGeometry> geo;
   pb.geometry_at(0., geo);
   const std::vector<Vec2>          before = {{0.5, 0.01}}, after = {{0.5, -0.01}};
-  const std::vector<std::uint32_t> id     = {17};
+  const std::vector<std::uint32_t> id = {17};
   try
     {
       pb.check_crossing(geo, geo, before, after, id, 1, 0.25);

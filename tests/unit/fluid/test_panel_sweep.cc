@@ -33,7 +33,7 @@ namespace
   rotate(const Vec2 &x, const Vec2 &c, const Real angle)
   {
     const Real cs = std::cos(angle), sn = std::sin(angle);
-    const Vec2 r  = x - c;
+    const Vec2 r = x - c;
     return c + Vec2(cs * r.x - sn * r.y, sn * r.x + cs * r.y);
   }
 
@@ -180,12 +180,12 @@ TEST(PanelSweep, TheCrossingPointIsWithinTheBoundOfTheSweptPanel)
       const Vec2 a0(u(rng), u(rng)), b0 = a0 + Vec2(u(rng), u(rng));
       if (norm(b0 - a0) < 0.05)
         continue;
-      const Vec2 c(2. * u(rng), 2. * u(rng));
-      const Real turn = 0.5 * u(rng), stretch = 1. + 0.3 * u(rng);
-      const Vec2 a1 = rotate(c + stretch * (a0 - c), c, turn);
-      const Vec2 b1 = rotate(c + stretch * (b0 - c), c, turn);
-      const PanelGeometry g0 = geometry(a0, b0), g1 = geometry(a1, b1);
-      const Vec2 x0(3. * u(rng), 3. * u(rng)), x1 = x0 + Vec2(2. * u(rng), 2. * u(rng));
+      const Vec2          c(2. * u(rng), 2. * u(rng));
+      const Real          turn = 0.5 * u(rng), stretch = 1. + 0.3 * u(rng);
+      const Vec2          a1 = rotate(c + stretch * (a0 - c), c, turn);
+      const Vec2          b1 = rotate(c + stretch * (b0 - c), c, turn);
+      const PanelGeometry g0 = geometry(a0, b0), g1        = geometry(a1, b1);
+      const Vec2          x0(3. * u(rng), 3. * u(rng)), x1 = x0 + Vec2(2. * u(rng), 2. * u(rng));
       if (!(crossing_depth(g0, g1, x0, x1) < 0.))
         continue;
       ++crossings;
@@ -195,8 +195,7 @@ TEST(PanelSweep, TheCrossingPointIsWithinTheBoundOfTheSweptPanel)
       const Vec2 hi(std::max({a0.x, b0.x, a1.x, b1.x}), std::max({a0.y, b0.y, a1.y, b1.y}));
       const Real out = std::max({lo.x - xc.x, xc.x - hi.x, lo.y - xc.y, xc.y - hi.y, Real(0.)});
       largest_offset = std::max(largest_offset, out);
-      ASSERT_LE(out, crossing_offset_bound(g0, g1, norm(x1 - x0)) + 1e-12)
-        << "trial " << trial;
+      ASSERT_LE(out, crossing_offset_bound(g0, g1, norm(x1 - x0)) + 1e-12) << "trial " << trial;
     }
   EXPECT_GT(crossings, 1000u);
   EXPECT_GT(largest_offset, 0.01); // the bound is needed

@@ -17,8 +17,8 @@ namespace
 {
   struct BadCase
   {
-    const char                        *what;
-    const char                        *entry;
+    const char                       *what;
+    const char                       *entry;
     std::function<void(Parameters &)> spoil;
   };
 } // namespace
@@ -49,28 +49,50 @@ TEST(Parameters, RejectsMalformedInputNamingTheEntry)
      [](Parameters &p) { p.fixed_time_step = 1.; }},
     {"negative fixed dt", "Fixed time step", [](Parameters &p) { p.fixed_time_step = -1e-4; }},
     {"block outside every wall", "Fluid blocks",
-     [](Parameters &p) { p.fluid_blocks[0].region = {{-0.5, 0.}, {-0.1, 0.2}}; }},
+     [](Parameters &p) {
+       p.fluid_blocks[0].region = {{-0.5, 0.}, {-0.1, 0.2}};
+     }},
     {"block below the tank", "Fluid blocks",
-     [](Parameters &p) { p.fluid_blocks[0].region = {{0.1, -0.3}, {0.2, -0.1}}; }},
+     [](Parameters &p) {
+       p.fluid_blocks[0].region = {{0.1, -0.3}, {0.2, -0.1}};
+     }},
     {"block cut by a wall", "Fluid blocks",
-     [](Parameters &p) { p.fluid_blocks[0].region = {{-0.05, 0.}, {0.1, 0.2}}; }},
+     [](Parameters &p) {
+       p.fluid_blocks[0].region = {{-0.05, 0.}, {0.1, 0.2}};
+     }},
     {"empty block", "Fluid blocks",
-     [](Parameters &p) { p.fluid_blocks[0].region = {{0.1, 0.}, {0.05, 0.2}}; }},
+     [](Parameters &p) {
+       p.fluid_blocks[0].region = {{0.1, 0.}, {0.05, 0.2}};
+     }},
     {"no block", "Fluid blocks", [](Parameters &p) { p.fluid_blocks.clear(); }},
     {"overlapping zones", "Resolution zones",
      [](Parameters &p) {
        p.resolution_zones = {{{{0., 0.}, {0.1, 0.1}}, 0.005}, {{{0.05, 0.05}, {0.2, 0.2}}, 0.005}};
      }},
     {"zone spacing jump > 2", "Resolution zones",
-     [](Parameters &p) { p.resolution_zones = {{{{0., 0.}, {0.1, 0.1}}, 0.001}}; }},
+     [](Parameters &p) {
+       p.resolution_zones = {{{{0., 0.}, {0.1, 0.1}}, 0.001}};
+     }},
     {"zone with zero spacing", "Resolution zones",
-     [](Parameters &p) { p.resolution_zones = {{{{0., 0.}, {0.1, 0.1}}, 0.}}; }},
-    {"wall with one point", "Walls", [](Parameters &p) { p.walls.push_back({{{0., 0.}}}); }},
+     [](Parameters &p) {
+       p.resolution_zones = {{{{0., 0.}, {0.1, 0.1}}, 0.}};
+     }},
+    {"wall with one point", "Walls",
+     [](Parameters &p) {
+       p.walls.push_back({{{0., 0.}}});
+     }},
     {"wall with repeated point", "Walls",
-     [](Parameters &p) { p.walls.push_back({{{1., 0.}, {1., 0.}}}); }},
+     [](Parameters &p) {
+       p.walls.push_back({{{1., 0.}, {1., 0.}}});
+     }},
     {"duplicate probe", "Probes",
-     [](Parameters &p) { p.probes = {{"a", {0.1, 0.1}}, {"a", {0.2, 0.1}}}; }},
-    {"probe name with comma", "Probes", [](Parameters &p) { p.probes = {{"a,b", {0.1, 0.1}}}; }},
+     [](Parameters &p) {
+       p.probes = {{"a", {0.1, 0.1}}, {"a", {0.2, 0.1}}};
+     }},
+    {"probe name with comma", "Probes",
+     [](Parameters &p) {
+       p.probes = {{"a,b", {0.1, 0.1}}};
+     }},
     {"zero reorder interval", "Reorder interval", [](Parameters &p) { p.reorder_interval = 0; }},
     {"body force CFL 0", "Body force CFL number", [](Parameters &p) { p.body_force_cfl = 0.; }},
   };
@@ -96,9 +118,9 @@ TEST(Parameters, RejectsMalformedInputNamingTheEntry)
 
 TEST(Parameters, AcceptsNestedGradedZones)
 {
-  Parameters p         = test::dam_break("Riemann");
-  const Real dx        = p.particle_spacing;
-  p.resolution_zones   = {{{{0., 0.}, {16. * dx, 16. * dx}}, 0.5 * dx},
-                          {{{0., 0.}, {8. * dx, 8. * dx}}, 0.25 * dx}};
+  Parameters p       = test::dam_break("Riemann");
+  const Real dx      = p.particle_spacing;
+  p.resolution_zones = {{{{0., 0.}, {16. * dx, 16. * dx}}, 0.5 * dx},
+                        {{{0., 0.}, {8. * dx, 8. * dx}}, 0.25 * dx}};
   EXPECT_NO_THROW(p.validate());
 }

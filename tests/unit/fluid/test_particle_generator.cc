@@ -36,7 +36,7 @@ TEST(ParticleGenerator, FillsABlockWithAHydrostaticLattice)
 
 TEST(ParticleGenerator, NestedZonesHaveTheirOwnSpacingAndTileTheBlock)
 {
-  Parameters p = test::dam_break("Riemann");
+  Parameters p  = test::dam_break("Riemann");
   const Real dx = p.particle_spacing, L = 0.146;
   // Edges on the coarser lattice: [0, 8dx] x [0, 6dx] at dx/2, inside it
   // [0, 4dx] x [0, 2dx] at dx/4.
@@ -47,7 +47,7 @@ TEST(ParticleGenerator, NestedZonesHaveTheirOwnSpacingAndTileTheBlock)
   EXPECT_DOUBLE_EQ(gen.spacing_at({0.5 * dx, 0.5 * dx}), 0.25 * dx);
   EXPECT_DOUBLE_EQ(gen.spacing_at({6. * dx, 0.5 * dx}), 0.5 * dx);
   EXPECT_DOUBLE_EQ(gen.spacing_at({10. * dx, 10. * dx}), dx);
-  const ParticleSet          s = gen.generate();
+  const ParticleSet           s = gen.generate();
   std::map<long, std::size_t> count; // by R / dx in quarters
   Real                        area = 0.;
   for (std::size_t i = 0; i < s.n_owned(); ++i)

@@ -37,8 +37,8 @@ TEST(LinearizedRiemannSolver, IsSymmetric)
     {
       const Real Z  = 3e4;
       const Real pl = 1e3 * u(gen), pr = 1e3 * u(gen), ul = u(gen), ur = u(gen);
-      const auto a  = solve_linearized_riemann(pl, ul, pr, ur, Z);
-      const auto b  = solve_linearized_riemann(pr, -ur, pl, -ul, Z);
+      const auto a = solve_linearized_riemann(pl, ul, pr, ur, Z);
+      const auto b = solve_linearized_riemann(pr, -ur, pl, -ul, Z);
       EXPECT_EQ(a.pressure, b.pressure);
       EXPECT_EQ(a.velocity, -b.velocity);
     }

@@ -31,7 +31,7 @@ TEST(WallBounce, PutsASliverBackWithAnElasticBounceOnAFixedWall)
   std::vector<Vec2>       v      = {{1., -0.1}, {0., -1.}};
   const std::vector<Real> mass = {2., 3.}, slack = {1e-5, 1e-5};
   const Vec2              g(0., -9.81);
-  const auto b = pb.bounce_slivers(geo, geo, before, after, v, mass, slack, g, 2);
+  const auto              b = pb.bounce_slivers(geo, geo, before, after, v, mass, slack, g, 2);
   EXPECT_EQ(b.n_bounced, 1u);
   EXPECT_FALSE(b.deeper_crossing);
   EXPECT_DOUBLE_EQ(after[0].x, 0.5);

@@ -22,9 +22,7 @@ namespace
        const Real bow = 0.)
   {
     const Real y_mid = 0.5 * (y_top + y_bottom);
-    const auto at    = [&](const Real y) {
-      return Vec2(x_w + bow * (y - y_mid) * (y - y_mid), y);
-    };
+    const auto at    = [&](const Real y) { return Vec2(x_w + bow * (y - y_mid) * (y - y_mid), y); };
     std::vector<PanelKinematics> w;
     for (int k = 0; k < n; ++k)
       w.push_back({at(y_top - (y_top - y_bottom) * k / n),
@@ -34,12 +32,12 @@ namespace
 
   struct WallRun
   {
-    Real E_bf;         ///< E_body/fluid at the end [J/m]
-    Real work;         ///< minus the work of the eq. (44) loads at the wall's velocity [J/m]
-    Real E_K0;         ///< E_K at t = 0 [J/m]
-    Real max_E_bf;     ///< max |E_body/fluid| over the run [J/m]
-    Real closure;      ///< eq. (28) at the end [J/m]
-    Real E_bounces;    ///< the wall bounces' part of E_bf [J/m]
+    Real               E_bf; ///< E_body/fluid at the end [J/m]
+    Real               work; ///< minus the work of the eq. (44) loads at the wall's velocity [J/m]
+    Real               E_K0; ///< E_K at t = 0 [J/m]
+    Real               max_E_bf;  ///< max |E_body/fluid| over the run [J/m]
+    Real               closure;   ///< eq. (28) at the end [J/m]
+    Real               E_bounces; ///< the wall bounces' part of E_bf [J/m]
     unsigned long long n_bounces; ///< their number
   };
 
@@ -67,8 +65,8 @@ namespace
         const Real dt  = s.stable_time_step();
         s.step(dt);
         for (std::size_t k = 0; k < kin.size(); ++k)
-          r.work -= dt * dot(s.panel_loads(g)[k].force_rk_mean,
-                             0.5 * (kin[k].v_begin + kin[k].v_end));
+          r.work -=
+            dt * dot(s.panel_loads(g)[k].force_rk_mean, 0.5 * (kin[k].v_begin + kin[k].v_end));
         r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
       }
     r.E_bf      = s.diagnostics().E_body_fluid;
@@ -150,7 +148,8 @@ TEST(WallEnergy, WaterBeyondAThinWallDoesNotFeelTheFluidMirroredOnItsOtherSide)
                   "block (%.9e, %.9e) N/m\n",
                   ends.c_str(), alone.x, alone.y, beside.x, beside.y);
       EXPECT_LT(alone.x, 0.); // the water pushes the wall towards -x
-      EXPECT_NEAR(beside.x, alone.x, 1e-12 * std::abs(alone.x)); // the same but for the order of the sums
+      EXPECT_NEAR(beside.x, alone.x,
+                  1e-12 * std::abs(alone.x)); // the same but for the order of the sums
       EXPECT_NEAR(beside.y, alone.y, 1e-12 * std::abs(alone.x)); // 0 but for round-off
     }
 }
@@ -168,8 +167,7 @@ TEST(WallEnergy, AMovingStraightWallWithOpenEndsGivesTheFluidTheWorkOfItsLoads)
   // panels (a first version of it) E_bf missed that work by 1.4 %.
   for (const std::string scheme : {"Riemann", "delta-SPH"})
     {
-      const WallRun r =
-        run_along(scheme, wall(0., 0.35, -0.05, 10, Vec2(0.5, 0.)), Vec2(0., -1.));
+      const WallRun r = run_along(scheme, wall(0., 0.35, -0.05, 10, Vec2(0.5, 0.)), Vec2(0., -1.));
       std::printf("[ %s ] E_bf = %.9e J/m (of it %llu wall bounces %.3e J/m), work of the "
                   "loads = %.9e J/m, closure %.2e J/m\n",
                   scheme.c_str(), r.E_bf, r.n_bounces, r.E_bounces, r.work, r.closure);

@@ -37,10 +37,10 @@ namespace
     BandedCase(const unsigned int n, const unsigned int kd, const double shift,
                const unsigned int seed)
     {
-      std::mt19937                           rng(seed);
-      std::uniform_real_distribution<double> value(-1., 1.);
-      std::bernoulli_distribution            keep(0.7);
-      DynamicSparsityPattern                 dsp(n, n);
+      std::mt19937                                              rng(seed);
+      std::uniform_real_distribution<double>                    value(-1., 1.);
+      std::bernoulli_distribution                               keep(0.7);
+      DynamicSparsityPattern                                    dsp(n, n);
       std::vector<std::vector<std::pair<unsigned int, double>>> upper(n);
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -90,8 +90,13 @@ namespace
 TEST(BandedCholesky, SolvesSpdBandMatricesAsUmfpackDoes)
 {
   unsigned int seed = 1;
-  for (const auto &[n, kd] : {std::pair{1u, 0u}, {7u, 1u}, {50u, 6u}, {400u, 30u}, {1458u, 41u},
-                              {1458u, 120u}, {300u, 299u}})
+  for (const auto &[n, kd] : {std::pair{1u, 0u},
+                              {7u, 1u},
+                              {50u, 6u},
+                              {400u, 30u},
+                              {1458u, 41u},
+                              {1458u, 120u},
+                              {300u, 299u}})
     {
       const BandedCase c(n, kd, 1.2, seed++);
       BandedCholesky   band;
@@ -101,13 +106,14 @@ TEST(BandedCholesky, SolvesSpdBandMatricesAsUmfpackDoes)
 
       SparseDirectUMFPACK umfpack;
       umfpack.initialize(c.matrix);
-      const Vector<double> b = random_vector(n, seed++);
+      const Vector<double> b      = random_vector(n, seed++);
       Vector<double>       x_band = b, x_lu = b;
       band.solve(x_band);
       umfpack.solve(x_lu);
       Vector<double> diff = x_band;
       diff -= x_lu;
-      EXPECT_LT(diff.linfty_norm(), 1e-12 * x_lu.linfty_norm()) << n << " x " << n << ", kd = " << kd;
+      EXPECT_LT(diff.linfty_norm(), 1e-12 * x_lu.linfty_norm())
+        << n << " x " << n << ", kd = " << kd;
 
       // And it is a solution: |A x - b| at round-off.
       Vector<double> r(n);
@@ -129,7 +135,7 @@ TEST(BandedCholesky, FallsBackToUmfpackForIndefiniteMatrices)
 
   SparseDirectUMFPACK umfpack;
   umfpack.initialize(c.matrix);
-  const Vector<double> b = random_vector(n, 8);
+  const Vector<double> b      = random_vector(n, 8);
   Vector<double>       x_band = b, x_lu = b;
   band.solve(x_band);
   umfpack.solve(x_lu);
@@ -148,7 +154,7 @@ TEST(BandedCholesky, RefactorizationReplacesTheFactors)
   band.factorize(b.matrix);
   EXPECT_EQ(band.bandwidth(), 9u);
   const Vector<double> rhs = random_vector(100, 13);
-  Vector<double>       x = rhs, r(100);
+  Vector<double>       x   = rhs, r(100);
   band.solve(x);
   b.matrix.vmult(r, x);
   r -= rhs;

@@ -4,8 +4,8 @@
  * @brief The coupling interface of the solid: faces of a boundary part and
  *        consistent nodal forces from face loads.
  */
-#include "structure/solid.h"
 #include "common/solid_fixtures.h"
+#include "structure/solid.h"
 
 #include <gtest/gtest.h>
 
@@ -65,9 +65,9 @@ TEST(SolidInterface, NodalForcesConserveForceAndPower)
   std::uniform_real_distribution<double> d(-1., 1.);
   for (const std::string part : {"bottom", "right", "top"})
     {
-      const auto faces = solid.interface_faces(part);
+      const auto                      faces = solid.interface_faces(part);
       std::vector<std::array<Vec, 2>> loads(faces.size());
-      double power_face = 0., scale = 0.;
+      double                          power_face = 0., scale = 0.;
       for (unsigned int k = 0; k < faces.size(); ++k)
         {
           for (auto &F : loads[k])

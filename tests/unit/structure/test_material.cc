@@ -180,10 +180,10 @@ TEST(Material, StretchGivesTheAnalyticCauchyStress)
   // Mooney-Rivlin: sigma = (2/J) dev[(C10 + C01 I1b) Bb - C01 Bb^2] + U'(J) I.
   const double l1 = 1.35, l2 = 0.83, J = l1 * l2;
   const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
-  const double kappa  = 2 * mu * (1 + nu) / (3 * (1 - 2 * nu));
+  const double kappa = 2 * mu * (1 + nu) / (3 * (1 - 2 * nu));
   Tensor2      F;
-  F[0][0] = l1;
-  F[1][1] = l2;
+  F[0][0]           = l1;
+  F[1][1]           = l2;
   const auto cauchy = [&](const Material &m, double &s11, double &s22, double &s33) {
     const auto r = full_response(m, F);
     s11          = r.P[0][0] * l1 / J;

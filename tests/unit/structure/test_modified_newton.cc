@@ -12,8 +12,8 @@
  * step.
  */
 #include "common/antoci_gate_case.h"
-#include "structure/solid.h"
 #include "common/solid_fixtures.h"
+#include "structure/solid.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ namespace
   run(const std::string &tangent, const unsigned int steps)
   {
     std::ostringstream log;
-    Solid              solid(make_parameters(fsi::testing::antoci_gate_case("neo-Hookean", tangent)), log);
+    Solid solid(make_parameters(fsi::testing::antoci_gate_case("neo-Hookean", tangent)), log);
     solid.setup();
     GateRun r;
     for (unsigned int k = 0; k < steps; ++k)
@@ -77,8 +77,9 @@ TEST(ModifiedNewton, SameStepsAsFullNewtonWithFewerFactorizations)
   const double dv = max_difference(mod.v, full.v), v_scale = full.v.linfty_norm();
   std::cout << "full Newton: " << full.iterations << " iterations, " << full.factorizations
             << " factorizations; modified: " << mod.iterations << " iterations, "
-            << mod.factorizations << " factorizations; max |du| = " << du << " m of max |u| = "
-            << u_scale << " m, max |dv| = " << dv << " m/s of " << v_scale << " m/s\n";
+            << mod.factorizations << " factorizations; max |du| = " << du
+            << " m of max |u| = " << u_scale << " m, max |dv| = " << dv << " m/s of " << v_scale
+            << " m/s\n";
   // Full Newton factorizes at every iteration.
   EXPECT_EQ(full.factorizations, full.iterations);
   // The runs agree to the Newton tolerance (relative residual 1e-8), far

@@ -75,11 +75,11 @@ TEST(StaticCondensation, EqualsTheSumsWrittenOut)
       const FullMatrix<double> KJJ = random_spd(m, rng);
       const FullMatrix<double> K0  = random_matrix(n, n, rng);
 
-      FullMatrix<double>       condensed(K0);
-      FullMatrix<double>       MKM_scratch;
+      FullMatrix<double> condensed(K0);
+      FullMatrix<double> MKM_scratch;
       condense_pressure(Kup, Minv, KJJ, MKM_scratch, condensed);
       const FullMatrix<double> reference = condensed_by_sums(Kup, Minv, KJJ, K0);
-      double scale = 0., error = 0.;
+      double                   scale = 0., error = 0.;
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = 0; j < n; ++j)
           {
@@ -103,7 +103,7 @@ TEST(StaticCondensation, CondensedPartIsSymmetricPositive)
   Minv.invert(random_spd(m, rng));
   const FullMatrix<double> KJJ = random_spd(m, rng);
   FullMatrix<double>       K(n, n);
-  FullMatrix<double> MKM_scratch;
+  FullMatrix<double>       MKM_scratch;
   condense_pressure(Kup, Minv, KJJ, MKM_scratch, K);
   for (unsigned int i = 0; i < n; ++i)
     for (unsigned int j = 0; j < n; ++j)

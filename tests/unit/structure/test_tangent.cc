@@ -5,8 +5,8 @@
  *        rubbers) equals a central finite difference of the internal force,
  *        and the internal force is the gradient of the strain energy.
  */
-#include "structure/solid.h"
 #include "common/solid_fixtures.h"
+#include "structure/solid.h"
 
 #include <gtest/gtest.h>
 
@@ -38,9 +38,9 @@ TEST(SolidTangent, EqualsFiniteDifferenceOfInternalForce)
 {
   for (const auto &[model, degree, nu] :
        std::vector<std::tuple<std::string, unsigned int, double>>{{"St Venant-Kirchhoff", 2, 0.3},
-                                                                 {"neo-Hookean", 1, 0.49},
-                                                                 {"neo-Hookean", 2, 0.4999},
-                                                                 {"Mooney-Rivlin", 2, 0.499}})
+                                                                  {"neo-Hookean", 1, 0.49},
+                                                                  {"neo-Hookean", 2, 0.4999},
+                                                                  {"Mooney-Rivlin", 2, 0.499}})
     {
       std::string text = block(model, degree, nu);
       if (model == "Mooney-Rivlin")
@@ -65,7 +65,7 @@ TEST(SolidTangent, EqualsFiniteDifferenceOfInternalForce)
       double                       W0, Wp, Wm;
       solid.compute_internal_force(u, f0, &K, &W0);
       K.vmult(Kdu, du);
-      const double h = 1e-6;
+      const double           h = 1e-6;
       dealii::Vector<double> up(u), um(u);
       up.add(h, du);
       um.add(-h, du);
@@ -83,7 +83,7 @@ TEST(SolidTangent, EqualsFiniteDifferenceOfInternalForce)
       // W itself is large (kappa/mu = 5000, ~1e7 J/m here), so its round-off
       // W eps / h dominates (measured: the error grows 10x from h = 1e-6 to 1e-7).
       {
-        const double h2 = 1e-5;
+        const double           h2 = 1e-5;
         dealii::Vector<double> up2(u), um2(u), tmp(n);
         up2.add(h2, du);
         um2.add(-h2, du);

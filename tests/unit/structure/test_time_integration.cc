@@ -8,8 +8,8 @@
  * dofs whose stiffness has equal diagonal entries, so the velocity (V, V) is a
  * single eigenmode with omega^2 = (K_xx + K_xy) / M_xx.
  */
-#include "structure/solid.h"
 #include "common/solid_fixtures.h"
+#include "structure/solid.h"
 
 #include <deal.II/lac/full_matrix.h>
 
@@ -43,8 +43,8 @@ namespace
 
   struct Mode
   {
-    unsigned int dof;     ///< the free x dof
-    double       omega;   ///< [rad/s]
+    unsigned int dof;   ///< the free x dof
+    double       omega; ///< [rad/s]
   };
 
   Mode
@@ -102,13 +102,13 @@ namespace
     const double A2 = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0) + A(0, 0) * A(2, 2) -
                       A(0, 2) * A(2, 0) + A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
     dealii::FullMatrix<double> copy(A);
-    const double A3 = copy.determinant();
+    const double               A3 = copy.determinant();
     // Durand-Kerner iterations for the three roots
     std::complex<double> r[3] = {{0.4, 0.9}, {0.4, -0.9}, {-0.1, 0.01}};
     for (int it = 0; it < 500; ++it)
       for (int i = 0; i < 3; ++i)
         {
-          const auto p = ((r[i] - A1) * r[i] + A2) * r[i] - A3;
+          const auto           p = ((r[i] - A1) * r[i] + A2) * r[i] - A3;
           std::complex<double> d = 1.;
           for (int j = 0; j < 3; ++j)
             if (j != i)
@@ -119,8 +119,8 @@ namespace
     for (int i = 1; i < 3; ++i)
       if (std::abs(r[i].imag()) > std::abs(best.imag()))
         best = r[i];
-    return std::abs(best.imag()) > 0 ? std::complex<double>(best.real(), std::abs(best.imag())) :
-                                       best;
+    return std::abs(best.imag()) > 0 ? std::complex<double>(best.real(), std::abs(best.imag()))
+                                     : best;
   }
 
   struct Scheme
@@ -163,7 +163,7 @@ TEST(TimeIntegration, OneStepMapEqualsAnalyticAmplificationMatrix)
           const dealii::Vector<double> x0{solid.displacement()[mode.dof],
                                           solid.velocity()[mode.dof],
                                           solid.acceleration()[mode.dof]};
-          dealii::Vector<double> x1(3);
+          dealii::Vector<double>       x1(3);
           A.vmult(x1, x0);
           solid.advance(dt);
           // The solver reproduces the map to round-off (direct solve of a tiny system).
@@ -185,17 +185,17 @@ TEST(TimeIntegration, DecayAndPeriodElongationPerPeriodMatchTheory)
   double previous_decay = 1.;
   for (const double a : {0., -0.05, -0.1, -0.3})
     {
-      const Parameters p = make_parameters(single_cell_case("Newmark", a, 1.));
+      const Parameters   p = make_parameters(single_cell_case("Newmark", a, 1.));
       std::ostringstream log;
-      Solid s(p, log);
+      Solid              s(p, log);
       s.setup();
       const Mode   mode  = find_mode(s);
       const double Omega = 0.2;
-      const auto   lam   = principal_eigenvalue(amplification(p.time_integration, mode.omega,
-                                                          Omega / mode.omega));
+      const auto   lam =
+        principal_eigenvalue(amplification(p.time_integration, mode.omega, Omega / mode.omega));
       const double steps_per_period = 2 * M_PI / Omega;
-      const double decay = std::pow(std::abs(lam), steps_per_period);   // per period
-      const double elongation = (Omega / std::arg(lam)) - 1.;
+      const double decay            = std::pow(std::abs(lam), steps_per_period); // per period
+      const double elongation       = (Omega / std::arg(lam)) - 1.;
       if (a == 0.)
         {
           EXPECT_NEAR(std::abs(lam), 1., 1e-13);
@@ -206,8 +206,8 @@ TEST(TimeIntegration, DecayAndPeriodElongationPerPeriodMatchTheory)
       previous_decay = decay;
 
       // The simulated free vibration shows that decay: amplitude after 5 periods.
-      const double dt = Omega / mode.omega;
-      double       amp_start = 0., amp_end = 0.;
+      const double       dt        = Omega / mode.omega;
+      double             amp_start = 0., amp_end = 0.;
       const unsigned int n_per = static_cast<unsigned int>(std::round(steps_per_period));
       for (unsigned int n = 0; n < 6 * n_per; ++n)
         {
@@ -235,18 +235,18 @@ TEST(TimeIntegration, ObservedOrderOfAccuracy)
       std::vector<double> errors;
       for (const unsigned int n : {64u, 128u, 256u})
         {
-          const Parameters p = make_parameters(single_cell_case(sc.name, sc.alpha_s, sc.rho_inf));
+          const Parameters   p = make_parameters(single_cell_case(sc.name, sc.alpha_s, sc.rho_inf));
           std::ostringstream log;
-          Solid s(p, log);
+          Solid              s(p, log);
           s.setup();
           const Mode   mode = find_mode(s);
           const double T    = 2 * M_PI / mode.omega;
           for (unsigned int k = 0; k < n; ++k)
             s.advance(T / n);
-          errors.push_back(std::abs(s.displacement()[mode.dof] - 0.));   // sin(2 pi) = 0
+          errors.push_back(std::abs(s.displacement()[mode.dof] - 0.)); // sin(2 pi) = 0
           errors.back() = std::hypot(errors.back(), (s.velocity()[mode.dof] - 1.) / mode.omega);
         }
-      const double order = std::log2(errors[1] / errors[2]);
+      const double order  = std::log2(errors[1] / errors[2]);
       const bool   second = sc.name != "Newmark" || sc.alpha_s == 0.;
       EXPECT_NEAR(order, second ? 2. : 1., 0.15)
         << sc.name << " alpha_s " << sc.alpha_s << " rho_inf " << sc.rho_inf << " errors "
