@@ -351,8 +351,10 @@ namespace fsi::app
             // The solvers are at the last consistent state (the solid at its
             // last converged one): write it, then stop.
             write_last_state(history, progress.elapsed());
-            throw RunFailure("step " + std::to_string(time_control.get_step_number() + 1) + ": " +
-                             e.what());
+            std::ostringstream what;
+            what << "step " << time_control.get_step_number() + 1
+                 << ", t = " << time_control.get_next_time() << " s: " << e.what();
+            throw StepFailure(what.str());
           }
         time_control.advance_time();
 

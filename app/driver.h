@@ -35,6 +35,14 @@ namespace fsi::app
     using std::runtime_error::runtime_error;
   };
 
+  /** A solver failed during a step ("step N, t = T s: what"); the last
+   * consistent state has been written. fsi exits with status 3. */
+  class StepFailure : public RunFailure
+  {
+  public:
+    using RunFailure::RunFailure;
+  };
+
 
 
   class Driver

@@ -100,11 +100,17 @@ namespace
                     << parameters.output.directory << "'\n";
         return status;
       }
+    catch (const app::StepFailure &e)
+      {
+        log << "error: " << e.what() << "\n";
+        std::cerr << "fsi: error: " << e.what() << "; the output so far is in '"
+                  << parameters.output.directory << "'\n";
+        return 3;
+      }
     catch (const app::RunFailure &e)
       {
         log << "error: " << e.what() << "\n";
-        std::cerr << "fsi: error: " << e.what() << "; the last converged state is in '"
-                  << parameters.output.directory << "'\n";
+        std::cerr << "fsi: error: " << e.what() << "\n";
         return 1;
       }
   }

@@ -66,3 +66,25 @@ endforeach()
 add_test(NAME doc.parameters_up_to_date
   COMMAND sh -c "$<TARGET_FILE:fsi> --print-parameters prm | diff -u ${CMAKE_SOURCE_DIR}/prm/templates/all_parameters.prm - && $<TARGET_FILE:fsi> --print-parameters description | diff -u ${CMAKE_SOURCE_DIR}/doc/parameters/all_parameters.txt -")
 set_tests_properties(doc.parameters_up_to_date PROPERTIES LABELS "lint;app")
+
+# A solver failure during a run: one line 'step N, t = T s: what', the last
+# consistent state written, exit status 3 (tests/tools/check_failure.py).
+# Made to fail: a fixed time step at the CFL = 1 limit (a particle crosses a
+# wall), and a cantilever 10^4 times too soft (an element inverts). The solid
+# goes back to its last converged state; the fluid has no way back yet (its
+# last row is the failed state: issue 17).
+add_test(NAME app.failure_particle_crosses_wall
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_failure.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_particle_crosses_wall
+          --regex "particle [0-9]+ crossed panel" --series particles.pvd --last-row at --
+          --set "Fluid/Particle spacing=0.01" --set "Fluid/CFL number=1"
+          --set "Fluid/Fixed time step=0.0013")
+add_test(NAME app.failure_inverted_element
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_failure.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/structure/large_deflection_cantilever.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_inverted_element
+          --regex "inverted element .* in cell [0-9]+" --series solid.pvd --last-row before --
+          --set "Structure/Material/Young's modulus=1e5")
+set_tests_properties(app.failure_particle_crosses_wall app.failure_inverted_element
+  PROPERTIES LABELS "app")
