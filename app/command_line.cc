@@ -13,7 +13,7 @@
 namespace fsi::app
 {
   const char *const usage =
-    "usage: fsi CASE.prm [--set \"Section/Subsection/Entry=value\"]... [--output DIR]\n"
+    "usage: fsi CASE.prm [--set \"Section/Subsection/Entry=value\"]... [--output DIR] [--restart]\n"
     "       fsi --check-parameters CASE.prm [--set ...]\n"
     "       fsi --print-parameters [prm|json|description]\n";
 
@@ -38,6 +38,8 @@ namespace fsi::app
           }
         else if (arg == "--check-parameters")
           a.check_only = true;
+        else if (arg == "--restart")
+          a.restart = true;
         else if (arg == "--print-parameters")
           {
             a.print = true;

@@ -22,6 +22,7 @@ namespace fsi::app
   {
     std::string                                      case_file;
     bool                                             check_only  = false;
+    bool                                             restart     = false; ///< --restart
     bool                                             print       = false;
     std::string                                      print_style = "prm";
     std::vector<std::pair<std::string, std::string>> overrides; ///< path, value

@@ -26,27 +26,6 @@ namespace fsi::app
 
   namespace
   {
-    /** When the next output is due: every `interval` of simulated time
-     * (every step if it is 0) and at the end. */
-    struct OutputSchedule
-    {
-      double interval;
-      double next = interval;
-
-      /** True if an output is due at @p t after a step of @p dt (@p last:
-       * the run's last step); then moves the next time past @p t. */
-      bool
-      due(const double t, const double dt, const bool last)
-      {
-        const double tol = 1e-9 * dt;
-        if (!(t >= next - tol || last))
-          return false;
-        while (next <= t + tol)
-          next += std::max(interval, dt);
-        return true;
-      }
-    };
-
     /** A failure of a solver during a step (the run stops with what it has). */
     bool
     is_solver_failure(const std::exception &e)
@@ -66,6 +45,19 @@ namespace fsi::app
       return static_cast<double>(usage.ru_maxrss) / 1024.;
     }
   } // namespace
+
+  bool
+  Driver::OutputSchedule::due(const double t, const double dt, const bool last)
+  {
+    const double tol = 1e-9 * dt;
+    if (!(t >= next - tol || last))
+      return false;
+    while (next <= t + tol)
+      next += std::max(interval, dt);
+    return true;
+  }
+
+
 
   Driver::Driver(const RunParameters &parameters, std::ostream &log)
     : prm(parameters)
@@ -265,7 +257,7 @@ namespace fsi::app
 
 
   void
-  Driver::setup()
+  Driver::setup(const bool resume)
   {
     dealii::TimerOutput::Scope section(timer, "setup");
     if (fluid)
@@ -295,14 +287,13 @@ namespace fsi::app
         log << ", " << prm.coupling.panels_per_face << " panel(s) per face, load method '"
             << prm.coupling.load_method_name << "', " << cps->placement_description() << "\n";
       }
-    if (coupler && prm.output.interface_loads)
+    if (coupler && prm.output.interface_loads && !resume) // restore() opens it to append
       {
         const std::string name = prm.output.directory + "/interface_loads.csv";
         interface_loads.open(name);
         if (!interface_loads)
           throw RunFailure("cannot write '" + name + "'");
-        interface_loads << std::setprecision(10)
-                        << "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";
+        interface_loads << std::setprecision(10) << interface_loads_header;
       }
   }
 
@@ -321,20 +312,36 @@ namespace fsi::app
 
 
   int
-  Driver::run()
+  Driver::run(const std::string &parameters, const CheckpointData *resume)
   {
-    setup();
-    History  history(prm.output.directory);
-    Progress progress(prm.output.progress_interval, 0., prm.simulation.end_time);
-    record(history);
-    write_fields();
-    OutputSchedule history_schedule{prm.output.history_interval};
-    OutputSchedule field_schedule{prm.output.field_interval};
+    parameters_text = parameters;
+    setup(resume != nullptr);
+    Schedules                due{{prm.output.history_interval},
+                  {prm.output.field_interval},
+                  {prm.output.checkpoint_interval}};
+    std::unique_ptr<History> history;
+    LoopState start{0., fluid ? fluid->stable_time_step() : prm.simulation.time_step, 0};
+    if (resume)
+      start = restore(*resume, due, history);
+    else
+      {
+        // A fresh run: the checkpoints of an earlier one would be taken for its own.
+        for (const auto &old : list_checkpoints(prm.output.directory))
+          std::remove(old.c_str());
+        history = std::make_unique<History>(prm.output.directory);
+        record(*history);
+        write_fields();
+      }
+    Progress progress(prm.output.progress_interval, start.time, prm.simulation.end_time,
+                      static_cast<unsigned int>(start.step));
 
     // The fluid's stable step is imposed on the solid (paper, section 2.3);
     // DiscreteTime lands on the end time.
-    dealii::DiscreteTime time_control(0., prm.simulation.end_time,
-                                      fluid ? fluid->stable_time_step() : prm.simulation.time_step);
+    dealii::DiscreteTime time_control(start.time, prm.simulation.end_time, start.next_step);
+    const auto           loop_state = [&]() -> LoopState {
+      return {time_control.get_current_time(), time_control.get_next_step_size(),
+              start.step + time_control.get_step_number()};
+    };
     while (!time_control.is_at_end() && !interrupt_requested)
       {
         if (fluid)
@@ -350,10 +357,10 @@ namespace fsi::app
               throw;
             // The solvers are at the last consistent state (the solid at its
             // last converged one): write it, then stop.
-            write_last_state(history, progress.elapsed());
+            write_last_state(*history, progress.elapsed());
             std::ostringstream what;
-            what << "step " << time_control.get_step_number() + 1
-                 << ", t = " << time_control.get_next_time() << " s: " << e.what();
+            what << "step " << loop_state().step + 1 << ", t = " << time_control.get_next_time()
+                 << " s: " << e.what();
             throw StepFailure(what.str());
           }
         time_control.advance_time();
@@ -362,26 +369,32 @@ namespace fsi::app
         const bool   last = time_control.is_at_end();
         {
           dealii::TimerOutput::Scope section(timer, "output");
-          if (history_schedule.due(t, dt, last))
-            record(history);
-          if (field_schedule.due(t, dt, last))
+          if (due.history.due(t, dt, last))
+            record(*history);
+          if (due.fields.due(t, dt, last))
             write_fields();
+          if (checkpoint_due(due, t, dt, last, progress.elapsed()))
+            write_checkpoint_now(*history, loop_state(), due);
         }
-        progress.update(time_control.get_step_number(), t);
+        progress.update(static_cast<unsigned int>(loop_state().step), t);
       }
-    // Interrupted (SIGINT, SIGTERM): what was reached is written.
+    // Interrupted (SIGINT, SIGTERM): a checkpoint, then what was reached
+    // (after the checkpoint: a restart cuts it off again).
     const bool interrupted = !time_control.is_at_end();
     if (interrupted)
       {
-        record(history);
+        write_checkpoint_now(*history, loop_state(), due);
+        record(*history);
         write_fields();
       }
-    history.write_hdf5();
-    progress.finish(time_control.get_step_number(), time());
+    history->write_hdf5();
+    progress.finish(static_cast<unsigned int>(loop_state().step), time());
     timer.print_summary();
-    report_counters(time_control.get_step_number(), progress.elapsed());
+    report_counters(static_cast<unsigned int>(loop_state().step), progress.elapsed());
     report_times(progress.elapsed());
-    return interrupted ? 130 : 0;
+    if (!interrupted)
+      return 0;
+    return interrupt_requested == SIGTERM ? 143 : 130;
   }
 
 

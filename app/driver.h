@@ -6,6 +6,7 @@
 #ifndef FSI_APP_DRIVER_H
 #define FSI_APP_DRIVER_H
 
+#include "app/checkpoint.h"
 #include "app/run_parameters.h"
 #include "coupling/coupler.h"
 #include "coupling/cps_scheme.h"
@@ -25,7 +26,8 @@ namespace fsi::app
 {
   class History;
 
-  /** Set by SIGINT/SIGTERM: the loop stops after the current step and writes what it has. */
+  /** The signal (SIGINT, SIGTERM) that asked the run to stop, 0 if none: the
+   * loop stops after the current step, writes a checkpoint and what it has. */
   extern volatile std::sig_atomic_t interrupt_requested;
 
   /** A solver failure during the run (Newton, a particle through a wall): exit status 1. */
@@ -57,13 +59,44 @@ namespace fsi::app
 
     /**
      * Runs to the end time, writing into the (already created) output
-     * directory. Returns 0, or 130 if interrupted. Throws RunFailure after
-     * writing the last consistent state.
+     * directory, from t = 0 or, with @p resume, from that checkpoint (the
+     * history files are cut to where they stood then). @p parameters_text:
+     * the used parameters (PRM), kept in the checkpoints. Returns 0, or 130
+     * / 143 if interrupted by SIGINT / SIGTERM (after writing a checkpoint).
+     * Throws RunFailure after writing the last consistent state.
      */
     int
-    run();
+    run(const std::string &parameters_text, const CheckpointData *resume = nullptr);
 
   private:
+    /** When the next output is due: every `interval` of simulated time
+     * (every step if it is 0) and at the end. */
+    struct OutputSchedule
+    {
+      double interval;
+      double next = interval;
+
+      /** True if an output is due at @p t after a step of @p dt (@p last:
+       * the run's last step); then moves the next time past @p t. */
+      bool
+      due(const double t, const double dt, const bool last);
+    };
+
+    /** The run's schedules of history rows, field files and checkpoints. */
+    struct Schedules
+    {
+      OutputSchedule history, fields, checkpoints;
+      double         checkpoint_wall = 0.; ///< wall time of the last checkpoint [s]
+    };
+
+    /** Where the time loop stands: DiscreteTime's current time and next step. */
+    struct LoopState
+    {
+      double             time      = 0.;
+      double             next_step = 0.;
+      unsigned long long step      = 0;
+    };
+
     double
     time() const;
     /** A fluid-only run with a wall of non-zero velocity (history Fx, Fy, wall_p_max[_x]). */
@@ -80,7 +113,7 @@ namespace fsi::app
     /** Initialize the solvers (particles, wet panels), open interface_loads.csv,
      * and write the log's lines on the case. */
     void
-    setup();
+    setup(bool resume);
     /** One step of the solvers (coupled: the CPS step). */
     void
     advance(const double dt);
@@ -88,6 +121,17 @@ namespace fsi::app
      * the fields, the HDF5 history and the time line. */
     void
     write_last_state(History &history, const double wall);
+    /** Whether a checkpoint is due after the step (@p wall: run's wall time [s]). */
+    bool
+    checkpoint_due(Schedules &due, double t, double dt, bool last, double wall) const;
+    /** A checkpoint of the solvers, the loop, the schedules and the history
+     * (history.h5 is rewritten first, so that it is readable at any time). */
+    void
+    write_checkpoint_now(const History &history, const LoopState &loop, const Schedules &due);
+    /** The solvers, the schedules, the field series and the history (cut to
+     * the checkpoint) of @p c; returns the loop's state. */
+    LoopState
+    restore(const CheckpointData &c, Schedules &due, std::unique_ptr<History> &history);
     /** One line: steps, neighbour list rebuilds, Newton iterations, wall time, memory. */
     void
     report_counters(const unsigned int steps, const double wall) const;
@@ -104,11 +148,15 @@ namespace fsi::app
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                                n_field_outputs = 0;
     std::ofstream                               interface_loads; ///< open if Output/Interface loads
+    /** The header row of interface_loads.csv. */
+    static constexpr const char *interface_loads_header =
+      "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";
     /** Wall time by section (app, coupling, structure), a table at the end
      * of log.txt; the fluid keeps its own phase times. */
     mutable dealii::TimerOutput timer;
     unsigned long long          newton_total   = 0; ///< Newton iterations so far
     unsigned long long          factorizations = 0; ///< matrix factorizations so far
+    std::string                 parameters_text;    ///< the used parameters (PRM)
   };
 } // namespace fsi::app
 

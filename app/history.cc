@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iomanip>
 #include <stdexcept>
 
@@ -26,12 +27,39 @@ namespace fsi::app
 
 
 
-  History::History(const std::string &directory)
+  History::History(const std::string &directory, const Saved *resume)
     : dir(directory)
-    , csv(directory + "/history.csv")
   {
+    const std::string file = directory + "/history.csv";
+    if (resume)
+      {
+        std::error_code ec;
+        const auto      size = std::filesystem::file_size(file, ec);
+        if (ec || size < resume->csv_bytes)
+          throw std::runtime_error("'" + file + "' is shorter than at the checkpoint (" +
+                                   std::to_string(resume->csv_bytes) + " bytes)");
+        std::filesystem::resize_file(file, resume->csv_bytes, ec);
+        if (ec)
+          throw std::runtime_error("cannot cut '" + file + "': " + ec.message());
+        names     = resume->names;
+        units     = resume->units;
+        data      = resume->data;
+        csv_bytes = resume->csv_bytes;
+        csv.open(file, std::ios::app);
+        csv << std::scientific << std::setprecision(10);
+      }
+    else
+      csv.open(file);
     if (!csv)
-      throw std::runtime_error("cannot write '" + directory + "/history.csv'");
+      throw std::runtime_error("cannot write '" + file + "'");
+  }
+
+
+
+  History::Saved
+  History::saved() const
+  {
+    return {names, units, data, csv_bytes};
   }
 
 
@@ -88,6 +116,7 @@ namespace fsi::app
       }
     csv << '\n';
     csv.flush();
+    csv_bytes = static_cast<std::uintmax_t>(csv.tellp());
   }
 
 

@@ -10,6 +10,7 @@
 #include "fluid/types.h"
 #include "structure/history_column.h"
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -29,8 +30,23 @@ namespace fsi::app
     /** A row: (column name, unit, value), in the order of the columns. */
     using Row = HistoryColumns;
 
-    /** Opens DIR/history.csv (the header is the first row's names). */
-    explicit History(const std::string &directory);
+    /** Where a history stands, for a checkpoint: its columns, every row so
+     * far and the size of history.csv. */
+    struct Saved
+    {
+      std::vector<std::string>         names, units;
+      std::vector<std::vector<double>> data; ///< data[column][row]
+      std::uintmax_t                   csv_bytes = 0;
+    };
+
+    /** Opens DIR/history.csv (the header is the first row's names); with
+     * @p resume, goes on from it: history.csv is cut to its size and
+     * appended to (throws std::runtime_error if it is shorter). */
+    explicit History(const std::string &directory, const Saved *resume = nullptr);
+
+    /** Where the history stands (every row is flushed). */
+    Saved
+    saved() const;
 
     /** Rewrites history.h5, except while an exception propagates (deal.II's
      * HDF5 wrappers abort then): whoever throws writes it first. */
@@ -69,6 +85,7 @@ namespace fsi::app
     std::vector<std::string>         units;
     std::vector<std::vector<double>> data; ///< data[column][row]
     std::ofstream                    csv;
+    std::uintmax_t                   csv_bytes = 0; ///< written to history.csv so far
   };
 } // namespace fsi::app
 

@@ -19,9 +19,9 @@ namespace fsi::app
   public:
     /** From now on, write to @p file (after what was buffered) and echo to stdout. */
     void
-    attach(const std::string &file)
+    attach(const std::string &file, const bool append)
     {
-      out.open(file);
+      out.open(file, append ? std::ios::app : std::ios::out);
       out << pending;
       std::cout << pending;
       pending.clear();
@@ -63,9 +63,9 @@ namespace fsi::app
     {
     }
     void
-    attach(const std::string &file)
+    attach(const std::string &file, const bool append = false)
     {
-      buffer.attach(file);
+      buffer.attach(file, append);
     }
 
   private:

@@ -9,6 +9,7 @@
  * the output directory is neither created nor touched. Runtime failures: exit 1.
  */
 #include "app/case_input.h"
+#include "app/checkpoint.h"
 #include "app/command_line.h"
 #include "app/driver.h"
 #include "app/input_errors.h"
@@ -31,9 +32,60 @@ namespace
   namespace fs = std::filesystem;
 
   extern "C" void
-  on_signal(int)
+  on_signal(int signal)
   {
-    app::interrupt_requested = true;
+    app::interrupt_requested = signal;
+  }
+
+
+
+  /** The newest checkpoint of @p dir that reads, if its parameters agree
+   * with @p used where a restart may not change them (LocatedInputError
+   * otherwise, or if there is none). Unreadable ones are passed over with a
+   * warning on @p log. */
+  app::CheckpointData
+  checkpoint_to_resume(const std::string &dir, const std::string &used,
+                       const app::EntryLocations &where, std::ostream &log)
+  {
+    const auto files = app::list_checkpoints(dir);
+    if (files.empty())
+      throw app::LocatedInputError("--restart: there is no checkpoint in '" + dir +
+                                   "/checkpoints'");
+    for (const auto &file : files)
+      {
+        app::CheckpointData data;
+        try
+          {
+            data = app::read_checkpoint(file);
+          }
+        catch (const std::exception &e)
+          {
+            std::cerr << "fsi: warning: checkpoint '" << file << "' is not used: " << e.what()
+                      << "\n";
+            log << "warning: checkpoint '" << file << "' is not used: " << e.what() << "\n";
+            continue;
+          }
+        const auto now  = app::flatten_parameters(used);
+        const auto then = app::flatten_parameters(data.text("parameters"));
+        auto       keys = now;
+        keys.insert(then.begin(), then.end());
+        for (const auto &entry : keys)
+          {
+            const std::string &path = entry.first;
+            const auto         a = now.find(path), b = then.find(path);
+            const std::string  value_now  = a == now.end() ? "(none)" : a->second;
+            const std::string  value_then = b == then.end() ? "(none)" : b->second;
+            if (value_now != value_then && !app::restart_may_change(path))
+              throw app::LocatedInputError(
+                where.where(path) + path + ": '" + value_now + "' differs from '" + value_then +
+                "' of the checkpoint '" + file +
+                "'; a restart may change only the end time and the Output entries");
+          }
+        log << "restart: checkpoint '" << file << "'\n";
+        return data;
+      }
+    throw app::LocatedInputError("--restart: no checkpoint in '" + dir +
+                                 "/checkpoints' can be read");
   }
 
 
@@ -82,22 +134,33 @@ namespace
         return 0;
       }
 
+    std::ostringstream used;
+    prm.print_parameters(used, dealii::ParameterHandler::PRM);
+    app::CheckpointData resume;
+    if (args.restart)
+      resume = checkpoint_to_resume(parameters.output.directory, used.str(), where, log);
+
     fs::create_directories(parameters.output.directory);
-    {
-      std::ofstream used(parameters.output.directory + "/used_parameters.prm");
-      prm.print_parameters(used, dealii::ParameterHandler::PRM);
-    }
-    log.attach(parameters.output.directory + "/log.txt");
+    std::ofstream(parameters.output.directory + "/used_parameters.prm") << used.str();
+    log.attach(parameters.output.directory + "/log.txt", args.restart);
     log << "case: " << args.case_file << "\n";
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     try
       {
-        const int status = driver->run();
-        if (status == 130)
-          std::cerr << "fsi: interrupted; the output written so far is in '"
-                    << parameters.output.directory << "'\n";
+        const int status = driver->run(used.str(), args.restart ? &resume : nullptr);
+        if (status != 0)
+          {
+            std::cerr << "fsi: interrupted by " << (status == 143 ? "SIGTERM" : "SIGINT")
+                      << "; a checkpoint and the output so far are in '"
+                      << parameters.output.directory << "'; resume with: fsi " << args.case_file;
+            for (const auto &text : args.override_texts)
+              std::cerr << " --set \"" << text << "\"";
+            if (!args.output_dir.empty())
+              std::cerr << " --output " << args.output_dir;
+            std::cerr << " --restart\n";
+          }
         return status;
       }
     catch (const app::StepFailure &e)

@@ -11,12 +11,15 @@
 
 namespace fsi::app
 {
-  Progress::Progress(const double interval, const double t0, const double t_end)
+  Progress::Progress(const double interval, const double t0, const double t_end,
+                     const unsigned int first_step)
     : interval(interval)
     , t0(t0)
     , t_end(t_end)
     , start(Clock::now())
     , last(start)
+    , first_step(first_step)
+    , last_step(first_step)
     , tty(isatty(fileno(stderr)))
   {
   }
@@ -59,7 +62,7 @@ namespace fsi::app
   Progress::print(const unsigned int step, const double t, const bool final)
   {
     const double wall = elapsed();
-    const double rate = wall > 0. ? step / wall : 0.;
+    const double rate = wall > 0. ? (step - first_step) / wall : 0.;
     const double frac = t_end > t0 ? (t - t0) / (t_end - t0) : 1.;
     const double eta  = frac > 0. ? wall * (1. - frac) / frac : 0.;
     const int    e    = static_cast<int>(eta + 0.5);

@@ -13,8 +13,10 @@ namespace fsi::app
   class Progress
   {
   public:
-    /** @p interval: wall seconds between lines (0: never); @p t0, @p t_end: simulated span. */
-    Progress(const double interval, const double t0, const double t_end);
+    /** @p interval: wall seconds between lines (0: never); @p t0, @p t_end:
+     * simulated span; @p first_step: the step number at @p t0 (a restart). */
+    Progress(const double interval, const double t0, const double t_end,
+             const unsigned int first_step = 0);
 
     /** Prints a line if @p interval has passed since the last one. */
     void
@@ -35,7 +37,8 @@ namespace fsi::app
     using Clock = std::chrono::steady_clock;
     double            interval, t0, t_end;
     Clock::time_point start, last;
-    unsigned int      last_step = 0;
+    unsigned int      first_step = 0;
+    unsigned int      last_step  = 0;
     bool              tty;
   };
 } // namespace fsi::app

@@ -42,6 +42,14 @@ namespace fsi::app
                       "history row.");
     prm.declare_entry("Progress interval", "2", Patterns::Double(0.),
                       "Wall time between progress lines on stderr [s]; 0 = none.");
+    prm.declare_entry("Checkpoint interval", "0", Patterns::Double(0.),
+                      "Simulated time between checkpoints (DIR/checkpoints/, HDF5; the two "
+                      "newest are kept) [s]; 0 = none on simulated time. `fsi CASE.prm "
+                      "--restart` goes on from the newest.");
+    prm.declare_entry("Checkpoint wall interval", "30", Patterns::Double(0.),
+                      "Wall time between checkpoints [min]; 0 = none on wall time. With either "
+                      "interval, a checkpoint is also written at the end of the run; SIGINT and "
+                      "SIGTERM always write one.");
     prm.leave_subsection();
 
     prm.enter_subsection("Structure");
@@ -73,12 +81,14 @@ namespace fsi::app
       throw InputError("Simulation/Time step", "must be positive");
 
     prm.enter_subsection("Output");
-    output.directory         = prm.get("Directory");
-    output.field_interval    = prm.get_double("Field output interval");
-    output.history_interval  = prm.get_double("History interval");
-    output.write_fields      = prm.get_bool("Write fields");
-    output.interface_loads   = prm.get_bool("Interface loads");
-    output.progress_interval = prm.get_double("Progress interval");
+    output.directory               = prm.get("Directory");
+    output.field_interval          = prm.get_double("Field output interval");
+    output.history_interval        = prm.get_double("History interval");
+    output.write_fields            = prm.get_bool("Write fields");
+    output.interface_loads         = prm.get_bool("Interface loads");
+    output.progress_interval       = prm.get_double("Progress interval");
+    output.checkpoint_interval     = prm.get_double("Checkpoint interval");
+    output.checkpoint_wall_minutes = prm.get_double("Checkpoint wall interval");
     prm.leave_subsection();
     if (output.directory.empty())
       throw InputError("Output/Directory", "must not be empty");

@@ -46,8 +46,10 @@ namespace fsi::app
     double      field_interval;   ///< [s] between VTU files; 0: every step
     double      history_interval; ///< [s] between history rows; 0: every step
     bool        write_fields;
-    bool        interface_loads;   ///< interface_loads.csv (coupled runs)
-    double      progress_interval; ///< [s] of wall time between progress lines
+    bool        interface_loads;         ///< interface_loads.csv (coupled runs)
+    double      progress_interval;       ///< [s] of wall time between progress lines
+    double      checkpoint_interval;     ///< [s] of simulated time between checkpoints; 0: none
+    double      checkpoint_wall_minutes; ///< [min] of wall time between checkpoints; 0: none
   };
 
   struct RunParameters

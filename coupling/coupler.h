@@ -13,6 +13,7 @@
 #include "structure/solid.h"
 
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -170,6 +171,21 @@ namespace fsi::coupling
      * position on the wet face it is attached to. */
     std::vector<std::pair<std::string, double>>
     probe_values() const;
+
+    /** A checkpoint: named arrays of doubles. */
+    using Record = std::map<std::string, std::vector<double>>;
+
+    /** The coupling's state between steps: per wet part its panels at t^n,
+     * the loads of the last step and the ones held before, the impulses and
+     * the panels' energy ledger; epsilon (eq. 49) and E_FS at the start. */
+    Record
+    checkpoint() const;
+
+    /** Back to a checkpoint() of a coupler of the same parameters, after
+     * initialize(). Throws std::runtime_error (naming the array) if the
+     * record does not fit. */
+    void
+    restore_checkpoint(const Record &record);
 
   private:
     struct Part

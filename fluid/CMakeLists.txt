@@ -10,6 +10,7 @@ add_library(fsi_fluid STATIC
   particle_generator.cc
   particle_set.cc
   solver.cc
+  solver_checkpoint.cc
   solver_sweeps.cc)
 target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsi_fluid PUBLIC OpenMP::OpenMP_CXX)

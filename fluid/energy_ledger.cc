@@ -35,6 +35,21 @@ namespace fsi::sph
 
 
   void
+  EnergyLedger::restore(const Real potential, const Real kinetic, const Real compressible,
+                        const Real viscous, const Real body_fluid, const Real initial)
+  {
+    E_P           = potential;
+    E_K           = kinetic;
+    E_C           = compressible;
+    E_V           = viscous;
+    E_bf          = body_fluid;
+    total_initial = initial;
+    sum           = EnergyRates();
+  }
+
+
+
+  void
   EnergyLedger::begin_step()
   {
     sum = EnergyRates();

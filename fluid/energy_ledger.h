@@ -72,6 +72,19 @@ namespace fsi::sph
       return E_P + E_K;
     }
 
+    /** E_TOT(0), the reference of closure() [J/m]. */
+    Real
+    initial_total() const
+    {
+      return total_initial;
+    }
+
+    /** Back to a ledger of E_P, E_K, E_C, E_V, E_body/fluid and E_TOT(0) of
+     * a checkpoint [J/m] (between steps). */
+    void
+    restore(Real potential, Real kinetic, Real compressible, Real viscous, Real body_fluid,
+            Real initial);
+
     /** (E_TOT - E_TOT(0)) - E_body/fluid, zero by eq. (28). */
     Real
     closure() const

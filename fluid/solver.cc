@@ -225,8 +225,7 @@ namespace fsi::sph
     const std::size_t n = state.particles.n_owned();
     if (radius_min == radius_max)
       {
-        cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
-        candidates.build(cells, all_x, all_R, n, verlet_skin);
+        build_candidates_with_skins();
         return;
       }
     // Cells of the finest radius; a particle visits only the cells that can
@@ -235,15 +234,32 @@ namespace fsi::sph
     // R_i / 2, verlet_skin_steps dt |v_i|), at most R_i; the candidates are
     // the pairs with r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
     verlet_skin_i.resize(n);
-    verlet_reach.resize(n);
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n; ++i)
       {
         const Real s     = std::min(all_R[i], std::max(0.5 * verlet_skin_ratio * all_R[i],
                                                        verlet_skin_steps * step_dt * norm(all_v[i])));
         verlet_skin_i[i] = s;
-        verlet_reach[i]  = all_R[i] + 2. * s;
       }
+    build_candidates_with_skins();
+  }
+
+
+
+  void
+  Solver::build_candidates_with_skins()
+  {
+    const std::size_t n = state.particles.n_owned();
+    if (radius_min == radius_max)
+      {
+        cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
+        candidates.build(cells, all_x, all_R, n, verlet_skin);
+        return;
+      }
+    verlet_reach.resize(n);
+#pragma omp parallel for schedule(dynamic, 1024)
+    for (std::size_t i = 0; i < n; ++i)
+      verlet_reach[i] = all_R[i] + 2. * verlet_skin_i[i];
     cells.build_graded(all_x, verlet_reach, n, radius_min, 64 * n + 1000000);
     candidates.build(cells, all_x, verlet_reach, n);
   }

@@ -16,6 +16,7 @@
 
 #include <exception>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -277,6 +278,22 @@ namespace fsi::sph
     void
     restore_state(const State &state);
 
+    /** A checkpoint of the solver: named arrays of doubles (counts and ids
+     * are exact in a double, below 2^53). */
+    using Record = std::map<std::string, std::vector<Real>>;
+
+    /** Everything the next step reads, between steps: the State and the
+     * positions and skins of the last Verlet build, so that a solver
+     * restored from it takes the same steps, bit for bit, as this one. */
+    Record
+    checkpoint() const;
+
+    /** Back to a checkpoint() of a solver of the same parameters, after
+     * initialize() and the same add_panel_group() calls. Throws RuntimeError
+     * (naming the array) if the record does not fit this solver. */
+    void
+    restore_checkpoint(const Record &record);
+
   private:
     /** RK4 stage @p s (0-3) of the step being taken: evaluate the rates of
      * the stage state, add them to the step's sums, make the next stage
@@ -383,6 +400,11 @@ namespace fsi::sph
     /** The Verlet candidates at today's positions (uniform or graded cells). */
     void
     build_candidates();
+
+    /** The candidates of the positions all_x (and, mixed radii, the skins
+     * verlet_skin_i) of the first n entries. */
+    void
+    build_candidates_with_skins();
 
     /** partner_radius: the largest radius among each particle's candidates
      * and itself. */

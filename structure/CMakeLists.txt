@@ -5,6 +5,7 @@ add_library(fsi_structure
   material.cc
   material_fit.cc
   solid_setup.cc
+  solid_checkpoint.cc
   solid_assembly.cc
   solid_solve.cc
   solid_output.cc

@@ -219,6 +219,22 @@ namespace fsi::structure
       return f_interface;
     }
 
+    /** A checkpoint: named arrays of doubles (flags and counts exact). */
+    using Record = std::map<std::string, std::vector<double>>;
+
+    /** Everything the next step reads, between steps: time, u, v, a, the
+     * forces held over the step, the energies and, for a nonlinear law, the
+     * tangent that modified Newton keeps, so that a solid restored from it
+     * takes the same steps, bit for bit, as this one. */
+    Record
+    checkpoint() const;
+
+    /** Back to a checkpoint() of a solid of the same parameters, after
+     * setup(). Throws std::runtime_error (naming the array) if the record
+     * does not fit. */
+    void
+    restore_checkpoint(const Record &record);
+
     /** Writes solid_NNNNN.vtu into @p directory and appends to @p pvd_records. */
     void
     write_output(const std::string &directory, const unsigned int index,

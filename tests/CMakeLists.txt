@@ -88,3 +88,41 @@ add_test(NAME app.failure_inverted_element
           --set "Structure/Material/Young's modulus=1e5")
 set_tests_properties(app.failure_particle_crosses_wall app.failure_inverted_element
   PROPERTIES LABELS "app")
+
+# Checkpoint and restart (tests/tools/check_restart.py): run A to the end; run B
+# stopped after a checkpoint (SIGKILL, or SIGTERM: exit 143), restarted with
+# --restart, perhaps with another thread count: history.csv byte-identical to
+# A's; a restart that changes the physics refused (exit 2).
+set(restart_tool ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py $<TARGET_FILE:fsi>)
+set(restart_out ${CMAKE_BINARY_DIR}/tests/output)
+add_test(NAME validation.restart.antoci_2mm_kill
+  COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+          ${restart_out}/validation.restart.antoci_2mm_kill --restart-threads 1
+          --set "Fluid/Particle spacing=0.002" --set "Simulation/End time=0.05"
+          --set "Output/Checkpoint interval=0.01" --set "Output/History interval=0"
+          --set "Output/Interface loads=true")
+add_test(NAME validation.restart.antoci_2mm_term_truncated
+  COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+          ${restart_out}/validation.restart.antoci_2mm_term_truncated --stop term --truncate-newest
+          --set "Fluid/Particle spacing=0.002" --set "Simulation/End time=0.05"
+          --set "Output/Checkpoint interval=0.01" --set "Output/History interval=0")
+add_test(NAME validation.restart.dam_break_kill
+  COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
+          ${restart_out}/validation.restart.dam_break_kill --restart-threads 1 --fields
+          --set "Simulation/End time=0.06" --set "Output/Checkpoint interval=0.02")
+add_test(NAME validation.restart.scolan_zones_kill
+  COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/coupled/scolan_wedge.prm
+          ${restart_out}/validation.restart.scolan_zones_kill --restart-threads 1
+          --set "Fluid/Particle spacing=0.064" --set "${scolan_zones_4mm}"
+          --set "Simulation/End time=2e-3" --set "Output/Checkpoint interval=5e-4"
+          --set "Output/History interval=0")
+add_test(NAME validation.restart.cantilever_hht_kill
+  COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
+          ${restart_out}/validation.restart.cantilever_hht_kill
+          --physics-change "Structure/Time integration/Alpha s=-0.2"
+          --set "Simulation/End time=0.02" --set "Output/Checkpoint interval=0.005"
+          --set "Output/History interval=0" --set "Structure/Time integration/Scheme=HHT"
+          --set "Structure/Time integration/Alpha s=-0.1")
+set_tests_properties(validation.restart.antoci_2mm_kill validation.restart.antoci_2mm_term_truncated
+  validation.restart.dam_break_kill validation.restart.scolan_zones_kill
+  validation.restart.cantilever_hht_kill PROPERTIES LABELS "validation;restart")

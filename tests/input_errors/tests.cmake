@@ -41,3 +41,5 @@ fsi_add_input_error_test(NAME input_error.structure.monitor_deflection_unknown_p
   REGEX "monitor_deflection_unknown_point\\.prm:31: Structure/Monitor points/Deflections: 'b' is not a name of Monitor points/Points")
 fsi_add_input_error_test(NAME input_error.structure.monitor_deflection_two_points PRM input_errors/monitor_deflection_two_points.prm
   REGEX "monitor_deflection_two_points\\.prm:31: Structure/Monitor points/Deflections: expected 'NAME: A, M, B' \\(three point names\\), got 2 names for 'mid'")
+fsi_add_input_error_test(NAME input_error.app.restart_without_checkpoint PRM input_errors/valid_base.prm
+  REGEX "--restart: there is no checkpoint in '[^']*/checkpoints'" ARGS -- --restart)
