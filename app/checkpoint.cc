@@ -43,7 +43,8 @@ namespace fsi::app
       Handle(const hid_t id, herr_t (*close)(hid_t))
         : id(id)
         , close(close)
-      {}
+      {
+      }
       ~Handle()
       {
         if (id >= 0)
@@ -52,10 +53,7 @@ namespace fsi::app
       Handle(const Handle &) = delete;
       Handle &
       operator=(const Handle &) = delete;
-      operator hid_t() const
-      {
-        return id;
-      }
+      operator hid_t() const { return id; }
       bool
       ok() const
       {
@@ -105,9 +103,9 @@ namespace fsi::app
       Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
       H5Tset_size(type, std::max<std::size_t>(1, text.size()));
       H5Tset_strpad(type, H5T_STR_NULLPAD);
-      Handle            space(H5Screate(H5S_SCALAR), H5Sclose);
-      Handle            attribute(H5Acreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
-                                  H5Aclose);
+      Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+      Handle attribute(H5Acreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                       H5Aclose);
       const std::string bytes = text.empty() ? std::string(1, '\0') : text;
       if (!attribute.ok() || H5Awrite(attribute, type, bytes.data()) < 0)
         throw std::runtime_error("cannot write the attribute '" + name + "'");
@@ -225,7 +223,7 @@ namespace fsi::app
                    const CheckpointData &data)
   {
     silence_hdf5();
-    const fs::path dir = fs::path(directory) / "checkpoints";
+    const fs::path  dir = fs::path(directory) / "checkpoints";
     std::error_code ec;
     fs::create_directories(dir, ec);
     char name[64];

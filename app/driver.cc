@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <sys/resource.h>
@@ -31,7 +32,8 @@ namespace fsi::app
     is_solver_failure(const std::exception &e)
     {
       return dynamic_cast<const structure::NewtonFailure *>(&e) != nullptr ||
-             dynamic_cast<const sph::RuntimeError *>(&e) != nullptr;
+             dynamic_cast<const sph::RuntimeError *>(&e) != nullptr ||
+             dynamic_cast<const coupling::PanelCrossing *>(&e) != nullptr;
     }
 
 
@@ -151,6 +153,7 @@ namespace fsi::app
   void
   Driver::record(History &history)
   {
+    last_row_time = time();
     history.add_row(history_row());
     if (!interface_loads.is_open())
       return;
@@ -180,6 +183,7 @@ namespace fsi::app
   {
     if (!prm.output.write_fields)
       return;
+    last_field_time = time();
     if (solid)
       solid->write_output(prm.output.directory, n_field_outputs, solid_pvd);
     if (fluid)
@@ -191,6 +195,41 @@ namespace fsi::app
 
   void
   Driver::advance(const double dt)
+  {
+    // The last good state, for a step that fails (a copy of the state of
+    // each solver: about 1 % of a step's time).
+    std::optional<sph::Solver::State> fluid_before;
+    structure::Solid::Record          solid_before;
+    coupling::Coupler::Record         coupling_before;
+    if (fluid)
+      fluid_before = fluid->save_state();
+    if (solid)
+      solid_before = solid->checkpoint();
+    if (coupler)
+      coupling_before = coupler->checkpoint();
+    try
+      {
+        advance_solvers(dt);
+      }
+    catch (const std::exception &e)
+      {
+        if (is_solver_failure(e))
+          {
+            if (fluid)
+              fluid->restore_state(*fluid_before);
+            if (solid)
+              solid->restore_checkpoint(solid_before);
+            if (coupler)
+              coupler->restore_checkpoint(coupling_before);
+          }
+        throw;
+      }
+  }
+
+
+
+  void
+  Driver::advance_solvers(const double dt)
   {
     using Scope = dealii::TimerOutput::Scope;
     if (cps)
@@ -302,8 +341,10 @@ namespace fsi::app
   void
   Driver::write_last_state(History &history, const double wall)
   {
-    record(history);
-    write_fields();
+    if (time() != last_row_time)
+      record(history);
+    if (time() != last_field_time)
+      write_fields();
     history.write_hdf5();
     timer.print_summary();
     report_times(wall);
@@ -355,8 +396,9 @@ namespace fsi::app
           {
             if (!is_solver_failure(e))
               throw;
-            // The solvers are at the last consistent state (the solid at its
-            // last converged one): write it, then stop.
+            // The solvers are back at the last good state: write it (and a
+            // checkpoint of it), then stop.
+            write_checkpoint_now(*history, loop_state(), due);
             write_last_state(*history, progress.elapsed());
             std::ostringstream what;
             what << "step " << loop_state().step + 1 << ", t = " << time_control.get_next_time()

@@ -114,9 +114,14 @@ namespace fsi::app
      * and write the log's lines on the case. */
     void
     setup(bool resume);
-    /** One step of the solvers (coupled: the CPS step). */
+    /** One step of the solvers (coupled: the CPS step). If a solver fails
+     * in it, every solver goes back to its state before the step (the
+     * last good state) before the failure is rethrown. */
     void
     advance(const double dt);
+    /** The step itself: the CPS step, or each solver's. */
+    void
+    advance_solvers(const double dt);
     /** After a solver failure: the last consistent state into the history and
      * the fields, the HDF5 history and the time line. */
     void
@@ -147,7 +152,9 @@ namespace fsi::app
     std::unique_ptr<coupling::CpsScheme>        cps;
     std::vector<std::pair<double, std::string>> solid_pvd, fluid_pvd;
     unsigned int                                n_field_outputs = 0;
-    std::ofstream                               interface_loads; ///< open if Output/Interface loads
+    double        last_row_time   = -1.; ///< time of the last history row [s]
+    double        last_field_time = -1.; ///< time of the last field output [s]
+    std::ofstream interface_loads;       ///< open if Output/Interface loads
     /** The header row of interface_loads.csv. */
     static constexpr const char *interface_loads_header =
       "time,part,panel,x,y,Fx,Fy,Ix,Iy,W_bf,W_bounce,W_ghost_force,W_fb\n";

@@ -64,7 +64,7 @@ namespace fsi::app
           files.push_back(file);
         }
       d.arrays["driver/" + name + "_times"] = times;
-      d.texts[name + "_files"]               = joined(files);
+      d.texts[name + "_files"]              = joined(files);
     }
 
     std::vector<std::pair<double, std::string>>
@@ -91,8 +91,8 @@ namespace fsi::app
     if (prm.output.checkpoint_interval > 0.)
       on_time = due.checkpoints.due(t, dt, last);
     const double wall_interval = 60. * prm.output.checkpoint_wall_minutes;
-    const bool   on_wall       = wall_interval > 0. && (wall - due.checkpoint_wall >= wall_interval ||
-                                                  (last && due.checkpoint_wall < wall));
+    const bool   on_wall = wall_interval > 0. && (wall - due.checkpoint_wall >= wall_interval ||
+                                                (last && due.checkpoint_wall < wall));
     if (on_time || on_wall)
       due.checkpoint_wall = wall;
     return on_time || on_wall;
@@ -101,8 +101,7 @@ namespace fsi::app
 
 
   void
-  Driver::write_checkpoint_now(const History &history, const LoopState &loop,
-                               const Schedules &due)
+  Driver::write_checkpoint_now(const History &history, const LoopState &loop, const Schedules &due)
   {
     CheckpointData d;
     d.texts["parameters"] = parameters_text;
@@ -113,7 +112,7 @@ namespace fsi::app
     if (coupler)
       d.add_group("coupling", coupler->checkpoint());
 
-    const History::Saved h = history.saved();
+    const History::Saved h   = history.saved();
     d.texts["history_names"] = joined(h.names);
     d.texts["history_units"] = joined(h.units);
     for (std::size_t c = 0; c < h.data.size(); ++c)
@@ -126,18 +125,17 @@ namespace fsi::app
     save_series(d, "fluid_pvd", fluid_pvd);
 
     std::vector<double> s(n_scalars);
-    s[loop_time]             = loop.time;
-    s[loop_next_step]        = loop.next_step;
-    s[loop_step]             = double(loop.step);
-    s[next_history]          = due.history.next;
-    s[next_fields]           = due.fields.next;
-    s[next_checkpoint]       = due.checkpoints.next;
-    s[field_outputs]         = n_field_outputs;
-    s[newton_iterations]     = double(newton_total);
-    s[matrix_factorizations] = double(factorizations);
-    s[history_csv_bytes]     = double(h.csv_bytes);
-    s[interface_loads_bytes] =
-      interface_loads.is_open() ? double(interface_loads.tellp()) : 0.;
+    s[loop_time]               = loop.time;
+    s[loop_next_step]          = loop.next_step;
+    s[loop_step]               = double(loop.step);
+    s[next_history]            = due.history.next;
+    s[next_fields]             = due.fields.next;
+    s[next_checkpoint]         = due.checkpoints.next;
+    s[field_outputs]           = n_field_outputs;
+    s[newton_iterations]       = double(newton_total);
+    s[matrix_factorizations]   = double(factorizations);
+    s[history_csv_bytes]       = double(h.csv_bytes);
+    s[interface_loads_bytes]   = interface_loads.is_open() ? double(interface_loads.tellp()) : 0.;
     d.arrays["driver/scalars"] = s;
 
     try
@@ -216,10 +214,10 @@ namespace fsi::app
 
     LoopState loop;
     loop.time      = s[loop_time];
-    loop.next_step = s[loop_next_step] > 0. ?
-                       s[loop_next_step] :
-                       (fluid ? fluid->stable_time_step() : prm.simulation.time_step);
-    loop.step = static_cast<unsigned long long>(s[loop_step]);
+    loop.next_step = s[loop_next_step] > 0.
+                       ? s[loop_next_step]
+                       : (fluid ? fluid->stable_time_step() : prm.simulation.time_step);
+    loop.step      = static_cast<unsigned long long>(s[loop_step]);
     log << "restart: from step " << loop.step << ", t = " << loop.time << " s\n";
     return loop;
   }

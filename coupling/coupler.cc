@@ -155,11 +155,33 @@ namespace fsi::coupling
   void
   Coupler::send_panels()
   {
-    for (auto &p : part)
+    std::vector<sph::PanelKinematics>                 all;
+    std::vector<std::pair<unsigned int, std::size_t>> owner; // (part, panel) of each of all
+    for (unsigned int q = 0; q < part.size(); ++q)
       {
-        p.panels = map.panels(solid.interface_faces(p.name));
-        fluid.set_panel_kinematics(p.group, p.panels);
+        part[q].panels = map.panels(solid.interface_faces(part[q].name));
+        for (std::size_t j = 0; j < part[q].panels.size(); ++j)
+          {
+            all.push_back(part[q].panels[j]);
+            owner.emplace_back(q, j);
+          }
       }
+    // A wet surface that folds through itself has no wet side.
+    const auto [i, j] = PanelMap::first_crossing(all);
+    if (i < all.size())
+      {
+        const auto mid = [&](const std::size_t k) {
+          const sph::Vec2 m = 0.5 * (all[k].x_begin + all[k].x_end);
+          return "(x = " + std::to_string(m.x) + ", y = " + std::to_string(m.y) + ")";
+        };
+        std::ostringstream s;
+        s << "wet panel " << owner[i].second << " of '" << part[owner[i].first].name << "' "
+          << mid(i) << " crosses wet panel " << owner[j].second << " of '"
+          << part[owner[j].first].name << "' " << mid(j) << " at t = " << solid.time() << " s";
+        throw PanelCrossing(s.str());
+      }
+    for (auto &p : part)
+      fluid.set_panel_kinematics(p.group, p.panels);
   }
 
 

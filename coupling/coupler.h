@@ -14,6 +14,7 @@
 
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,16 @@ namespace fsi::coupling
      * moment - (P_x force.y - P_y force.x)). */
     double moment = 0.;
   };
+
+  /** Wet panels that cross each other after the solid's step: the step
+   * failed (the driver goes back to the state before it). */
+  class PanelCrossing : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+
 
   /**
    * Owns the exchange between the fluid and the solid (the solvers never

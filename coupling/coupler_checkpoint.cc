@@ -41,8 +41,7 @@ namespace fsi::coupling
     }
 
     void
-    read_vectors(const Coupler::Record &record, const std::string &name,
-                 std::vector<sph::Vec2> &v)
+    read_vectors(const Coupler::Record &record, const std::string &name, std::vector<sph::Vec2> &v)
     {
       const auto &a = array_of(record, name, 2 * v.size());
       for (std::size_t i = 0; i < v.size(); ++i)

@@ -5,6 +5,7 @@
  */
 #include "coupling/panel_map.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace fsi::coupling
@@ -105,5 +106,34 @@ namespace fsi::coupling
     for (std::size_t j = 0; j < panels.size(); ++j)
       m += cross(0.5 * (panels[j].x_begin + panels[j].x_end), forces[j]);
     return m;
+  }
+
+
+  std::pair<std::size_t, std::size_t>
+  PanelMap::first_crossing(const std::vector<sph::PanelKinematics> &panels)
+  {
+    // The sign of the turn a -> b -> c; a proper crossing has the ends of
+    // each segment strictly on both sides of the other.
+    const auto turn = [](const sph::Vec2 &a, const sph::Vec2 &b, const sph::Vec2 &c) {
+      const double z = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      return (z > 0.) - (z < 0.);
+    };
+    const std::size_t n = panels.size();
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const sph::Vec2 a = panels[i].x_begin, b = panels[i].x_end;
+        for (std::size_t j = i + 1; j < n; ++j)
+          {
+            const sph::Vec2 c = panels[j].x_begin, d = panels[j].x_end;
+            // Bounding boxes first: most pairs are far apart.
+            if (std::max(c.x, d.x) < std::min(a.x, b.x) ||
+                std::min(c.x, d.x) > std::max(a.x, b.x) ||
+                std::max(c.y, d.y) < std::min(a.y, b.y) || std::min(c.y, d.y) > std::max(a.y, b.y))
+              continue;
+            if (turn(a, b, c) * turn(a, b, d) < 0 && turn(c, d, a) * turn(c, d, b) < 0)
+              return {i, j};
+          }
+      }
+    return {n, n};
   }
 } // namespace fsi::coupling

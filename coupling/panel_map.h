@@ -11,6 +11,7 @@
 #include "structure/solid.h"
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace fsi::coupling
@@ -58,6 +59,12 @@ namespace fsi::coupling
      * forces at the face ends (N^T at the panel mid point). */
     static double
     moment(const std::vector<sph::PanelKinematics> &panels, const std::vector<sph::Vec2> &forces);
+
+    /** The first pair (i < j, in order) of @p panels whose segments cross
+     * properly (not at a shared end point, not collinear), or (n, n) if no
+     * two cross: a wet surface that folds through itself. */
+    static std::pair<std::size_t, std::size_t>
+    first_crossing(const std::vector<sph::PanelKinematics> &panels);
 
   private:
     unsigned int k;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include <omp.h>
 
@@ -445,6 +446,7 @@ namespace fsi::sph
 
     const Real dt = step_dt;
     complete_rk_step(dt);
+    check_finite();
     state.ledger.end_step(dt);
     book_panel_loads(dt);
     move_panels(dt);
@@ -470,6 +472,30 @@ namespace fsi::sph
         state.particles.pressure[i] = eos.pressure(state.particles.density[i]);
         state.particles.volume[i]   = state.particles.mass[i] / state.particles.density[i];
       }
+  }
+
+
+
+  void
+  Solver::check_finite() const
+  {
+    const auto       &p   = state.particles;
+    const std::size_t n   = p.n_owned();
+    std::size_t       bad = n;
+#pragma omp parallel for schedule(dynamic, 1024) reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(p.position[i].x + p.position[i].y + p.velocity[i].x + p.velocity[i].y +
+                         p.density[i]))
+        bad = std::min(bad, i);
+    if (bad == n)
+      return;
+    std::ostringstream s;
+    s.precision(8);
+    s << "particle " << p.id[bad] << " has a non-finite "
+      << (std::isfinite(p.density[bad]) ? "position or velocity" : "density")
+      << " at t = " << state.time + step_dt << " s (x = " << x0[bad].x << ", y = " << x0[bad].y
+      << " at the start of the step); reduce the time step";
+    throw RuntimeError(s.str());
   }
 
 

@@ -380,6 +380,11 @@ namespace fsi::sph
     void
     complete_rk_step(Real dt);
 
+    /** Throws RuntimeError (particle id, position) if a particle's position,
+     * velocity or density is not finite after the step. */
+    void
+    check_finite() const;
+
     /** The panels' RK-mean force, power and work of the step. */
     void
     book_panel_loads(Real dt);

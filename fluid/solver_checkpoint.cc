@@ -50,7 +50,8 @@ namespace fsi::sph
     public:
       explicit Reader(const Solver::Record &record)
         : record(record)
-      {}
+      {
+      }
 
       const std::vector<Real> &
       array(const std::string &name, const std::size_t size) const
@@ -113,8 +114,8 @@ namespace fsi::sph
     if (step_open)
       throw RuntimeError("checkpoint: a step is open");
     Record            r;
-    const auto       &p = state.particles;
-    const std::size_t n = p.n_owned();
+    const auto       &p       = state.particles;
+    const std::size_t n       = p.n_owned();
     const auto        first_n = [n](const auto &v) {
       return std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin(), v.begin() + n);
     };
@@ -129,15 +130,15 @@ namespace fsi::sph
     r["particles/id"]       = as_reals(first_n(p.id));
 
     const EnergyLedger &l = state.ledger;
-    r["ledger"] = {l.E_P, l.E_K, l.E_C, l.E_V, l.E_bf, l.initial_total()};
-    r["scalars"] = {state.time,
-                    Real(state.n_steps),
-                    Real(state.n_pairs),
-                    state.boundary_force.x,
-                    state.boundary_force.y,
-                    Real(state.n_wall_bounces),
-                    state.E_wall_bounces,
-                    Real(times.neighbor_list_builds)};
+    r["ledger"]           = {l.E_P, l.E_K, l.E_C, l.E_V, l.E_bf, l.initial_total()};
+    r["scalars"]          = {state.time,
+                             Real(state.n_steps),
+                             Real(state.n_pairs),
+                             state.boundary_force.x,
+                             state.boundary_force.y,
+                             Real(state.n_wall_bounces),
+                             state.E_wall_bounces,
+                             Real(times.neighbor_list_builds)};
 
     for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
       {
@@ -147,15 +148,15 @@ namespace fsi::sph
                              pk.v_begin.y, pk.v_end.x, pk.v_end.y});
         for (const PanelLoad &pl : state.loads[g])
           q.insert(q.end(), {pl.averaged_pressure, Real(pl.n_averaged), pl.force.x, pl.force.y,
-                             pl.force_rk_mean.x, pl.force_rk_mean.y, pl.power,
-                             pl.power_first_stage, pl.work, pl.bounce_work});
+                             pl.force_rk_mean.x, pl.force_rk_mean.y, pl.power, pl.power_first_stage,
+                             pl.work, pl.bounce_work});
         r["panels/" + std::to_string(g)] = k;
         r["loads/" + std::to_string(g)]  = q;
       }
 
     // The Verlet candidates are rebuilt from the positions (and skins) of
     // their build: the same list, in the same order, as this solver's.
-    const bool valid = candidates_valid && x_verlet.size() == n;
+    const bool valid  = candidates_valid && x_verlet.size() == n;
     r["verlet/valid"] = {valid ? 1. : 0.};
     if (valid)
       {
@@ -172,14 +173,14 @@ namespace fsi::sph
   Solver::restore_checkpoint(const Record &record)
   {
     const Reader      in(record);
-    const std::size_t n = in.size("particles/density");
-    const auto  x   = in.vectors("particles/position", n);
-    const auto  v   = in.vectors("particles/velocity", n);
-    const auto &rho = in.array("particles/density", n);
-    const auto &P   = in.array("particles/pressure", n);
-    const auto &m   = in.array("particles/mass", n);
-    const auto &R   = in.array("particles/radius", n);
-    ParticleSet p;
+    const std::size_t n   = in.size("particles/density");
+    const auto        x   = in.vectors("particles/position", n);
+    const auto        v   = in.vectors("particles/velocity", n);
+    const auto       &rho = in.array("particles/density", n);
+    const auto       &P   = in.array("particles/pressure", n);
+    const auto       &m   = in.array("particles/mass", n);
+    const auto       &R   = in.array("particles/radius", n);
+    ParticleSet       p;
     for (std::size_t i = 0; i < n; ++i)
       p.add_owned(x[i], v[i], rho[i], P[i], m[i], R[i]);
     p.volume = in.array("particles/volume", n);
@@ -239,14 +240,14 @@ namespace fsi::sph
     // Everything read: now change the solver.
     state.particles = std::move(p);
     state.ledger.restore(l[0], l[1], l[2], l[3], l[4], l[5]);
-    state.time                  = s[0];
-    state.n_steps               = static_cast<unsigned long long>(s[1]);
-    state.n_pairs               = static_cast<unsigned long long>(s[2]);
-    state.boundary_force        = Vec2{s[3], s[4]};
-    state.n_wall_bounces        = static_cast<unsigned long long>(s[5]);
-    state.E_wall_bounces        = s[6];
-    times                       = PhaseTimes();
-    times.neighbor_list_builds  = static_cast<unsigned long long>(s[7]);
+    state.time                 = s[0];
+    state.n_steps              = static_cast<unsigned long long>(s[1]);
+    state.n_pairs              = static_cast<unsigned long long>(s[2]);
+    state.boundary_force       = Vec2{s[3], s[4]};
+    state.n_wall_bounces       = static_cast<unsigned long long>(s[5]);
+    state.E_wall_bounces       = s[6];
+    times                      = PhaseTimes();
+    times.neighbor_list_builds = static_cast<unsigned long long>(s[7]);
     for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
       {
         state.panels.set_kinematics(g, kinematics[g]);

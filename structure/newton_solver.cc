@@ -6,6 +6,7 @@
 #include "structure/newton_solver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace fsi::structure
@@ -36,7 +37,18 @@ namespace fsi::structure
       {
         const double forces = problem.residual(it, r);
         rnorm               = r.l2_norm();
-        r0                  = std::max({r0, rnorm, forces});
+        if (!std::isfinite(rnorm))
+          {
+            // Non-finite loads, or a matrix that gave a non-finite increment.
+            unsigned int dof = 0;
+            while (dof + 1 < r.size() && std::isfinite(r[dof]))
+              ++dof;
+            std::ostringstream msg;
+            msg << "non-finite residual at dof " << dof << " (iteration " << it << ") in " << step;
+            problem.restore();
+            throw NewtonFailure(msg.str());
+          }
+        r0 = std::max({r0, rnorm, forces});
         if ((linear && it == 1) || rnorm <= prm.absolute_tolerance ||
             rnorm <= prm.relative_tolerance * r0 ||
             (it > 1 && du.linfty_norm() <= prm.displacement_tolerance))

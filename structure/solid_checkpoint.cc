@@ -62,20 +62,20 @@ namespace fsi::structure
     r["last_quasi_static_increment"] = values_of(last_quasi_static_increment);
     for (const auto &[name, f] : interface_loads_of)
       r["interface_loads/" + name] = values_of(f);
-    r["scalars"] = {current_time,
-                    last_quasi_static_dt,
-                    energy.kinetic,
-                    energy.elastic,
-                    energy.w_ext,
-                    energy.w_interface,
-                    energy.w_imposed,
+    r["scalars"]       = {current_time,
+                          last_quasi_static_dt,
+                          energy.kinetic,
+                          energy.elastic,
+                          energy.w_ext,
+                          energy.w_interface,
+                          energy.w_imposed,
                     strain_energy_current ? 1. : 0.,
                     kinetic_current ? 1. : 0.,
-                    energy_at_start,
-                    double(stats.newton_iterations),
-                    stats.residual,
+                          energy_at_start,
+                          double(stats.newton_iterations),
+                          stats.residual,
                     stats.refactorized ? 1. : 0.,
-                    double(stats.factorizations)};
+                          double(stats.factorizations)};
     r["tangent_cache"] = {cache.factorized_dt, cache.linear_stiffness_ready ? 1. : 0.,
                           cache.tangent_at_u ? 1. : 0., cache.force_at_u ? 1. : 0.};
     // A nonlinear law's stiffness is the last tangent, which modified

@@ -77,7 +77,7 @@ add_test(NAME app.failure_particle_crosses_wall
   COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_failure.py
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_particle_crosses_wall
-          --regex "particle [0-9]+ crossed panel" --series particles.pvd --last-row at --
+          --regex "particle [0-9]+ crossed panel" --series particles.pvd --last-row before --
           --set "Fluid/Particle spacing=0.01" --set "Fluid/CFL number=1"
           --set "Fluid/Fixed time step=0.0013")
 add_test(NAME app.failure_inverted_element
@@ -86,7 +86,21 @@ add_test(NAME app.failure_inverted_element
           --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_inverted_element
           --regex "inverted element .* in cell [0-9]+" --series solid.pvd --last-row before --
           --set "Structure/Material/Young's modulus=1e5")
+add_test(NAME app.failure_newton_not_converging
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_failure.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/structure/large_deflection_cantilever.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_newton_not_converging
+          --regex "Newton-Raphson did not converge in 1 iterations" --series solid.pvd --last-row before --
+          --set "Structure/Nonlinear solver/Maximum iterations=1")
+add_test(NAME app.failure_particle_escapes
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_failure.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_particle_escapes
+          --regex "a particle has probably left the domain" --series particles.pvd --last-row before --
+          --set "Fluid/Walls=-10,10; -10,-10; 10,-10; 10,10" --set "Fluid/Particle spacing=0.01"
+          --set "Fluid/CFL number=1" --set "Fluid/Fixed time step=0.0013")
 set_tests_properties(app.failure_particle_crosses_wall app.failure_inverted_element
+  app.failure_newton_not_converging app.failure_particle_escapes
   PROPERTIES LABELS "app")
 
 # Checkpoint and restart (tests/tools/check_restart.py): run A to the end; run B

@@ -8,12 +8,12 @@ line on stderr 'fsi: error: step N, t = T s: WHAT; the output so far is in
 DIR' with WHAT matching REGEX; history.csv with at least one row; log.txt
 whose last 'error:' line says the same; and, with --series, the field series
 S.pvd in DIR (the last state, for ParaView).
---last-row says where the last row of history.csv is: 'before' T (the solid
-goes back to its last converged state) or 'at' T (the fluid has no way back
-yet: its last row and fields are the state that failed, e.g. with the particle
-beyond the wall; issue 17 A's checkpoints will give it the last good one).
+--last-row says where the last row of history.csv is: 'before' T (every
+solver goes back to its state before the failed step, the last good one) or
+'at' T. A checkpoint of the last good state must be in DIR/checkpoints.
 """
 import argparse
+import glob
 import os
 import re
 import shutil
@@ -61,6 +61,14 @@ def main():
             ok = False
         if a.series and not os.path.exists(os.path.join(a.out, a.series)):
             print(f"no {a.series} in {a.out}")
+            ok = False
+        # A checkpoint of the last good state, at the last row's time.
+        cps = sorted(glob.glob(os.path.join(a.out, "checkpoints", "checkpoint_*.h5")))
+        newest = [l for l in log if l.startswith("checkpoint: ")][-1:]
+        print(f"checkpoints: {[os.path.basename(c) for c in cps]}; log: {newest}")
+        if not cps or not newest or f"t = {t_last:g} s" not in newest[0] and \
+                f"t = {t_last}" not in newest[0]:
+            print("no checkpoint of the last good state")
             ok = False
     print("PASSED" if ok else "FAILED")
     sys.exit(0 if ok else 1)

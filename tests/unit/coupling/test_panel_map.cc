@@ -153,3 +153,29 @@ TEST(PanelMap, RejectsAForceCountThatDoesNotMatchTheFaces)
   const PanelMap map(2);
   EXPECT_THROW(map.face_end_forces(std::vector<sph::Vec2>(5), 3), std::logic_error);
 }
+
+// A wet surface folding through itself: two panels crossing are found, not
+// two panels that share an end point (neighbours, the corner of two faces) or
+// touch end to side.
+TEST(PanelMap, FirstCrossingFindsPanelsThatCrossOnly)
+{
+  using fsi::sph::PanelKinematics;
+  using fsi::sph::Vec2;
+  const auto panel = [](const double xa, const double ya, const double xb, const double yb) {
+    return PanelKinematics{Vec2(xa, ya), Vec2(xb, yb), Vec2(), Vec2()};
+  };
+  // An open square: consecutive panels share their end points.
+  std::vector<PanelKinematics> square = {panel(0, 0, 1, 0), panel(1, 0, 1, 1), panel(1, 1, 0, 1),
+                                         panel(0, 1, 0, 0.5)};
+  auto                         none   = fsi::coupling::PanelMap::first_crossing(square);
+  EXPECT_EQ(none.first, square.size());
+  // A panel whose end touches another's side does not cross it.
+  square.push_back(panel(0.5, 1, 0.5, 2));
+  none = fsi::coupling::PanelMap::first_crossing(square);
+  EXPECT_EQ(none.first, square.size());
+  // One that goes through the bottom does.
+  square.push_back(panel(0.25, 0.5, 0.25, -0.5));
+  const auto hit = fsi::coupling::PanelMap::first_crossing(square);
+  EXPECT_EQ(hit.first, 0u);
+  EXPECT_EQ(hit.second, 5u);
+}

@@ -3,6 +3,7 @@
 # GoogleTest (which also proves that the module stands on its own).
 add_executable(test_fluid
   test_cell_list.cc
+  test_checkpoint.cc
   test_determinism.cc
   test_energy.cc
   test_equation_of_state.cc
