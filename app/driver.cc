@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -339,6 +340,27 @@ namespace fsi::app
 
 
   void
+  Driver::check_stability(History &history, const LoopState &loop, const Schedules &due,
+                          const double wall)
+  {
+    const std::string warning = coupler->check_stability(fluid->diagnostics());
+    if (warning.empty())
+      return;
+    log << "warning: " << warning << "\n";
+    std::cerr << "fsi: warning: " << warning << "\n";
+    if (!prm.coupling.stop_on_instability)
+      return;
+    write_checkpoint_now(history, loop, due);
+    write_last_state(history, wall);
+    std::ostringstream what;
+    what << "step " << loop.step << ", t = " << loop.time << " s: " << warning
+         << "; Coupling/Stop on instability is set";
+    throw StepFailure(what.str());
+  }
+
+
+
+  void
   Driver::write_last_state(History &history, const double wall)
   {
     if (time() != last_row_time)
@@ -418,6 +440,8 @@ namespace fsi::app
           if (checkpoint_due(due, t, dt, last, progress.elapsed()))
             write_checkpoint_now(*history, loop_state(), due);
         }
+        if (coupler)
+          check_stability(*history, loop_state(), due, progress.elapsed());
         progress.update(static_cast<unsigned int>(loop_state().step), t);
       }
     // Interrupted (SIGINT, SIGTERM): a checkpoint, then what was reached

@@ -126,6 +126,11 @@ namespace fsi::app
      * the fields, the HDF5 history and the time line. */
     void
     write_last_state(History &history, const double wall);
+    /** The coupling's stability after a step: a warning (stderr, log.txt)
+     * the first time it looks unstable, and with Coupling/Stop on
+     * instability the last state and a checkpoint written, then StepFailure. */
+    void
+    check_stability(History &history, const LoopState &loop, const Schedules &due, double wall);
     /** Whether a checkpoint is due after the step (@p wall: run's wall time [s]). */
     bool
     checkpoint_due(Schedules &due, double t, double dt, bool last, double wall) const;

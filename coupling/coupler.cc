@@ -17,6 +17,7 @@ namespace fsi::coupling
     , solid(solid)
     , fluid(fluid)
     , map(parameters.panels_per_face)
+    , monitor(parameters.instability)
   {
     // The box of the fluid's rigid walls: a wet face must lie inside it.
     WallBox box;
@@ -266,6 +267,14 @@ namespace fsi::coupling
             p.held[j] = p.forces[j];
           }
       }
+  }
+
+
+
+  std::string
+  Coupler::check_stability(const sph::Diagnostics &fluid_now)
+  {
+    return monitor.update(fluid_now.time, energies(fluid_now).E_interface, fluid_now.E_TOT);
   }
 
 

@@ -7,6 +7,7 @@
 #ifndef FSI_COUPLING_COUPLER_H
 #define FSI_COUPLING_COUPLER_H
 
+#include "coupling/instability_monitor.h"
 #include "coupling/panel_map.h"
 #include "coupling/parameters.h"
 #include "fluid/solver.h"
@@ -183,6 +184,12 @@ namespace fsi::coupling
     std::vector<std::pair<std::string, double>>
     probe_values() const;
 
+    /** The stability check after a step, with the fluid's diagnostics
+     * @p fluid_now: a line saying what was crossed the first time a
+     * criterion of Coupling/Instability ... is (InstabilityMonitor), else "". */
+    std::string
+    check_stability(const sph::Diagnostics &fluid_now);
+
     /** A checkpoint: named arrays of doubles. */
     using Record = std::map<std::string, std::vector<double>>;
 
@@ -241,6 +248,7 @@ namespace fsi::coupling
     sph::Solver             &fluid;
     PanelMap                 map;
     std::vector<Part>        part;
+    InstabilityMonitor       monitor;
     double                   epsilon       = 0.;
     double                   E_FS_at_start = 0.; ///< E_TOT + E_S at initialize() [J/m]
   };

@@ -71,6 +71,8 @@ namespace fsi::coupling
         r[at + "energy"]  = std::move(e);
       }
     r["scalars"] = {epsilon, E_FS_at_start};
+    for (const auto &[name, values] : monitor.checkpoint())
+      r["instability/" + name] = values;
     return r;
   }
 
@@ -100,5 +102,10 @@ namespace fsi::coupling
     const auto &s = array_of(record, "scalars", 2);
     epsilon       = s[0];
     E_FS_at_start = s[1];
+    Record m;
+    for (const auto &[name, values] : record)
+      if (name.rfind("instability/", 0) == 0)
+        m[name.substr(std::string("instability/").size())] = values;
+    monitor.restore_checkpoint(m);
   }
 } // namespace fsi::coupling

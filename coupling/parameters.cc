@@ -48,6 +48,24 @@ namespace fsi::coupling
                       "'NAME: x, y' items separated by ';', (x, y) a point of a wet face in the "
                       "reference configuration [m]; each moves with the face it lies on, and "
                       "reads the fluid's pressure there (Shepard-normalized, as Fluid/Probes).");
+    prm.declare_entry("Instability threshold", "0.1", Patterns::Double(0.),
+                      "The coupling is called unstable (paper, section 5) when |E_interface / "
+                      "E_TOT| exceeds this; 0 = not checked. One warning line on stderr and in "
+                      "log.txt, once per run.");
+    prm.declare_entry("Instability growth", "2", Patterns::Double(0.),
+                      "... or when |E_interface| grows by more than this factor within "
+                      "`Instability window`, once |E_interface / E_TOT| >= `Instability floor`; "
+                      "0 = not checked. (The Antoci gate at 2 mm: the averaged-pressure HHT run "
+                      "grows by 2 within 2 ms from t = 8 ms, its Newton fails at 16 ms; the "
+                      "force-conservative run grows by at most 1.3.)");
+    prm.declare_entry("Instability window", "0.002", Patterns::Double(0.),
+                      "The time span of `Instability growth` [s].");
+    prm.declare_entry("Instability floor", "0.001", Patterns::Double(0.),
+                      "|E_interface / E_TOT| below which its growth is not checked (it grows "
+                      "from 0 at the first impact).");
+    prm.declare_entry("Stop on instability", "false", Patterns::Bool(),
+                      "Stop the run (exit status 3, the state reached written with a checkpoint) "
+                      "when the coupling is called unstable.");
   }
 
 
@@ -62,13 +80,20 @@ namespace fsi::coupling
       for (std::size_t j = 0; j < i; ++j)
         if (wet_boundaries[i] == wet_boundaries[j])
           throw InputError("Wet boundaries", "'" + wet_boundaries[i] + "' is listed twice");
-    panels_per_face  = prm.get_integer("Panels per face");
-    load_method_name = prm.get("Load method");
-    load_method      = load_method_name == "averaged pressure"    ? LoadMethod::averaged_pressure
-                       : load_method_name == "force conservative" ? LoadMethod::force_conservative
-                                                                  : LoadMethod::energy_conservative;
-    epsilon_limit    = prm.get_double("Epsilon limit");
-    concurrent_solid = prm.get_bool("Concurrent solid");
+    panels_per_face       = prm.get_integer("Panels per face");
+    load_method_name      = prm.get("Load method");
+    load_method           = load_method_name == "averaged pressure" ? LoadMethod::averaged_pressure
+                            : load_method_name == "force conservative" ? LoadMethod::force_conservative
+                                                                       : LoadMethod::energy_conservative;
+    epsilon_limit         = prm.get_double("Epsilon limit");
+    concurrent_solid      = prm.get_bool("Concurrent solid");
+    instability.threshold = prm.get_double("Instability threshold");
+    instability.growth    = prm.get_double("Instability growth");
+    instability.window    = prm.get_double("Instability window");
+    instability.floor     = prm.get_double("Instability floor");
+    stop_on_instability   = prm.get_bool("Stop on instability");
+    if (instability.growth > 0. && instability.growth <= 1.)
+      throw InputError("Instability growth", "must be above 1 (or 0: not checked)");
     probes.clear();
     for (const auto &[name, position] : Tools::Convert<NamedPoints>::to_value(prm.get("Probes")))
       {

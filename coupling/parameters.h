@@ -11,7 +11,9 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include "coupling/instability_monitor.h"
 #include <stdexcept>
+
 #include <string>
 #include <vector>
 
@@ -50,6 +52,10 @@ namespace fsi::coupling
     bool concurrent_solid = true;
     /** `Probes`: pressure probes on the wet faces, moving with them. */
     std::vector<BodyProbe> probes;
+    /** `Instability ...`: when the coupling is called unstable. */
+    InstabilityCriteria instability;
+    /** `Stop on instability`: stop the run (exit 3) when it is. */
+    bool stop_on_instability = false;
 
     /** Declares the entries of section "Coupling" in the current subsection
      * (the caller enters it, as for reading). */

@@ -192,3 +192,45 @@ TEST(Coupler, EnergyConservativeLoadsScaleTheForcesByOnePlusAClampedEpsilon)
         }
     }
 }
+
+// The instability monitor (Coupling/Instability ...): an exponential growth
+// of E_interface is reported once, a slow one and one below the floor never;
+// the threshold on |E_interface / E_TOT| alone too.
+TEST(InstabilityMonitor, ReportsFastGrowthOnceAndNotSlowGrowth)
+{
+  const coupling::InstabilityCriteria criteria; // 0.1, x2 in 2 ms above 1e-3
+  const double                        E_TOT = 10., dt = 1e-4;
+  coupling::InstabilityMonitor        fast(criteria), slow(criteria), early(criteria);
+  int                                 reports  = 0;
+  double                              t_report = -1.;
+  for (int k = 1; k <= 400; ++k)
+    {
+      const double t = k * dt;
+      // Doubling every 1 ms from 1e-3 E_TOT at 10 ms.
+      const std::string m = fast.update(t, 1e-2 * std::exp2((t - 0.01) / 1e-3), E_TOT);
+      if (!m.empty())
+        {
+          ++reports;
+          if (t_report < 0.)
+            t_report = t;
+        }
+      // 1.3 times in 2 ms (the force-conservative gate's largest).
+      EXPECT_EQ(slow.update(t, 1e-2 * std::pow(1.3, (t - 0.01) / 2e-3), E_TOT), "") << t;
+      // Fast, but only below the floor.
+      if (t < 0.01)
+        EXPECT_EQ(early.update(t, 1e-6 * std::exp2(t / 1e-3), E_TOT), "") << t;
+    }
+  EXPECT_EQ(reports, 1);
+  EXPECT_TRUE(fast.crossed());
+  // From t = 10 ms on, a window after it has doubled twice.
+  EXPECT_GE(t_report, 0.01);
+  EXPECT_LE(t_report, 0.0121);
+
+  coupling::InstabilityCriteria ratio_only;
+  ratio_only.growth = 0.;
+  coupling::InstabilityMonitor m(ratio_only);
+  EXPECT_EQ(m.update(0.1, 0.99, E_TOT), "");
+  const std::string line = m.update(0.2, -1.01, E_TOT);
+  EXPECT_NE(line.find("exceeds Coupling/Instability threshold"), std::string::npos) << line;
+  EXPECT_NE(line.find("t = 0.2 s"), std::string::npos) << line;
+}

@@ -27,7 +27,7 @@ namespace
   Parameters
   graded_dam_break()
   {
-    Parameters p = test::dam_break("Riemann", 0.146, 20);
+    Parameters p       = test::dam_break("Riemann", 0.146, 20);
     p.resolution_zones = {{{{0., 0.}, {0.3, 0.15}}, p.particle_spacing / 2.}};
     return p;
   }
@@ -89,9 +89,9 @@ TEST(Checkpoint, NonFiniteParticleStopsTheStep)
   Solver s(test::dam_break("Riemann"));
   s.initialize();
   take_steps(s, 2);
-  Solver::State state                  = s.save_state();
-  state.particles.velocity[17].y       = std::numeric_limits<Real>::quiet_NaN();
-  const std::uint32_t id               = state.particles.id[17];
+  Solver::State state            = s.save_state();
+  state.particles.velocity[17].y = std::numeric_limits<Real>::quiet_NaN();
+  const std::uint32_t id         = state.particles.id[17];
   s.restore_state(state);
   try
     {

@@ -176,6 +176,35 @@ set_tests_properties(app.coupled_vtu_series_same_times PROPERTIES LABELS "app;co
   FIXTURES_REQUIRED antoci_output)
 set_tests_properties(validation.coupled.antoci_dx2mm PROPERTIES FIXTURES_SETUP antoci_output)
 
+# The coupling-instability warning (Coupling/Instability ..., issue 17 C):
+# the averaged-pressure HHT run warns once, before its Newton failure
+# (measured: at t = 8.3 ms, |E_interface| doubled in 2 ms; failure at 16.1 ms);
+# the shipped force-conservative Newmark alpha_s = -0.3 run to 0.4 s never
+# warns (measured: |E_interface| grows by at most 1.27 in 2 ms, its largest
+# |E_interface / E_TOT| is 5.7 %, at 0.25 s).
+add_test(NAME validation.coupled.instability_warning_averaged_pressure
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_instability_warning.py
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_stability/A --expect warn)
+set_tests_properties(validation.coupled.instability_warning_averaged_pressure PROPERTIES
+  LABELS "validation;coupled" FIXTURES_REQUIRED antoci_hht_output)
+add_test(NAME validation.coupled.instability_no_warning_force_conservative
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_instability_warning.py
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_dx2mm --expect none)
+set_tests_properties(validation.coupled.instability_no_warning_force_conservative PROPERTIES
+  LABELS "validation;coupled" FIXTURES_REQUIRED antoci_output)
+# Coupling/Stop on instability: the same run stops at the warning, exit 3,
+# with the state reached and a checkpoint.
+add_test(NAME app.failure_coupling_unstable
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_failure.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_coupling_unstable
+          --regex "the coupling looks unstable at t = [0-9.e-]+ s: .*Stop on instability is set"
+          --series solid.pvd --last-row at --
+          --set "Fluid/Particle spacing=0.002" --set "Coupling/Load method=averaged pressure"
+          --set "Structure/Time integration/Scheme=HHT" --set "Structure/Time integration/Alpha s=-0.1"
+          --set "Coupling/Stop on instability=true" --set "Output/Progress interval=0")
+set_tests_properties(app.failure_coupling_unstable PROPERTIES LABELS "app;coupled")
+
 # A run that stops on a solver failure (the averaged-pressure HHT run above
 # stops at t = 0.0161 s) still says where its time went, right before the error.
 add_test(NAME app.coupled_log_time_on_failure
