@@ -34,6 +34,9 @@ namespace fsi::app
         e.print_info(info);
         throw LocatedInputError(format_parameter_handler_message(info.str(), args.case_file));
       }
+    if (where.n_entries() == 0)
+      throw LocatedInputError(args.case_file +
+                              ": the case file sets no entry (fsi --print-parameters lists them)");
     for (unsigned int k = 0; k < args.overrides.size(); ++k)
       {
         apply_override(prm, args.overrides[k].first, args.overrides[k].second,
@@ -45,7 +48,7 @@ namespace fsi::app
         prm.enter_subsection("Output");
         prm.set("Directory", args.output_dir);
         prm.leave_subsection();
-        where.set_override("Output/Directory", "--output " + args.output_dir);
+        where.set_override("Output/Directory", "--output '" + args.output_dir + "'");
       }
   }
 

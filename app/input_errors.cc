@@ -5,6 +5,7 @@
  */
 #include "app/input_errors.h"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -64,7 +65,12 @@ namespace fsi::app
             std::string full;
             for (const auto &p : path)
               full += p + "/";
-            lines[full + name] = number;
+            // ParameterHandler would keep the last one silently.
+            const auto [it, added] = lines.emplace(full + name, number);
+            if (!added)
+              throw LocatedInputError(file + ":" + std::to_string(number) + ": " + full + name +
+                                      " is set twice (first on line " + std::to_string(it->second) +
+                                      ")");
           }
       }
   }
@@ -84,7 +90,7 @@ namespace fsi::app
   {
     const auto o = overrides.find(path);
     if (o != overrides.end())
-      return "--set '" + o->second + "': ";
+      return o->second.rfind("--", 0) == 0 ? o->second + ": " : "--set '" + o->second + "': ";
     const auto it = lines.find(path);
     if (it != lines.end())
       return file_name + ":" + std::to_string(it->second) + ": ";
@@ -116,7 +122,28 @@ namespace fsi::app
       return m[2].str() + ":" + m[1].str() + ": entry '" + m[4].str() + "': the value '" +
              m[3].str() + "' does not match the allowed pattern " + m[5].str();
     if (std::regex_search(flat, m, located))
-      return m[2].str() + ":" + m[1].str() + ": " + m[3].str();
+      {
+        // A line that is not a statement: quote it (shortened, and not at
+        // all if it is not printable text, e.g. a binary file).
+        static const std::regex unparsed(R"(The line <(.*)> could not be parsed.*)");
+        std::smatch             u;
+        const std::string       rest = m[3].str();
+        if (std::regex_match(rest, u, unparsed))
+          {
+            std::string line = u[1].str();
+            const bool  text = std::all_of(line.begin(), line.end(), [](const char c) {
+              return c == '\t' || (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f);
+            });
+            if (!text)
+              return m[2].str() + ":" + m[1].str() +
+                     ": the line is not text (is this a parameter file?)";
+            if (line.size() > 60)
+              line = line.substr(0, 57) + "...";
+            return m[2].str() + ":" + m[1].str() + ": '" + line +
+                   "' is not a 'set', 'subsection', 'end' or 'include' statement";
+          }
+        return m[2].str() + ":" + m[1].str() + ": " + rest;
+      }
     return fallback_file + ": " + flat;
   }
 } // namespace fsi::app

@@ -33,7 +33,8 @@ namespace fsi::app
   class EntryLocations
   {
   public:
-    /** Scans @p file; does nothing if it cannot be opened (parse_input reports that). */
+    /** Scans @p file; does nothing if it cannot be opened (parse_input
+     * reports that). Throws LocatedInputError if an entry is set twice. */
     void
     scan(const std::string &file);
     /** Records an override given on the command line. */
@@ -48,6 +49,13 @@ namespace fsi::app
     file() const
     {
       return file_name;
+    }
+
+    /** The number of entries the file sets. */
+    std::size_t
+    n_entries() const
+    {
+      return lines.size();
     }
 
   private:

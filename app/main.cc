@@ -194,7 +194,7 @@ main(int argc, char **argv)
         }
       catch (const app::UsageError &e)
         {
-          std::cerr << "fsi: error: " << e.what() << "\n" << app::usage;
+          std::cerr << "fsi: error: " << e.what() << " (fsi --help for the usage)\n";
           return 2;
         }
       catch (const app::LocatedInputError &e)

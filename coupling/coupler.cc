@@ -50,6 +50,12 @@ namespace fsi::coupling
         throw InputError("Wet boundaries", "the structure mesh has no boundary part '" + name +
                                              "' (it has: " + known + ")");
       }
+    const auto &clamped = solid.parameters().boundary.clamped;
+    if (std::find(clamped.begin(), clamped.end(), name) != clamped.end())
+      throw InputError("Wet boundaries",
+                       "'" + name +
+                         "' is clamped (Structure/Boundary conditions/Clamped): a face that "
+                         "cannot move is a wall of the fluid (Fluid/Walls), not a wet face");
     Part p;
     p.name           = name;
     const auto faces = solid.interface_faces(name);

@@ -33,8 +33,8 @@ namespace fsi::coupling
 
     std::ostringstream what;
     if (criteria.threshold > 0. && ratio > criteria.threshold)
-      what << "|E_interface / E_TOT| = " << ratio << " exceeds Coupling/Instability threshold = "
-           << criteria.threshold;
+      what << "|E_interface / E_TOT| = " << ratio
+           << " exceeds Coupling/Instability threshold = " << criteria.threshold;
     else if (criteria.growth > 0. && ratio >= criteria.floor && recent.size() > 1 &&
              recent.front().first <= t - criteria.window && recent.front().second > 0. &&
              e > criteria.growth * recent.front().second)

@@ -69,6 +69,29 @@ namespace fsi::sph
 
 
 
+  Real
+  ParticleGenerator::estimated_count() const
+  {
+    constexpr int n     = 256;
+    Real          count = 0.;
+    for (const auto &block : prm.fluid_blocks)
+      {
+        const Vec2 size = block.region.upper - block.region.lower;
+        const Real cell = (size.x / n) * (size.y / n);
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i)
+            {
+              const Vec2 x =
+                block.region.lower + Vec2((i + 0.5) * size.x / n, (j + 0.5) * size.y / n);
+              const Real dx = spacing_at(x);
+              count += cell / (dx * dx);
+            }
+      }
+    return count;
+  }
+
+
+
   ParticleSet
   ParticleGenerator::generate() const
   {

@@ -38,6 +38,12 @@ namespace fsi::sph
     Real
     spacing_at(const Vec2 &x) const;
 
+    /** About how many particles generate() makes (to within a few per
+     * cent, from the spacing at the centres of a 256 x 256 grid per block),
+     * without making them. */
+    Real
+    estimated_count() const;
+
     /** Generate the particles of all blocks. */
     ParticleSet
     generate() const;

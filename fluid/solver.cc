@@ -16,15 +16,42 @@
 #include <sstream>
 
 #include <omp.h>
+#include <unistd.h>
 
 namespace fsi::sph
 {
   namespace
   {
+    /** Memory a fluid particle takes, all arrays and lists together
+     * (measured: 1.3 KiB on the dam break from 2.7 k to 43 k particles). */
+    constexpr double bytes_per_particle = 1.5 * 1024.;
+
+    /** Refuses a case whose particles would not fit in the machine's memory
+     * (InputError on the particle spacing), before any is made. */
+    void
+    check_memory(const Parameters &p)
+    {
+      const double n      = ParticleGenerator(p).estimated_count();
+      const double needed = n * bytes_per_particle;
+      const long   pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+      if (pages <= 0 || page <= 0)
+        return;
+      const double machine = double(pages) * double(page);
+      if (needed <= machine)
+        return;
+      std::ostringstream s;
+      s.precision(3);
+      s << "about " << n << " particles would need about " << needed / 1073741824.
+        << " GiB, more than the " << machine / 1073741824. << " GiB of this machine";
+      throw InputError(p.resolution_zones.empty() ? "Particle spacing" : "Resolution zones",
+                       s.str());
+    }
+
     const Parameters &
     validated(const Parameters &p)
     {
       p.validate();
+      check_memory(p);
       return p;
     }
 

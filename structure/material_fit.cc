@@ -30,7 +30,19 @@ namespace fsi::structure
         std::istringstream ss(line);
         double             l, p;
         if (ss >> l >> p)
-          curve.emplace_back(l, p);
+          {
+            // A uniaxial tension curve: stretch up, nominal stress not down.
+            std::ostringstream what;
+            if (!(l > 0.) || (!curve.empty() && !(l > curve.back().first)))
+              what << "the stretches must increase from line to line (" << l << " after "
+                   << (curve.empty() ? 0. : curve.back().first) << ")";
+            else if (!curve.empty() && p < curve.back().second)
+              what << "the stress falls from " << curve.back().second << " to " << p
+                   << " Pa at the stretch " << l << ": the curve is not monotone";
+            if (!what.str().empty())
+              throw std::runtime_error(what.str());
+            curve.emplace_back(l, p);
+          }
         else if (!curve.empty())
           throw std::runtime_error("curve file '" + file + "': cannot read the line '" + line +
                                    "'");

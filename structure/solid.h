@@ -192,6 +192,13 @@ namespace fsi::structure
     HistoryColumns
     history_columns() const;
 
+    /** The parameters the solid was made with. */
+    const Parameters &
+    parameters() const
+    {
+      return prm;
+    }
+
     /** Names of the boundary parts (all that the mesh defines). */
     std::vector<std::string>
     boundary_names() const;

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace fsi::structure
 {
@@ -285,6 +286,19 @@ namespace fsi::structure
         std::copy(dofs.begin(), dofs.end(), cell_dofs.begin() + c * dpc);
         for (unsigned int q = 0; q < nq; ++q)
           {
+            if (!(fe_values.JxW(q) > 0.) || !std::isfinite(fe_values.JxW(q)))
+              {
+                // deal.II turns a cell of the wrong orientation round; one
+                // that folds over itself (a "butterfly") it cannot.
+                std::ostringstream what;
+                what << "cell " << c << " (vertices";
+                for (const unsigned int v : cell->vertex_indices())
+                  what << " (" << cell->vertex(v)[0] << ", " << cell->vertex(v)[1] << ")";
+                what << ") folds over itself: its Jacobian is " << fe_values.JxW(q)
+                     << " at a quadrature point";
+                throw InputError(prm.mesh.type == MeshParameters::Type::gmsh ? "Mesh/File" : "Mesh",
+                                 what.str());
+              }
             cell_JxW[c * nq + q] = fe_values.JxW(q);
             for (unsigned int i = 0; i < dpc; ++i)
               cell_grads[(c * nq + q) * dpc + i] = fe_values.shape_grad(i, q);

@@ -9,3 +9,5 @@ fsi_add_input_error_test(NAME input_error.coupled.unknown_load_method PRM input_
   REGEX "coupled_unknown_load_method\\.prm:34: entry 'Load method': the value 'pressure average' does not match")
 fsi_add_input_error_test(NAME input_error.coupled.probe_off_face PRM input_errors/coupled_probe_off_face.prm
   REGEX "coupled_probe_off_face\\.prm:35: Coupling/Probes: probe 'q' at \\(0\\.09, 0\\.05\\) is not on a wet face: the nearest, face 2 of 'bottom', is 0\\.01 m away")
+fsi_add_input_error_test(NAME input_error.coupled.clamped_and_wet PRM input_errors/coupled_clamped_and_wet.prm
+  REGEX "coupled_clamped_and_wet\\.prm:33: Coupling/Wet boundaries: 'left' is clamped")

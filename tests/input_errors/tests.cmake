@@ -43,3 +43,37 @@ fsi_add_input_error_test(NAME input_error.structure.monitor_deflection_two_point
   REGEX "monitor_deflection_two_points\\.prm:31: Structure/Monitor points/Deflections: expected 'NAME: A, M, B' \\(three point names\\), got 2 names for 'mid'")
 fsi_add_input_error_test(NAME input_error.app.restart_without_checkpoint PRM input_errors/valid_base.prm
   REGEX "--restart: there is no checkpoint in '[^']*/checkpoints'" ARGS -- --restart)
+# Issue 17 E: more kinds of bad input.
+fsi_add_input_error_test(NAME input_error.app.empty_file PRM input_errors/empty_file.prm
+  REGEX "empty_file\\.prm: the case file sets no entry")
+fsi_add_input_error_test(NAME input_error.app.binary_garbage PRM input_errors/binary_garbage.prm
+  REGEX "binary_garbage\\.prm:1: the line is not text")
+fsi_add_input_error_test(NAME input_error.app.not_a_statement PRM input_errors/not_a_statement.prm
+  REGEX "not_a_statement\\.prm:5: 'frobnicate the gate' is not a 'set', 'subsection', 'end' or 'include' statement")
+fsi_add_input_error_test(NAME input_error.app.entry_twice PRM input_errors/entry_twice.prm
+  REGEX "entry_twice\\.prm:4: Simulation/End time is set twice \\(first on line 3\\)")
+fsi_add_input_error_test(NAME input_error.app.number_nan PRM input_errors/number_nan.prm
+  REGEX "number_nan\\.prm:3: entry 'End time': the value 'nan' does not match")
+fsi_add_input_error_test(NAME input_error.app.number_inf PRM input_errors/valid_base.prm
+  REGEX "--set 'Structure/Material/Density=inf': the value 'inf' does not match" ARGS -- --set Structure/Material/Density=inf)
+fsi_add_input_error_test(NAME input_error.app.number_overflow PRM input_errors/valid_base.prm
+  REGEX "--set 'Structure/Material/Young's modulus=1e400': the value '1e400' does not match" ARGS -- --set "Structure/Material/Young's modulus=1e400")
+fsi_add_input_error_test(NAME input_error.app.negative_end_time PRM input_errors/negative_end_time.prm
+  REGEX "negative_end_time\\.prm:3: entry 'End time': the value '-1e-3' does not match")
+fsi_add_input_error_test(NAME input_error.app.output_is_a_file PRM input_errors/valid_base.prm
+  REGEX "--output '.*valid_base\\.prm': Output/Directory: '.*' exists and is not a directory"
+  ARGS -- --output ${CMAKE_SOURCE_DIR}/tests/input_errors/valid_base.prm)
+# /proc: a directory that even root cannot write into (permission bits do not stop root).
+fsi_add_input_error_test(NAME input_error.app.read_only_output PRM input_errors/valid_base.prm
+  REGEX "--output '/proc/self': Output/Directory: '/proc/self' is not writable" ARGS -- --output /proc/self)
+fsi_add_input_error_test(NAME input_error.fluid.particles_exceed_memory PRM ../prm/fluid/dam_break.prm
+  REGEX "--set 'Fluid/Particle spacing=1e-5': Fluid/Particle spacing: about [0-9.e+]+ particles would need about [0-9.]+ GiB, more than the [0-9.]+ GiB of this machine"
+  ARGS -- --set "Fluid/Particle spacing=1e-5")
+fsi_add_input_error_test(NAME input_error.structure.gmsh_folded_element PRM input_errors/folded_element.prm
+  REGEX "folded_element\\.prm:16: Structure/Mesh/File: cell 0 .* folds over itself")
+fsi_add_input_error_test(NAME input_error.structure.curve_not_monotone PRM input_errors/curve_not_monotone.prm
+  REGEX "curve_not_monotone\\.prm:19: Structure/Material/Curve file: .*the stress falls from 801412 to 700000 Pa at the stretch 1\\.2: the curve is not monotone")
+fsi_add_input_error_test(NAME input_error.app.unknown_option PRM input_errors/valid_base.prm
+  REGEX "unknown option '--frobnicate' \\(fsi --help for the usage\\)" ARGS -- --frobnicate)
+fsi_add_input_error_test(NAME input_error.app.set_without_equals PRM input_errors/valid_base.prm
+  REGEX "--set 'Simulation/End time': expected" ARGS -- --set "Simulation/End time")
