@@ -9,6 +9,15 @@ endif()
 project(fsi LANGUAGES CXX)
 
 option(FSI_FLUID_ONLY "Build only the deal.II-free SPH library, its tests and benchmarks" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer on the project's code (not
+# on deal.II's library): scripts/sanitize builds it in build-asan/ and runs
+# the unit and input_error tests under it.
+option(FSI_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(FSI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
