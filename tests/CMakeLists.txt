@@ -106,7 +106,8 @@ set_tests_properties(app.failure_particle_crosses_wall app.failure_inverted_elem
 # Checkpoint and restart (tests/tools/check_restart.py): run A to the end; run B
 # stopped after a checkpoint (SIGKILL, or SIGTERM: exit 143), restarted with
 # --restart, perhaps with another thread count: history.csv byte-identical to
-# A's; a restart that changes the physics refused (exit 2).
+# A's; a restart that changes the physics refused (exit 2). The cantilever
+# checkpoints on wall time (every 0.3 s), at steps that differ from run to run.
 set(restart_tool ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py $<TARGET_FILE:fsi>)
 set(restart_out ${CMAKE_BINARY_DIR}/tests/output)
 add_test(NAME validation.restart.antoci_2mm_kill
@@ -134,7 +135,7 @@ add_test(NAME validation.restart.cantilever_hht_kill
   COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
           ${restart_out}/validation.restart.cantilever_hht_kill
           --physics-change "Structure/Time integration/Alpha s=-0.2"
-          --set "Simulation/End time=0.02" --set "Output/Checkpoint interval=0.005"
+          --set "Simulation/End time=0.02" --set "Output/Checkpoint wall interval=0.005"
           --set "Output/History interval=0" --set "Structure/Time integration/Scheme=HHT"
           --set "Structure/Time integration/Alpha s=-0.1")
 set_tests_properties(validation.restart.antoci_2mm_kill validation.restart.antoci_2mm_term_truncated

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -121,4 +122,67 @@ TEST(SolidInterface, NodalForcesSumToTheFaceForces)
       const double sum_nodes = solid.interface_nodal_forces() * solid.velocity();
       EXPECT_NEAR(sum_nodes, sum_face, 1e-14 * scale) << "component " << c;
     }
+}
+
+
+
+// A non-finite load (e.g. from a fluid that blew up) fails the step with a
+// NewtonFailure naming a dof, and leaves the solid at the start of the step.
+TEST(SolidInterface, NonFiniteLoadFailsTheStepAndKeepsTheState)
+{
+  std::ostringstream log;
+  Solid              solid(make_parameters(plate), log);
+  solid.setup();
+  solid.advance(1e-4);
+  const dealii::Vector<double> u = solid.displacement(), v = solid.velocity();
+  const double                 t = solid.time();
+  auto loads       = std::vector<std::array<Vec, 2>>(solid.interface_faces("right").size());
+  loads.front()[1] = Vec({std::numeric_limits<double>::quiet_NaN(), 0.});
+  solid.set_interface_loads("right", loads);
+  try
+    {
+      solid.advance(1e-4);
+      FAIL() << "a NaN load went through a step";
+    }
+  catch (const NewtonFailure &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("non-finite residual at dof"), std::string::npos)
+        << e.what();
+    }
+  EXPECT_EQ(solid.time(), t);
+  EXPECT_EQ(solid.displacement(), u);
+  EXPECT_EQ(solid.velocity(), v);
+}
+
+
+
+// Solid::checkpoint() / restore_checkpoint(): a solid restored into a fresh
+// one takes the same steps, bit for bit.
+TEST(SolidInterface, RestoredSolidTakesTheSameStepsBitForBit)
+{
+  std::ostringstream log;
+  Solid              a(make_parameters(plate), log), b(make_parameters(plate), log);
+  a.setup();
+  b.setup();
+  auto loads = std::vector<std::array<Vec, 2>>(a.interface_faces("right").size());
+  for (std::size_t k = 0; k < loads.size(); ++k)
+    loads[k] = {Vec({1. + k, -2.}), Vec({0.5, 3. * k})};
+  a.set_interface_loads("right", loads);
+  for (int k = 0; k < 3; ++k)
+    a.advance(1e-4);
+  b.restore_checkpoint(a.checkpoint());
+  for (int k = 0; k < 4; ++k)
+    {
+      a.advance(1e-4);
+      b.advance(1e-4);
+    }
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.displacement(), b.displacement());
+  EXPECT_EQ(a.velocity(), b.velocity());
+  EXPECT_EQ(a.energies().w_ext, b.energies().w_ext);
+  EXPECT_GT(a.displacement().linfty_norm(), 0.);
+  // A record that does not fit is refused.
+  Solid::Record r = a.checkpoint();
+  r["u"].pop_back();
+  EXPECT_THROW(b.restore_checkpoint(r), std::runtime_error);
 }
