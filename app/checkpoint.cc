@@ -6,6 +6,8 @@
  */
 #include "app/checkpoint.h"
 
+#include "app/input_errors.h"
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -338,37 +340,10 @@ namespace fsi::app
   flatten_parameters(const std::string &prm_text)
   {
     std::map<std::string, std::string> out;
-    std::vector<std::string>           path;
     std::istringstream                 in(prm_text);
-    std::string                        line;
-    const auto                         trim = [](std::string s) {
-      const auto b = s.find_first_not_of(" \t");
-      if (b == std::string::npos)
-        return std::string();
-      return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-    };
-    const auto joined = [&path](const std::string &last) {
-      std::string p;
-      for (const auto &s : path)
-        p += s + "/";
-      return p + last;
-    };
-    while (std::getline(in, line))
-      {
-        if (const auto hash = line.find('#'); hash != std::string::npos)
-          line.erase(hash);
-        line = trim(line);
-        if (line.rfind("subsection ", 0) == 0)
-          path.push_back(trim(line.substr(11)));
-        else if (line == "end" && !path.empty())
-          path.pop_back();
-        else if (line.rfind("set ", 0) == 0)
-          {
-            const auto eq = line.find('=');
-            if (eq != std::string::npos)
-              out[joined(trim(line.substr(4, eq - 4)))] = trim(line.substr(eq + 1));
-          }
-      }
+    for_each_entry(in, [&out](const std::string &path, const std::string &value, int) {
+      out[path] = value;
+    });
     return out;
   }
 

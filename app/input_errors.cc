@@ -36,12 +36,9 @@ namespace fsi::app
 
 
   void
-  EntryLocations::scan(const std::string &file)
+  for_each_entry(std::istream                                                             &in,
+                 const std::function<void(const std::string &, const std::string &, int)> &entry)
   {
-    file_name = file;
-    std::ifstream in(file);
-    if (!in)
-      return;
     std::vector<std::string> path;
     std::string              line;
     int                      number = 0;
@@ -61,18 +58,30 @@ namespace fsi::app
             const auto eq = l.find('=');
             if (eq == std::string::npos)
               continue;
-            std::string name = one_line(l.substr(4, eq - 4));
             std::string full;
             for (const auto &p : path)
               full += p + "/";
-            // ParameterHandler would keep the last one silently.
-            const auto [it, added] = lines.emplace(full + name, number);
-            if (!added)
-              throw LocatedInputError(file + ":" + std::to_string(number) + ": " + full + name +
-                                      " is set twice (first on line " + std::to_string(it->second) +
-                                      ")");
+            entry(full + one_line(l.substr(4, eq - 4)), one_line(l.substr(eq + 1)), number);
           }
       }
+  }
+
+
+
+  void
+  EntryLocations::scan(const std::string &file)
+  {
+    file_name = file;
+    std::ifstream in(file);
+    if (!in)
+      return;
+    for_each_entry(in, [&](const std::string &path, const std::string &, const int number) {
+      // ParameterHandler would keep the last one silently.
+      const auto [it, added] = lines.emplace(path, number);
+      if (!added)
+        throw LocatedInputError(file + ":" + std::to_string(number) + ": " + path +
+                                " is set twice (first on line " + std::to_string(it->second) + ")");
+    });
   }
 
 

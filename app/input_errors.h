@@ -6,6 +6,8 @@
 #ifndef FSI_APP_INPUT_ERRORS_H
 #define FSI_APP_INPUT_ERRORS_H
 
+#include <functional>
+#include <istream>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -65,6 +67,15 @@ namespace fsi::app
   };
 
 
+
+  /**
+   * Calls @p entry(path, value, line) for each `set` line of the parameter
+   * text @p in: path "Section/Subsection/Entry", value and names with their
+   * runs of blanks collapsed (one_line), comments dropped, line from 1.
+   */
+  void
+  for_each_entry(std::istream                                                             &in,
+                 const std::function<void(const std::string &, const std::string &, int)> &entry);
 
   /**
    * Turns the text of a deal.II ParameterHandler exception (print_info) into
