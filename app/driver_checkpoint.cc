@@ -8,6 +8,8 @@
 #include "app/driver.h"
 #include "app/history.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -218,6 +220,22 @@ namespace fsi::app
                        ? s[loop_next_step]
                        : (fluid ? fluid->stable_time_step() : prm.simulation.time_step);
     loop.step      = static_cast<unsigned long long>(s[loop_step]);
+    // An output interval changed on restart: its schedule starts afresh at
+    // the checkpoint's time (the next multiple of the new interval; with 0,
+    // every step), instead of at the next time of the old interval.
+    const auto then   = flatten_parameters(c.text("parameters"));
+    const auto rebase = [&](OutputSchedule &schedule, const char *path) {
+      const auto it = then.find(path);
+      if (it == then.end() || std::strtod(it->second.c_str(), nullptr) == schedule.interval)
+        return;
+      schedule.next =
+        schedule.interval > 0.
+          ? (std::floor(loop.time / schedule.interval + 1e-9) + 1.) * schedule.interval
+          : loop.time;
+    };
+    rebase(due.history, "Output/History interval");
+    rebase(due.fields, "Output/Field output interval");
+    rebase(due.checkpoints, "Output/Checkpoint interval");
     log << "restart: from step " << loop.step << ", t = " << loop.time << " s\n";
     return loop;
   }

@@ -166,46 +166,70 @@ namespace fsi::sph
 
 
 
+  namespace
+  {
+    constexpr Real cos_45 = 0.70710678118654752;
+  } // namespace
+
+
+
   bool
-  PanelBoundary::sees_ghost(const std::vector<PanelGeometry> &geometry, std::int32_t p,
+  PanelBoundary::sees_ghost(const std::vector<PanelGeometry> &geometry, const std::int32_t p0,
                             const Vec2 &x, const Real behind, const bool open_ends)
   {
-    if (!open_ends)
-      return dot(x - geometry[p].a, geometry[p].normal) >= -behind;
     const auto along = [&](const std::int32_t q) {
       return dot(x - geometry[q].a, geometry[q].tangent) / geometry[q].length;
     };
-    Real w = along(p);
-    // Along the chain to the panel x projects on (the ghosts' own rule: 0 <=
-    // w < 1), never back. Beyond the end of one panel and before the start
-    // of the next, x is in the wedge of their joint: inside the fluid at a
-    // concave joint (the chain turns left, towards the fluid), where it is
-    // on the chain; outside at a convex one (the corner of a body), where
-    // it is not.
+    const auto in_front = [&](const std::int32_t q) {
+      return dot(x - geometry[q].a, geometry[q].normal) >= -behind;
+    };
+    // The chain turns left (towards the fluid) at a concave joint; a turn to
+    // the right of 45 degrees or more is a corner of a body.
     const auto concave = [&](const std::int32_t a, const std::int32_t b) {
       return cross(geometry[a].tangent, geometry[b].tangent) > 0.;
     };
+    const auto convex_corner = [&](const std::int32_t a, const std::int32_t b) {
+      return !concave(a, b) && dot(geometry[a].tangent, geometry[b].tangent) < cos_45;
+    };
+    // Along the chain to the panel x projects on (the ghosts' own rule: 0 <=
+    // w < 1), never back. Beyond the end of one panel and before the start
+    // of the next, x is in the wedge of their joint: inside the fluid at a
+    // concave joint, where it is on the chain; outside at a convex one, where
+    // it is not. Past a corner of a body, x is beside another face: the
+    // ghosts of this face fill the body's corner that that face's own
+    // ghosts fill, and x does not see them (else the corner of the body
+    // holds two images of the water, and a particle beside one face meets
+    // the images of the water over the other face at any distance, down to
+    // zero). With closed ends the line stays that of p0 (a kernel-wide wall
+    // around a free end and in the wedge of a convex joint).
+    std::int32_t p    = p0;
+    Real         w    = along(p);
+    const auto   ends = [&]() { return open_ends ? false : in_front(p0); };
     for (std::size_t steps = 0; w < 0. && steps < geometry.size(); ++steps)
       {
         const std::int32_t q = geometry[p].prev;
         if (q < 0)
-          return false;
+          return ends();
         w = along(q);
         if (w >= 1.)
-          return concave(q, p);
+          return open_ends ? concave(q, p) : in_front(p0);
+        if (convex_corner(q, p))
+          return false;
         p = q;
       }
     for (std::size_t steps = 0; w >= 1. && steps < geometry.size(); ++steps)
       {
         const std::int32_t q = geometry[p].next;
         if (q < 0)
-          return false;
+          return ends();
         w = along(q);
         if (w < 0.)
-          return concave(p, q);
+          return open_ends ? concave(p, q) : in_front(p0);
+        if (convex_corner(p, q))
+          return false;
         p = q;
       }
-    return dot(x - geometry[p].a, geometry[p].normal) >= -behind;
+    return in_front(open_ends ? p : p0);
   }
 
 
@@ -220,7 +244,6 @@ namespace fsi::sph
       Vec2         wall; ///< velocity of the wall at the projection [m/s]
     };
 
-    constexpr Real cos_45  = 0.70710678118654752;
     constexpr Real cos_120 = -0.5;
 
     void

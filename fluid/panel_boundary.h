@@ -177,7 +177,10 @@ namespace fsi::sph
      * Whether a fluid particle at @p x sees the single mirror ghosts across
      * panel @p p of @p geometry. Never if it is behind the panel's line by
      * more than @p behind (a particle on the other side of a body must not
-     * see the fluid mirrored on this side). With @p open_ends, moreover,
+     * see the fluid mirrored on this side). Never if its projection falls on
+     * the chain beyond a corner of a body (a convex joint of 45 degrees or
+     * more): beside the next face it sees that face's ghosts only. With
+     * @p open_ends, moreover,
      * only if its projection falls on the chain of panels through p
      * (followed along prev and next, never back; not beyond a free end), and
      * then the line is that of the panel it projects on: a particle sees the

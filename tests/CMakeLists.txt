@@ -131,6 +131,14 @@ add_test(NAME validation.restart.scolan_zones_kill
           --set "Fluid/Particle spacing=0.064" --set "${scolan_zones_4mm}"
           --set "Simulation/End time=2e-3" --set "Output/Checkpoint interval=5e-4"
           --set "Output/History interval=0")
+# A restart that changes History interval: the new interval applies from the
+# checkpoint's time (rows every 1 ms to 0.005 s, then every 0.25 ms).
+add_test(NAME app.restart_new_history_interval
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart_schedule.py
+          $<TARGET_FILE:fsi> ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
+          ${restart_out}/app.restart_new_history_interval
+          --t1 0.005 --t2 0.008 --every1 0.001 --every2 0.00025)
+set_tests_properties(app.restart_new_history_interval PROPERTIES LABELS "app;restart")
 add_test(NAME validation.restart.cantilever_hht_kill
   COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
           ${restart_out}/validation.restart.cantilever_hht_kill

@@ -325,7 +325,11 @@ def cmd_peak(a):
     col, t = h[a.column], h["time"]
     i = int(np.argmax(col))
     ok = a.min_value <= col[i] and a.t_min <= t[i] <= a.t_max
-    msg = (f"max {a.column} = {col[i]:.6e} at t = {t[i]:.4f} s (required >= {a.min_value}, "
+    upper = ""
+    if a.max_value is not None:
+        ok = ok and col[i] <= a.max_value
+        upper = f" and <= {a.max_value}"
+    msg = (f"max {a.column} = {col[i]:.6e} at t = {t[i]:.4f} s (required >= {a.min_value}{upper}, "
            f"t in [{a.t_min}, {a.t_max}])")
     if a.returns_by is not None:
         back = (col[i] - col[-1]) / col[i]
@@ -636,6 +640,7 @@ def main():
     pk.add_argument("history")
     pk.add_argument("--column", required=True)
     pk.add_argument("--min-value", dest="min_value", type=float, required=True)
+    pk.add_argument("--max-value", dest="max_value", type=float)
     pk.add_argument("--t-min", dest="t_min", type=float, required=True)
     pk.add_argument("--t-max", dest="t_max", type=float, required=True)
     pk.add_argument("--returns-by", dest="returns_by", type=float)

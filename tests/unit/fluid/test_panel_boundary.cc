@@ -113,6 +113,62 @@ TEST(PanelBoundary, OneGhostAtAJointOfCollinearOrNearlyCollinearPanels)
   EXPECT_EQ(gs.panel_a[0], 0); // d_0 = 0.1 < d_1 = 0.1 cos a + 0.01 sin a = 0.1002
 }
 
+TEST(PanelBoundary, BesideOneFaceOfABodyTheGhostsOfTheNextFaceAreNotSeen)
+{
+  // A body's upstream face (up along x = 0), its top (y = 1) and its
+  // downstream face (down along x = 1): fluid on the left of each panel, two
+  // convex 90 degree corners. Kernel radius 0.3, so a particle up to 0.15
+  // behind a line still sees that line's ghosts.
+  PanelBoundary body;
+  body.add_group(
+    {{{0., 0.}, {0., 1.}, {}, {}}, {{0., 1.}, {1., 1.}, {}, {}}, {{1., 1.}, {1., 0.}, {}, {}}});
+  std::vector<PanelGeometry> geo;
+  body.geometry_at(0., geo);
+  const Real behind = 0.15;
+  for (const bool open : {false, true})
+    {
+      SCOPED_TRACE(open ? "open ends" : "closed ends");
+      // Beside the upstream face, 0.01 below the top's line: its own face's
+      // ghosts, not those of the water over the top (they fill the same
+      // corner of the body and can be as close as zero).
+      EXPECT_TRUE(PanelBoundary::sees_ghost(geo, 0, Vec2(-0.01, 0.99), behind, open));
+      EXPECT_FALSE(PanelBoundary::sees_ghost(geo, 1, Vec2(-0.01, 0.99), behind, open));
+      // Over the top near either corner: the top's ghosts only.
+      EXPECT_TRUE(PanelBoundary::sees_ghost(geo, 1, Vec2(0.01, 1.01), behind, open));
+      EXPECT_FALSE(PanelBoundary::sees_ghost(geo, 0, Vec2(0.01, 1.01), behind, open));
+      EXPECT_FALSE(PanelBoundary::sees_ghost(geo, 2, Vec2(0.99, 1.01), behind, open));
+      // A sliver just inside the top, away from the corners: the top's.
+      EXPECT_TRUE(PanelBoundary::sees_ghost(geo, 1, Vec2(0.5, 0.99), behind, open));
+      // Farther than 'behind' beyond a line: never.
+      EXPECT_FALSE(PanelBoundary::sees_ghost(geo, 1, Vec2(0.5, 0.8), behind, open));
+    }
+  // In the wedge of the corner (above the top's line, left of the face's):
+  // with closed ends both faces' ghosts (a kernel-wide wall), with open
+  // ends neither (off the chain at a convex joint).
+  for (const std::int32_t p : {0, 1})
+    {
+      EXPECT_TRUE(PanelBoundary::sees_ghost(geo, p, Vec2(-0.01, 1.01), behind, false));
+      EXPECT_FALSE(PanelBoundary::sees_ghost(geo, p, Vec2(-0.01, 1.01), behind, true));
+    }
+
+  // At a concave corner (a tank's) and at a joint of a flat wall, a particle
+  // near one wall still sees the ghosts of the other: unchanged.
+  const PanelBoundary        tank = corner_walls();
+  std::vector<PanelGeometry> tank_geo;
+  tank.geometry_at(0., tank_geo);
+  for (const bool open : {false, true})
+    {
+      EXPECT_TRUE(PanelBoundary::sees_ghost(tank_geo, 0, Vec2(0.1, 0.02), behind, open));
+      EXPECT_TRUE(PanelBoundary::sees_ghost(tank_geo, 1, Vec2(0.02, 0.1), behind, open));
+    }
+  PanelBoundary flat;
+  flat.add_group({{{0., 0.}, {0.5, 0.}, {}, {}}, {{0.5, 0.}, {1., 0.}, {}, {}}});
+  std::vector<PanelGeometry> flat_geo;
+  flat.geometry_at(0., flat_geo);
+  for (const bool open : {false, true})
+    EXPECT_TRUE(PanelBoundary::sees_ghost(flat_geo, 1, Vec2(0.3, -0.01), behind, open));
+}
+
 TEST(PanelBoundary, GhostVelocityIsMirroredAboutTheWallVelocity)
 {
   // A vertical piston at x = 0 moving with +1 m/s (fluid at x > 0), eq. (17):

@@ -421,3 +421,20 @@ fsi_add_case_test(NAME app.history_h5_coupled
   SET "Fluid/Particle spacing=0.064" "${scolan_zones_4mm}" "Simulation/End time=1e-4"
       "Output/History interval=0" "Output/Write fields=false"
   CHECKS "hdf5 --unit E_S=J/m --unit E_interface=J/m --unit epsilon=1 --unit Fx=N/m --unit 'Mz=N m/m' --unit mid_deflection=m")
+
+# Dam break over an elastic obstruction (Walhorn et al. 2005, Idelsohn et al.
+# 2008; prm/coupled/elastic_obstruction.prm), dx = 2 mm, to t = 0.7 s (about
+# 4 min). Issue 17 B2: the water falling over the plate's free end stopped the
+# run at 0.435 s with a particle through the upstream face beside the corner,
+# where it met the ghosts of the water over the top face (doc/theory/sph.md,
+# "Convex corners"). The run reaches 0.7 s; the tip's largest downstream
+# displacement is between 35 and 60 mm and comes between 0.2 and 0.3 s (the
+# issue's bounds from the published curves, which we have no digitized copy
+# of; we measure 42.0 mm at 0.244 s); eq. (28) closes to round-off (2.6e-15).
+fsi_add_case_test(NAME validation.coupled.elastic_obstruction
+  PRM prm/coupled/elastic_obstruction.prm
+  LABELS validation coupled
+  SET "Output/Write fields=false"
+  CHECKS "bound --column time --stat last --above 0.7"
+         "peak --column tip_ux --min-value 0.035 --max-value 0.060 --t-min 0.2 --t-max 0.3"
+         "ratio --numerator closure --denominator E_M --below 1e-12")
