@@ -450,8 +450,10 @@ namespace fsi::app
     if (interrupted)
       {
         write_checkpoint_now(*history, loop_state(), due);
-        record(*history);
-        write_fields();
+        if (time() != last_row_time) // not twice (History interval = 0)
+          record(*history);
+        if (time() != last_field_time)
+          write_fields();
       }
     history->write_hdf5();
     progress.finish(static_cast<unsigned int>(loop_state().step), time());

@@ -195,11 +195,19 @@ namespace fsi::app
       }
     history = std::make_unique<History>(prm.output.directory, &h);
 
+    const auto bytes = static_cast<std::uintmax_t>(s[interface_loads_bytes]);
+    if (coupler && !prm.output.interface_loads && bytes > 0)
+      {
+        // Turned off on restart: what the run wrote after the checkpoint goes.
+        const std::string name = prm.output.directory + "/interface_loads.csv";
+        std::error_code   ec;
+        if (std::filesystem::file_size(name, ec) > bytes && !ec)
+          std::filesystem::resize_file(name, bytes, ec);
+      }
     if (coupler && prm.output.interface_loads)
       {
         // Cut to where it stood, then appended to.
-        const std::string name  = prm.output.directory + "/interface_loads.csv";
-        const auto        bytes = static_cast<std::uintmax_t>(s[interface_loads_bytes]);
+        const std::string name = prm.output.directory + "/interface_loads.csv";
         std::error_code   ec;
         if (bytes > 0 && (std::filesystem::file_size(name, ec) < bytes || ec))
           throw RunFailure("'" + name + "' is shorter than at the checkpoint");

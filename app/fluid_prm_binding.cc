@@ -13,6 +13,7 @@
 #include <deal.II/base/point.h>
 
 #include <array>
+#include <cstdlib>
 #include <sstream>
 #include <utility>
 
@@ -111,9 +112,12 @@ namespace fsi::app
                       "alpha_delta of eq. (14) (delta-SPH).");
     prm.declare_entry("Density diffusion delta", to_string(d.delta_delta), Patterns::Double(),
                       "delta_delta of eq. (14) (delta-SPH).");
-    prm.declare_entry("Wall viscosity alpha", to_string(d.wall_alpha), Patterns::Double(),
+    prm.declare_entry("Wall viscosity alpha", to_string(d.wall_alpha), Patterns::Anything(),
                       "alpha for fluid-ghost pairs (delta-SPH); negative: the same as "
-                      "'Artificial viscosity alpha' (the paper).");
+                      "'Artificial viscosity alpha' (the paper); acoustic: 2 / (R/dx), so "
+                      "that a particle at dx/2 from a wall meets the acoustic impedance "
+                      "rho_0 C_0 of the Riemann solver's ghost pair (doc/theory/sph.md, "
+                      "\"The wall's acoustic impedance\").");
     prm.declare_entry("Wall bounce tolerance", to_string(d.wall_bounce_tolerance),
                       Patterns::Double(),
                       "A particle that ends a step less than this fraction of its spacing "
@@ -159,26 +163,26 @@ namespace fsi::app
   parse_fluid_parameters(ParameterHandler &prm)
   {
     sph::Parameters p;
-    p.scheme                   = prm.get("Scheme");
-    p.reconstruction           = prm.get("Reconstruction");
-    p.limiter                  = prm.get("Limiter");
-    p.reference_density        = prm.get_double("Reference density");
-    p.speed_of_sound           = prm.get_double("Speed of sound");
-    const std::string g        = prm.get("Gravity");
-    const std::string datum    = prm.get("Potential energy datum");
-    p.particle_spacing         = prm.get_double("Particle spacing");
-    p.kernel_radius_ratio      = prm.get_double("Kernel radius ratio");
-    p.cfl                      = prm.get_double("CFL number");
-    p.body_force_cfl           = prm.get_double("Body force CFL number");
-    p.fixed_time_step          = prm.get_double("Fixed time step");
-    p.alpha_delta              = prm.get_double("Artificial viscosity alpha");
-    p.delta_delta              = prm.get_double("Density diffusion delta");
-    p.wall_alpha               = prm.get_double("Wall viscosity alpha");
-    p.wall_bounce_tolerance    = prm.get_double("Wall bounce tolerance");
-    p.free_wall_ends           = prm.get("Free wall ends");
-    const long reorder         = prm.get_integer("Reorder interval");
-    p.moving_wall_panel_length = prm.get_double("Moving wall panel length");
-    const auto walls           = Tools::Convert<Walls>::to_value(prm.get("Walls"));
+    p.scheme                     = prm.get("Scheme");
+    p.reconstruction             = prm.get("Reconstruction");
+    p.limiter                    = prm.get("Limiter");
+    p.reference_density          = prm.get_double("Reference density");
+    p.speed_of_sound             = prm.get_double("Speed of sound");
+    const std::string g          = prm.get("Gravity");
+    const std::string datum      = prm.get("Potential energy datum");
+    p.particle_spacing           = prm.get_double("Particle spacing");
+    p.kernel_radius_ratio        = prm.get_double("Kernel radius ratio");
+    p.cfl                        = prm.get_double("CFL number");
+    p.body_force_cfl             = prm.get_double("Body force CFL number");
+    p.fixed_time_step            = prm.get_double("Fixed time step");
+    p.alpha_delta                = prm.get_double("Artificial viscosity alpha");
+    p.delta_delta                = prm.get_double("Density diffusion delta");
+    const std::string wall_alpha = prm.get("Wall viscosity alpha");
+    p.wall_bounce_tolerance      = prm.get_double("Wall bounce tolerance");
+    p.free_wall_ends             = prm.get("Free wall ends");
+    const long reorder           = prm.get_integer("Reorder interval");
+    p.moving_wall_panel_length   = prm.get_double("Moving wall panel length");
+    const auto walls             = Tools::Convert<Walls>::to_value(prm.get("Walls"));
     const auto velocities =
       Tools::Convert<Velocities>::to_value(prm.get("Wall velocities"), *velocities_pattern());
     const auto blocks = Tools::Convert<Blocks>::to_value(prm.get("Fluid blocks"));
@@ -189,6 +193,16 @@ namespace fsi::app
     p.potential_datum = vec2(Tools::Convert<Point>::to_value(datum));
     if (reorder < 1)
       throw fsi::InputError("Reorder interval", "must be at least 1");
+    if (wall_alpha == "acoustic")
+      p.wall_alpha = 2. / p.kernel_radius_ratio;
+    else
+      {
+        char *end    = nullptr;
+        p.wall_alpha = std::strtod(wall_alpha.c_str(), &end);
+        if (wall_alpha.empty() || end == wall_alpha.c_str() || *end != '\0')
+          throw fsi::InputError("Wall viscosity alpha",
+                                "'" + wall_alpha + "' is neither a number nor 'acoustic'");
+      }
     p.reorder_interval = static_cast<unsigned int>(reorder);
     for (const auto &line : walls)
       {

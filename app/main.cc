@@ -188,6 +188,16 @@ main(int argc, char **argv)
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       dealii::deal_II_exceptions::disable_abort_on_exception();
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      if (n_ranks > 1)
+        {
+          // Every rank would run the whole case into the same files.
+          if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+            std::cerr << "fsi: error: started on " << n_ranks
+                      << " MPI ranks, but the domain decomposition is not built yet (issue 18): "
+                         "run one rank, with OpenMP threads (OMP_NUM_THREADS)\n";
+          return 2;
+        }
       try
         {
           return run(argc, argv);

@@ -38,12 +38,26 @@ namespace fsi::sph
     const std::size_t n_cells = static_cast<std::size_t>(n_x) * n_y;
     if (max_cells > 0 && n_cells > max_cells)
       {
+        // The point farthest from the median of the points: the one that left.
+        std::vector<Real> xs(n), ys(n);
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            xs[k] = points[k].x;
+            ys[k] = points[k].y;
+          }
+        std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
+        std::nth_element(ys.begin(), ys.begin() + n / 2, ys.end());
+        const Vec2  median(xs[n / 2], ys[n / 2]);
+        std::size_t far = 0;
+        for (std::size_t k = 1; k < n; ++k)
+          if (norm_square(points[k] - median) > norm_square(points[far] - median))
+            far = k;
         std::ostringstream s;
         s << "the particles span [" << lo.x << ", " << hi.x << "] x [" << lo.y << ", " << hi.y
           << "] m, which needs " << n_cells
           << " cells; a particle has probably left the domain (add walls "
              "around the fluid or reduce the time step)";
-        throw RuntimeError(s.str());
+        throw SpanError(s.str(), far);
       }
 
     // Stable counting sort by row-major cell index.

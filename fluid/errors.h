@@ -8,6 +8,7 @@
 #ifndef FSI_FLUID_ERRORS_H
 #define FSI_FLUID_ERRORS_H
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -60,6 +61,20 @@ namespace fsi::sph
       : std::runtime_error(message)
     {
     }
+  };
+
+  /** The points of a cell list span more cells than allowed (a particle
+   * has left the domain); @c point is the index of the point farthest from
+   * their median. */
+  class SpanError : public RuntimeError
+  {
+  public:
+    SpanError(const std::string &message, const std::size_t farthest)
+      : RuntimeError(message)
+      , point(farthest)
+    {
+    }
+    std::size_t point;
   };
 } // namespace fsi::sph
 

@@ -26,6 +26,30 @@ namespace fsi::sph
      * (measured: 1.3 KiB on the dam break from 2.7 k to 43 k particles). */
     constexpr double bytes_per_particle = 1.5 * 1024.;
 
+    /** Runs @p build, a cell list of the first @p n of @p points (particle
+     * positions in storage order); a SpanError gets the id and position of
+     * the particle that left the others. */
+    template <class Build>
+    void
+    naming_the_escapee(const std::vector<std::uint32_t> &ids, const std::vector<Vec2> &points,
+                       const std::size_t n, Build &&build)
+    {
+      try
+        {
+          build();
+        }
+      catch (const SpanError &e)
+        {
+          if (e.point >= n)
+            throw;
+          std::ostringstream s;
+          s << e.what() << "; particle " << ids[e.point]
+            << " is the farthest from the others (x = " << points[e.point].x
+            << ", y = " << points[e.point].y << ")";
+          throw RuntimeError(s.str());
+        }
+    }
+
     /** Refuses a case whose particles would not fit in the machine's memory
      * (InputError on the particle spacing), before any is made. */
     void
@@ -194,9 +218,11 @@ namespace fsi::sph
     // Stable counting sort by cell (cell size R_min, = R_max without
     // resolution zones): neighbours end up close in memory. Deterministic,
     // hence thread-count independent.
-    CellList sort_cells;
-    sort_cells.build(state.particles.position, state.particles.n_owned(), radius_min,
-                     64 * state.particles.n_owned() + 1000000);
+    CellList          sort_cells;
+    const std::size_t n = state.particles.n_owned();
+    naming_the_escapee(state.particles.id, state.particles.position, n, [&]() {
+      sort_cells.build(state.particles.position, n, radius_min, 64 * n + 1000000);
+    });
     state.particles.reorder(sort_cells.sorted);
     candidates_valid = false; // indices changed
   }
@@ -280,7 +306,9 @@ namespace fsi::sph
     const std::size_t n = state.particles.n_owned();
     if (radius_min == radius_max)
       {
-        cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
+        naming_the_escapee(state.particles.id, all_x, n, [&]() {
+          cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
+        });
         candidates.build(cells, all_x, all_R, n, verlet_skin);
         return;
       }
@@ -288,7 +316,9 @@ namespace fsi::sph
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n; ++i)
       verlet_reach[i] = all_R[i] + 2. * verlet_skin_i[i];
-    cells.build_graded(all_x, verlet_reach, n, radius_min, 64 * n + 1000000);
+    naming_the_escapee(state.particles.id, all_x, n, [&]() {
+      cells.build_graded(all_x, verlet_reach, n, radius_min, 64 * n + 1000000);
+    });
     candidates.build(cells, all_x, verlet_reach, n);
   }
 

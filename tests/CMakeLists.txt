@@ -96,7 +96,7 @@ add_test(NAME app.failure_particle_escapes
   COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_failure.py
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/app.failure_particle_escapes
-          --regex "a particle has probably left the domain" --series particles.pvd --last-row before --
+          --regex "a particle has probably left the domain .*; particle [0-9]+ is the farthest from the others \\(x = " --series particles.pvd --last-row before --
           --set "Fluid/Walls=-10,10; -10,-10; 10,-10; 10,10" --set "Fluid/Particle spacing=0.01"
           --set "Fluid/CFL number=1" --set "Fluid/Fixed time step=0.0013")
 set_tests_properties(app.failure_particle_crosses_wall app.failure_inverted_element
@@ -138,7 +138,17 @@ add_test(NAME app.restart_new_history_interval
           $<TARGET_FILE:fsi> ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
           ${restart_out}/app.restart_new_history_interval
           --t1 0.005 --t2 0.008 --every1 0.001 --every2 0.00025)
-set_tests_properties(app.restart_new_history_interval PROPERTIES LABELS "app;restart")
+# The same on the Antoci gate (2 mm), whose first run writes
+# interface_loads.csv and whose restart turns it off: the file is cut to the
+# checkpoint.
+add_test(NAME app.restart_interface_loads_off
+  COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart_schedule.py
+          $<TARGET_FILE:fsi> ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+          ${restart_out}/app.restart_interface_loads_off
+          --t1 0.004 --t2 0.006 --every1 0.001 --every2 0.0005 --loads-off
+          --set "Fluid/Particle spacing=0.002")
+set_tests_properties(app.restart_new_history_interval app.restart_interface_loads_off
+  PROPERTIES LABELS "app;restart")
 add_test(NAME validation.restart.cantilever_hht_kill
   COMMAND ${restart_tool} ${CMAKE_SOURCE_DIR}/prm/structure/cantilever_vibration.prm
           ${restart_out}/validation.restart.cantilever_hht_kill

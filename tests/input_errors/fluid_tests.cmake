@@ -27,3 +27,6 @@ fsi_add_input_error_test(NAME input_error.fluid.bad_potential_datum PRM input_er
   REGEX "fluid_bad_potential_datum\\.prm:14: ")
 fsi_add_input_error_test(NAME input_error.fluid.zone_without_spacing PRM input_errors/fluid_zone_without_spacing.prm
   REGEX "fluid_zone_without_spacing\\.prm:17: entry 'Resolution zones': the value '0, 0, 0\\.06, 0\\.06 0\\.005' does not match the allowed pattern")
+fsi_add_input_error_test(NAME input_error.fluid.wall_viscosity_not_a_number PRM ../prm/fluid/dam_break_marrone.prm
+  REGEX "--set 'Fluid/Wall viscosity alpha=strong': Fluid/Wall viscosity alpha: 'strong' is neither a number nor 'acoustic'"
+  ARGS -- --set "Fluid/Wall viscosity alpha=strong")

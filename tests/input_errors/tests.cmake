@@ -77,3 +77,20 @@ fsi_add_input_error_test(NAME input_error.app.unknown_option PRM input_errors/va
   REGEX "unknown option '--frobnicate' \\(fsi --help for the usage\\)" ARGS -- --frobnicate)
 fsi_add_input_error_test(NAME input_error.app.set_without_equals PRM input_errors/valid_base.prm
   REGEX "--set 'Simulation/End time': expected" ARGS -- --set "Simulation/End time")
+
+# Under mpirun (label mpi): one rank runs as without it, and a bad input is
+# the same one line, exit 2; two ranks are refused with one line, printed by
+# rank 0 only, until the domain decomposition exists (issue 18), instead of
+# each rank running the whole case into the same files.
+find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
+if(FSI_MPIEXEC)
+  fsi_add_input_error_test(NAME input_error.mpi.bad_input_one_rank PRM input_errors/valid_base.prm
+    REGEX "--set 'Structure/Material/Density=-1': the value '-1' does not match the allowed pattern"
+    ARGS --launcher "${FSI_MPIEXEC} -q -np 1" -- --set "Structure/Material/Density=-1")
+  fsi_add_input_error_test(NAME input_error.mpi.two_ranks_refused PRM input_errors/valid_base.prm
+    REGEX "started on 2 MPI ranks, but the domain decomposition is not built yet \\(issue 18\\)"
+    ARGS --launcher "${FSI_MPIEXEC} -q --oversubscribe -np 2")
+  set_tests_properties(input_error.mpi.bad_input_one_rank input_error.mpi.two_ranks_refused
+    PROPERTIES LABELS "input_error;app;mpi"
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

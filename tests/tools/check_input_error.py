@@ -5,11 +5,13 @@ Runs `fsi CASE.prm` twice in a fresh work folder: once with --output pointing to
 folder that does not exist, once to an existing folder holding a marker file.
 Both runs must exit with status 2, print exactly one line on stderr that starts
 with 'fsi: error: ' and matches REGEX, create nothing and touch nothing.
-With --own-output, the case's own Output/Directory is used (one run).
+With --own-output, the case's own Output/Directory is used (one run). With
+--launcher (e.g. "mpirun -q -np 2"), fsi runs under it.
 """
 import argparse
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -37,20 +39,22 @@ def main():
     p.add_argument("--regex", required=True)
     p.add_argument("--workdir", required=True)
     p.add_argument("--own-output", action="store_true")
+    p.add_argument("--launcher", default="", help="command line prefix, e.g. 'mpirun -q -np 2'")
     p.add_argument("extra", nargs="*")
     a = p.parse_args()
+    a.fsi = shlex.split(a.launcher) + [a.fsi]
     shutil.rmtree(a.workdir, ignore_errors=True)
     os.makedirs(a.workdir)
     ok = True
     if a.own_output:
         before = set(os.listdir(a.workdir))
-        rc, err = run([a.fsi, a.prm] + a.extra, a.workdir)
+        rc, err = run(a.fsi + [a.prm] + a.extra, a.workdir)
         ok = check(rc, err, a.regex)
         if set(os.listdir(a.workdir)) != before:
             print("the work folder changed:", sorted(set(os.listdir(a.workdir)) - before))
             ok = False
     else:
-        rc, err = run([a.fsi, a.prm, "--output", "new_output"] + a.extra, a.workdir)
+        rc, err = run(a.fsi + [a.prm, "--output", "new_output"] + a.extra, a.workdir)
         ok = check(rc, err, a.regex) and ok
         if os.path.exists(os.path.join(a.workdir, "new_output")):
             print("the output directory was created")
@@ -59,7 +63,7 @@ def main():
         os.makedirs(existing)
         with open(os.path.join(existing, "marker.txt"), "w") as f:
             f.write("marker\n")
-        rc, err = run([a.fsi, a.prm, "--output", "existing_output"] + a.extra, a.workdir)
+        rc, err = run(a.fsi + [a.prm, "--output", "existing_output"] + a.extra, a.workdir)
         ok = check(rc, err, a.regex) and ok
         if sorted(os.listdir(existing)) != ["marker.txt"]:
             print("the existing output directory was touched:", sorted(os.listdir(existing)))

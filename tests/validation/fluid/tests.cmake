@@ -51,16 +51,17 @@ foreach(scheme Riemann delta-SPH)
 endforeach()
 # The dam break of Colagrossi & Landrini (2003) / Marrone et al. (2011) to
 # t sqrt(g/H) = 8 (issue 17 B2), eq. (28) closed to 1e-6 of E_M (measured:
-# 4e-15 Riemann, 3e-15 delta-SPH). delta-SPH with the paper's wall viscosity
-# crosses the far wall at its bottom corner at t = 0.595 s (0.602 s with CFL
-# 0.2: not the time step); it runs through with the dry-bed wall viscosity
-# above, which is a workaround, not the cure the issue asks for.
+# 4.1e-15 Riemann, 2.9e-15 delta-SPH). delta-SPH with the paper's wall
+# viscosity crossed the far wall at t = 0.595 s; the case's `Wall viscosity
+# alpha = acoustic` (the Riemann ghost pair's impedance rho_0 C_0 at dx/2 from
+# the wall, doc/theory/sph.md) holds the jet with no sliver bounce.
 foreach(scheme Riemann delta-SPH)
   fsi_add_case_test(NAME validation.fluid.dam_break_marrone_${scheme}
     PRM prm/fluid/dam_break_marrone.prm
     LABELS validation fluid
-    SET "Fluid/Scheme=${scheme}" "Output/Write fields=false" "${db_wall_${scheme}}"
-    CHECKS "ratio --numerator closure --denominator E_M --below 1e-6")
+    SET "Fluid/Scheme=${scheme}" "Output/Write fields=false"
+    CHECKS "bound --column time --stat last --above 1.9785"
+           "ratio --numerator closure --denominator E_M --below 1e-6")
 endforeach()
 set_tests_properties(long.fluid.dam_break_Riemann PROPERTIES FIXTURES_SETUP dam_break_dx2mm)
 set_tests_properties(validation.fluid.dam_break_dx4mm_Riemann PROPERTIES
