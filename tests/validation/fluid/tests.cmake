@@ -34,12 +34,14 @@ foreach(scheme Riemann delta-SPH)
     CHECKS "${db_front}"
            "ratio --numerator closure --denominator E_M --below 1e-6")
 endforeach()
-# CI: the same criterion at 4 mm. delta-SPH at this spacing needs the wall
-# viscosity of the dry bed (as validation.fluid.dissipation_decreases below):
-# with the paper's alpha a particle at the front crosses the floor at
-# t = 0.256 s (doc/theory/sph.md, section 9).
+# CI: the same criterion at 4 mm. delta-SPH on this dry bed needs a wall
+# that holds the jet (as validation.fluid.dissipation_decreases below): with
+# the paper's alpha a particle at the front crosses the floor at t = 0.256 s.
+# 'acoustic' is the Riemann ghost pair's impedance (doc/theory/sph.md,
+# section 4): front error 2.89 % (the fitted 0.2 used before: 3.96 %), no
+# sliver bounce.
 set(db_wall_Riemann "Fluid/Wall viscosity alpha=-1")
-set(db_wall_delta-SPH "Fluid/Wall viscosity alpha=0.2")
+set(db_wall_delta-SPH "Fluid/Wall viscosity alpha=acoustic")
 foreach(scheme Riemann delta-SPH)
   fsi_add_case_test(NAME validation.fluid.dam_break_dx4mm_${scheme}
     PRM prm/fluid/dam_break.prm
@@ -102,11 +104,11 @@ endforeach()
 
 # The numerical dissipation E_V of the dam break (t = 0.2 s, T = 2.3) is
 # positive and decreases under refinement (dx = 8, 5.66, 4 mm), for both schemes.
-# delta-SPH on this dry bed needs 'Wall viscosity alpha' = 0.2 (beyond the
-# paper; doc/theory/sph.md section 9): with the paper's 0.01 a particle at the
-# front crosses the floor at t = 0.054 s.
+# delta-SPH on this dry bed needs 'Wall viscosity alpha' = acoustic (beyond
+# the paper; doc/theory/sph.md sections 4 and 9): with the paper's 0.01 a
+# particle at the front crosses the floor at t = 0.054 s.
 set(wall_alpha_Riemann "-1")
-set(wall_alpha_delta-SPH "0.2")
+set(wall_alpha_delta-SPH "acoustic")
 foreach(scheme Riemann delta-SPH)
   set(wa "Fluid/Wall viscosity alpha=${wall_alpha_${scheme}}")
   add_test(NAME validation.fluid.dissipation_decreases_${scheme}
