@@ -2,6 +2,7 @@
 # fsi_fluid: the SPH fluid library (C++17 + OpenMP; no FE library inside).
 add_library(fsi_fluid STATIC
   cell_list.cc
+  decomposition.cc
   energy_ledger.cc
   kernel_wendland_c2.cc
   panel_boundary.cc
