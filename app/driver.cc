@@ -374,6 +374,22 @@ namespace fsi::app
 
 
 
+  Driver::LoopState
+  Driver::begin(const CheckpointData *resume, Schedules &due, std::unique_ptr<History> &history)
+  {
+    if (resume)
+      return restore(*resume, due, history);
+    // A fresh run: the checkpoints of an earlier one would be taken for its own.
+    for (const auto &old : list_checkpoints(prm.output.directory))
+      std::remove(old.c_str());
+    history = std::make_unique<History>(prm.output.directory);
+    record(*history);
+    write_fields();
+    return {0., fluid ? fluid->stable_time_step() : prm.simulation.time_step, 0};
+  }
+
+
+
   int
   Driver::run(const std::string &parameters, const CheckpointData *resume)
   {
@@ -383,18 +399,7 @@ namespace fsi::app
                   {prm.output.field_interval},
                   {prm.output.checkpoint_interval}};
     std::unique_ptr<History> history;
-    LoopState start{0., fluid ? fluid->stable_time_step() : prm.simulation.time_step, 0};
-    if (resume)
-      start = restore(*resume, due, history);
-    else
-      {
-        // A fresh run: the checkpoints of an earlier one would be taken for its own.
-        for (const auto &old : list_checkpoints(prm.output.directory))
-          std::remove(old.c_str());
-        history = std::make_unique<History>(prm.output.directory);
-        record(*history);
-        write_fields();
-      }
+    const LoopState          start = begin(resume, due, history);
     Progress progress(prm.output.progress_interval, start.time, prm.simulation.end_time,
                       static_cast<unsigned int>(start.step));
 

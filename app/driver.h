@@ -142,6 +142,10 @@ namespace fsi::app
      * the checkpoint) of @p c; returns the loop's state. */
     LoopState
     restore(const CheckpointData &c, Schedules &due, std::unique_ptr<History> &history);
+    /** The start of the loop: restored from @p resume, or a fresh run (old
+     * checkpoints removed, the first history row and fields written). */
+    LoopState
+    begin(const CheckpointData *resume, Schedules &due, std::unique_ptr<History> &history);
     /** One line: steps, neighbour list rebuilds, Newton iterations, wall time, memory. */
     void
     report_counters(const unsigned int steps, const double wall) const;

@@ -129,7 +129,7 @@ namespace fsi::sph
       {
         // No points, or all at one place: a cut across x beside them (or in
         // the middle of a finite region), all points below it.
-        axis                = 0;
+        axis                 = 0;
         const bool finite_lo = std::isfinite(region.lo.x), finite_hi = std::isfinite(region.hi.x);
         if (begin < end)
           {

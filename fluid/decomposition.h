@@ -86,7 +86,7 @@ namespace fsi::sph
       int          axis  = -1;
       Real         cut   = 0.;
       std::int32_t below = -1, above = -1;
-      std::int32_t part  = -1;
+      std::int32_t part = -1;
     };
 
     std::int32_t

@@ -55,8 +55,8 @@ TEST(Decomposition, BalancesResolutionZonesByWeightNotByCount)
   // Fine particles (spacing 1 mm, 40 pairs each) on the left, coarse ones
   // (4 mm, 16 times fewer per area, the same 40 pairs each but here weighted
   // as 4 times the work) on the right: by count the fine side dominates.
-  auto       x = lattice(100, 100, 0.001, Vec2(0., 0.));
-  const auto c = lattice(25, 25, 0.004, Vec2(0.1, 0.));
+  auto       x      = lattice(100, 100, 0.001, Vec2(0., 0.));
+  const auto c      = lattice(25, 25, 0.004, Vec2(0.1, 0.));
   const auto n_fine = x.size();
   x.insert(x.end(), c.begin(), c.end());
   std::vector<Real> w(x.size(), 40.);
