@@ -438,3 +438,16 @@ fsi_add_case_test(NAME validation.coupled.elastic_obstruction
   CHECKS "bound --column time --stat last --above 0.7"
          "peak --column tip_ux --min-value 0.035 --max-value 0.060 --t-min 0.2 --t-max 0.3"
          "ratio --numerator closure --denominator E_M --below 1e-12")
+
+# The same at dx = 1 mm (about 30 min). It fails today: the run stops at
+# t = 0.366 s with a spray particle on the floor at the far bottom corner
+# (d = 22 um, moving down at 1.95 m/s) through it by 72 um, beyond the 50 um
+# sliver bounce (doc/validation/elastic_obstruction.md, "The 1 mm run"). The
+# peak up to there: 42.1 mm at 0.241 s.
+fsi_add_case_test(NAME long.coupled.elastic_obstruction_dx1mm
+  PRM prm/coupled/elastic_obstruction.prm
+  LABELS long coupled
+  SET "Fluid/Particle spacing=0.001" "Output/Write fields=false"
+  CHECKS "bound --column time --stat last --above 0.7"
+         "peak --column tip_ux --min-value 0.035 --max-value 0.060 --t-min 0.2 --t-max 0.3"
+         "ratio --numerator closure --denominator E_M --below 1e-12")
