@@ -124,6 +124,12 @@ namespace fsi::app
                       "beyond a wall it crossed is mirrored back with its normal velocity "
                       "reflected, the energy booked as boundary work (a particle on a wall "
                       "feels no force from its own ghost); 0: any crossing stops the run.");
+    prm.declare_entry("Wall approach factor", to_string(d.wall_approach_factor), Patterns::Double(),
+                      "With a wall bounce tolerance, dt <= this * (d + tolerance dx) / v_n "
+                      "over the particles within R of a wall panel that approach it at v_n "
+                      "(d their distance): a particle then ends a step at most a sliver "
+                      "beyond the wall, where the bounce puts it back; in [0, 1], 0: no "
+                      "such bound.");
     prm.declare_entry("Free wall ends", d.free_wall_ends, Patterns::Selection("closed|open"),
                       "Who sees the ghosts near the free end of a wall (an end that no "
                       "other panel continues): closed: every particle in range, also beyond "
@@ -179,6 +185,7 @@ namespace fsi::app
     p.delta_delta                = prm.get_double("Density diffusion delta");
     const std::string wall_alpha = prm.get("Wall viscosity alpha");
     p.wall_bounce_tolerance      = prm.get_double("Wall bounce tolerance");
+    p.wall_approach_factor       = prm.get_double("Wall approach factor");
     p.free_wall_ends             = prm.get("Free wall ends");
     const long reorder           = prm.get_integer("Reorder interval");
     p.moving_wall_panel_length   = prm.get_double("Moving wall panel length");

@@ -9,9 +9,13 @@
 #include "fluid/cell_list.h"
 #include "fluid/equation_of_state.h"
 #include "fluid/errors.h"
+#include "fluid/exact_sum.h"
 #include "fluid/panel_sweep.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <limits>
 #include <sstream>
 
 namespace fsi::sph
@@ -324,7 +328,7 @@ namespace fsi::sph
     void
     mirror_panels(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
                   const std::size_t i, const Real cutoff, const std::vector<std::uint32_t> &near,
-                  Real *const psum, std::uint32_t *const pcount, std::vector<Candidate> &cand)
+                  ExactSum *const psum, std::uint32_t *const pcount, std::vector<Candidate> &cand)
     {
       const Vec2 xi = particles.x[i];
       const Real Ri = particles.R[i];
@@ -341,7 +345,7 @@ namespace fsi::sph
             continue;
           if (psum && d < Ri) // eq. (1): within R on the wet side
             {
-              psum[k] += particles.p[i];
+              psum[k].add(particles.p[i]);
               ++pcount[k];
             }
           if (d >= cutoff || s >= pg.length)
@@ -462,9 +466,11 @@ namespace fsi::sph
     std::vector<GhostSet>    &block_ghosts = scratch ? *scratch : local_blocks;
     if (block_ghosts.size() < n_blocks)
       block_ghosts.resize(n_blocks);
-    const bool                 average = (pressure_sum != nullptr);
-    std::vector<Real>          block_psum(average ? n_blocks * n_panels : 0, 0.);
-    std::vector<std::uint32_t> block_pcount(average ? n_blocks * n_panels : 0, 0);
+    // Eq. (1): each thread's exact sums and counts, merged after the loop.
+    const bool                 average   = (pressure_sum != nullptr);
+    const std::size_t          n_threads = static_cast<std::size_t>(omp_get_max_threads());
+    std::vector<ExactSum>      thread_psum(average ? n_threads * n_panels : 0);
+    std::vector<std::uint32_t> thread_pcount(average ? n_threads * n_panels : 0, 0);
 
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t blk = 0; blk < n_blocks; ++blk)
@@ -493,9 +499,10 @@ namespace fsi::sph
             const Real cutoff =
               0.5 * (particles.R[i] + (options.partner_radius ? (*options.partner_radius)[i]
                                                               : options.cutoff_extra));
+            const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
             mirror_panels(geometry, particles, i, cutoff, near,
-                          average ? block_psum.data() + blk * n_panels : nullptr,
-                          average ? block_pcount.data() + blk * n_panels : nullptr, cand);
+                          average ? thread_psum.data() + t * n_panels : nullptr,
+                          average ? thread_pcount.data() + t * n_panels : nullptr, cand);
             push_ghosts_of(geometry, particles, i, cand, options.gravity, eos, gs);
           }
       }
@@ -505,13 +512,58 @@ namespace fsi::sph
       {
         pressure_sum->assign(n_panels, 0.);
         pressure_count->assign(n_panels, 0);
-        for (std::size_t blk = 0; blk < n_blocks; ++blk)
-          for (std::size_t k = 0; k < n_panels; ++k)
+        for (std::size_t k = 0; k < n_panels; ++k)
+          {
+            ExactSum total;
+            for (std::size_t t = 0; t < n_threads; ++t)
+              {
+                total.merge(thread_psum[t * n_panels + k]);
+                (*pressure_count)[k] += thread_pcount[t * n_panels + k];
+              }
+            (*pressure_sum)[k] = total.value();
+          }
+      }
+  }
+
+
+
+  Real
+  PanelBoundary::approach_time_step(const std::vector<PanelGeometry> &geometry,
+                                    const ParticleView &particles, const Real slack_per_radius,
+                                    const Real factor)
+  {
+    const std::size_t  n        = particles.n;
+    const std::size_t  n_blocks = (n + particle_block_size - 1) / particle_block_size;
+    const GhostOptions reach; // within R_i of a panel
+    Real               dt = std::numeric_limits<Real>::infinity();
+#pragma omp parallel for schedule(dynamic, 1) reduction(min : dt)
+    for (std::size_t blk = 0; blk < n_blocks; ++blk)
+      {
+        thread_local std::vector<std::uint32_t> near;
+        const std::size_t                       i_begin = blk * particle_block_size;
+        const std::size_t i_end = std::min(n, (blk + 1) * particle_block_size);
+        panels_near(
+          geometry, particles, reach, i_begin, i_end,
+          [](const std::size_t m) { return static_cast<std::uint32_t>(m); }, geometry.size(), near);
+        for (std::size_t i = i_begin; i < i_end; ++i)
+          for (const std::uint32_t k : near)
             {
-              (*pressure_sum)[k] += block_psum[blk * n_panels + k];
-              (*pressure_count)[k] += block_pcount[blk * n_panels + k];
+              const PanelGeometry &pg  = geometry[k];
+              const Vec2           rel = particles.x[i] - pg.a;
+              const Real           d   = dot(rel, pg.normal);
+              if (d < 0. || d >= particles.R[i])
+                continue;
+              const Real s = dot(rel, pg.tangent);
+              if (s < 0. || s > pg.length)
+                continue;
+              const Real f   = s / pg.length;
+              const Vec2 V   = (1. - f) * pg.va + f * pg.vb;
+              const Real v_n = -dot(particles.v[i] - V, pg.normal);
+              if (v_n > 0.)
+                dt = std::min(dt, factor * (d + slack_per_radius * particles.R[i]) / v_n);
             }
       }
+    return dt;
   }
 
 
@@ -554,11 +606,15 @@ namespace fsi::sph
         }
     }
     result.deeper_crossing = deeper;
-    // Apply them in particle order.
+    // Apply them; the energies are exact sums (the same in any order).
+    ExactSum              dE_K, dE_P;
+    std::vector<ExactSum> panel_energy;
     for (std::size_t i = 0; i < n; ++i)
       {
         if (through[i] < 0)
           continue;
+        if (panel_energy.empty())
+          panel_energy.resize(after.size());
         const PanelGeometry &g  = after[through[i]];
         const Real           d1 = dot(x_after[i] - g.a, g.normal);
         const Real s  = std::clamp(dot(x_after[i] - g.a, g.tangent) / g.length, Real(0), Real(1));
@@ -569,13 +625,18 @@ namespace fsi::sph
         const Real m     = mass[i];
         const Real dK    = 0.5 * m * (dot(v_new, v_new) - dot(v[i], v[i]));
         const Real dP    = -m * dot(gravity, x_new - x_after[i]);
-        result.dE_K += dK;
-        result.dE_P += dP;
-        result.panel_energy[through[i]] += dK + dP;
+        dE_K.add(dK);
+        dE_P.add(dP);
+        panel_energy[through[i]].add(dK);
+        panel_energy[through[i]].add(dP);
         x_after[i] = x_new;
         v[i]       = v_new;
         ++result.n_bounced;
       }
+    result.dE_K = dE_K.value();
+    result.dE_P = dE_P.value();
+    for (std::size_t k = 0; k < panel_energy.size(); ++k)
+      result.panel_energy[k] = panel_energy[k].value();
     return result;
   }
 

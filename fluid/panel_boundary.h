@@ -192,6 +192,20 @@ namespace fsi::sph
     sees_ghost(const std::vector<PanelGeometry> &geometry, std::int32_t p, const Vec2 &x,
                Real behind, bool open_ends);
 
+    /**
+     * The longest step over which no particle that approaches a panel can
+     * end it more than its slack beyond the panel's line, at its speed of
+     * approach: the minimum of @p factor (d_i + @p slack_per_radius R_i) /
+     * v_n,i over the
+     * particles i of @p particles on the wet side of a panel at
+     * 0 <= d_i < R_i, with their projection on it, that move toward it at
+     * v_n,i > 0 relative to the panel there. Infinity if none does. The same
+     * for any number of threads (a minimum).
+     */
+    static Real
+    approach_time_step(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
+                       Real slack_per_radius, Real factor);
+
     /** What bounce_slivers() did. */
     struct BounceResult
     {

@@ -215,6 +215,9 @@ namespace fsi::sph
       if (!(prm.wall_bounce_tolerance >= 0. && prm.wall_bounce_tolerance <= 0.5))
         throw InputError("Wall bounce tolerance",
                          "must be in [0, 0.5] (a fraction of the particle spacing)");
+      if (!(prm.wall_approach_factor >= 0. && prm.wall_approach_factor <= 1.))
+        throw InputError("Wall approach factor",
+                         "must be in [0, 1] (0: no bound on the step from wall approach)");
       if (!std::isfinite(prm.wall_alpha))
         throw InputError("Wall viscosity alpha",
                          "must be finite (negative: use 'Artificial viscosity alpha').");

@@ -125,6 +125,13 @@ namespace fsi::sph
      * its normal velocity reflected (booked as boundary work); 0 = none,
      * any crossing stops the run. */
     Real wall_bounce_tolerance = 0.05;
+    /** `Wall approach factor`: with a bounce tolerance, dt <= this *
+     * (d_i + tolerance Delta x_i) / v_n,i over the particles within R_i of a
+     * panel that approach it at v_n,i (d_i their distance), so that a
+     * particle ends a step at most a sliver beyond the wall, where the
+     * bounce puts it back (doc/theory/sph.md, "Wall slivers"); in [0, 1],
+     * 0 = no such bound. */
+    Real wall_approach_factor = 0.5;
 
     /** `Free wall ends`: "closed" (a ghost is seen by every fluid particle
      * in range, also beyond the free end of its chain of panels, where it

@@ -79,12 +79,6 @@ namespace fsi::sph
       return p;
     }
 
-    std::size_t
-    n_blocks_of(const std::size_t n)
-    {
-      return (n + particle_block_size - 1) / particle_block_size;
-    }
-
     /** Verlet skin of the fluid candidate list, in units of max_i R_i: a
      * larger skin means fewer rebuilds but more candidates to test at every
      * stage ((1 + skin)^2 per neighbour). Only speed depends on it. */
@@ -207,6 +201,22 @@ namespace fsi::sph
     const Real g  = norm(prm.gravity);
     if (g > 0.)
       dt = std::min(dt, prm.body_force_cfl * std::sqrt(radius_min / g));
+    // No particle ends the step more than its bounce slack beyond a wall it
+    // approaches (doc/theory/sph.md, "Wall slivers").
+    if (prm.wall_bounce_tolerance > 0. && prm.wall_approach_factor > 0. &&
+        state.panels.n_panels() > 0)
+      {
+        std::vector<PanelGeometry> now;
+        state.panels.geometry_at(0., now);
+        const auto        &p = state.particles;
+        const ParticleView view{p.position.data(), p.velocity.data(), p.density.data(),
+                                p.pressure.data(), nullptr,           p.radius.data(),
+                                p.n_owned()};
+        dt = std::min(dt, PanelBoundary::approach_time_step(now, view,
+                                                            prm.wall_bounce_tolerance /
+                                                              prm.kernel_radius_ratio,
+                                                            prm.wall_approach_factor));
+      }
     return dt;
   }
 
@@ -425,9 +435,9 @@ namespace fsi::sph
     dx_acc.assign(n, Vec2());
     dv_acc.assign(n, Vec2());
     drho_acc.assign(n, 0.);
+    rates_acc.assign(n, EnergyRates());
     state.ledger.begin_step();
-    step_force_sum.assign(state.panels.n_panels(), Vec2());
-    step_power_sum.assign(state.panels.n_panels(), 0.);
+    step_sums.clear(state.panels.n_panels());
     run_stage(0, nullptr);
     store_first_stage_loads();
     step_open = true;
@@ -452,13 +462,11 @@ namespace fsi::sph
     const Real tau[4]    = {0., 0.5 * dt, 0.5 * dt, dt};
     const Real weight[4] = {1., 2., 2., 1.};
     const Real next[4]   = {0.5 * dt, 0.5 * dt, dt, 0.};
+    stage_weight         = weight[s];
     evaluate_stage(tau[s], s == 0, team_task);
-    state.ledger.add_stage(weight[s], stage_rates);
-    for (std::size_t k = 0; k < state.panels.n_panels(); ++k)
-      {
-        step_force_sum[k] += weight[s] * stage_force[k];
-        step_power_sum[k] += weight[s] * stage_power[k];
-      }
+    // The step's sums of the weighted stage rates and loads, exact (eq. P5
+    // of doc/theory/parallel.md): rounded once, at the end of the step.
+    step_sums.merge(stage_sums, s == 1 || s == 2 ? 2 : 1);
     const Real        w = weight[s];
     const std::size_t n = state.particles.n_owned();
 #pragma omp parallel for schedule(dynamic, 1024)
@@ -504,6 +512,8 @@ namespace fsi::sph
     const Real dt = step_dt;
     complete_rk_step(dt);
     check_finite();
+    sum_step_rates();
+    state.ledger.add_stage(1., step_sums.rates());
     state.ledger.end_step(dt);
     book_panel_loads(dt);
     move_panels(dt);
@@ -528,6 +538,37 @@ namespace fsi::sph
         state.particles.density[i]  = rho0[i] + w6 * drho_acc[i];
         state.particles.pressure[i] = eos.pressure(state.particles.density[i]);
         state.particles.volume[i]   = state.particles.mass[i] / state.particles.density[i];
+      }
+  }
+
+
+
+  void
+  Solver::sum_step_rates()
+  {
+    // Eq. (P5) of doc/theory/parallel.md: each particle's RK4-weighted rates
+    // of the step, summed exactly (each thread's sums, then merged).
+    const std::size_t n = state.particles.n_owned();
+    for (StageSums &t : thread_sums)
+      t.clear(0);
+#pragma omp parallel for schedule(dynamic, 1024)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        StageSums         &mine = thread_sums[static_cast<std::size_t>(omp_get_thread_num())];
+        const EnergyRates &r    = rates_acc[i];
+        mine.potential.add(r.potential);
+        mine.kinetic.add(r.kinetic);
+        mine.compressible.add(r.compressible);
+        mine.viscous.add(r.viscous);
+        mine.body_fluid.add(r.body_fluid);
+      }
+    for (const StageSums &t : thread_sums)
+      {
+        step_sums.potential.merge(t.potential);
+        step_sums.kinetic.merge(t.kinetic);
+        step_sums.compressible.merge(t.compressible);
+        step_sums.viscous.merge(t.viscous);
+        step_sums.body_fluid.merge(t.body_fluid);
       }
   }
 
@@ -566,8 +607,8 @@ namespace fsi::sph
         {
           const std::size_t gk = state.panels.first_panel(g) + k;
           PanelLoad        &l  = state.loads[g][k];
-          l.force_rk_mean      = step_force_sum[gk] / 6.;
-          l.power              = step_power_sum[gk] / 6.;
+          l.force_rk_mean      = step_sums.force(gk) / 6.;
+          l.power              = step_sums.power[gk].value() / 6.;
           l.work += dt * l.power;
         }
   }
@@ -770,37 +811,44 @@ namespace fsi::sph
     d.n_steps             = state.n_steps;
     d.n_pair_interactions = state.n_pairs;
 
-    // Sums over fixed blocks, added in block order (thread independent).
-    const std::size_t n  = state.particles.n_owned();
-    const std::size_t nb = n_blocks_of(n);
-    std::vector<Real> ek(nb, 0.), ep(nb, 0.), m(nb, 0.);
-    std::vector<Vec2> mom(nb);
+    // Exact sums (each thread's, merged): the same for any thread count.
+    const std::size_t n = state.particles.n_owned();
+    struct Sums
+    {
+      ExactSum ek, ep, m, px, py;
+    };
+    std::vector<Sums> sums(static_cast<std::size_t>(omp_get_max_threads()));
     Real              vmax2 = 0., front = -std::numeric_limits<Real>::max();
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : vmax2, front)
-    for (std::size_t b = 0; b < nb; ++b)
+#pragma omp parallel for schedule(dynamic, 1024) reduction(max : vmax2, front)
+    for (std::size_t i = 0; i < n; ++i)
       {
-        const std::size_t e = std::min(n, (b + 1) * particle_block_size);
-        for (std::size_t i = b * particle_block_size; i < e; ++i)
-          {
-            const Real mi = state.particles.mass[i];
-            const Real v2 = norm_square(state.particles.velocity[i]);
-            ek[b] += 0.5 * mi * v2;
-            ep[b] -= mi * dot(prm.gravity, state.particles.position[i] - prm.potential_datum);
-            m[b] += mi;
-            mom[b] += mi * state.particles.velocity[i];
-            vmax2 = std::max(vmax2, v2);
-            front = std::max(front, state.particles.position[i].x);
-          }
+        Sums      &t  = sums[static_cast<std::size_t>(omp_get_thread_num())];
+        const Real mi = state.particles.mass[i];
+        const Vec2 vi = state.particles.velocity[i];
+        const Real v2 = norm_square(vi);
+        t.ek.add(0.5 * mi * v2);
+        t.ep.add(-mi * dot(prm.gravity, state.particles.position[i] - prm.potential_datum));
+        t.m.add(mi);
+        t.px.add(mi * vi.x);
+        t.py.add(mi * vi.y);
+        vmax2 = std::max(vmax2, v2);
+        front = std::max(front, state.particles.position[i].x);
       }
-    for (std::size_t b = 0; b < nb; ++b)
+    Sums all;
+    for (const Sums &t : sums)
       {
-        d.E_K_state += ek[b];
-        d.E_P_state += ep[b];
-        d.mass += m[b];
-        d.momentum += mom[b];
+        all.ek.merge(t.ek);
+        all.ep.merge(t.ep);
+        all.m.merge(t.m);
+        all.px.merge(t.px);
+        all.py.merge(t.py);
       }
-    d.v_max   = std::sqrt(vmax2);
-    d.front_x = front;
+    d.E_K_state = all.ek.value();
+    d.E_P_state = all.ep.value();
+    d.mass      = all.m.value();
+    d.momentum  = Vec2(all.px.value(), all.py.value());
+    d.v_max     = std::sqrt(vmax2);
+    d.front_x   = front;
     return d;
   }
 
@@ -829,8 +877,8 @@ namespace fsi::sph
   Real
   Solver::probe_pressure(const Vec2 &point) const
   {
-    // Shepard normalization over the fluid particles (serial: fixed order).
-    Real num = 0., den = 0.;
+    // Shepard normalization over the fluid particles (exact sums).
+    ExactSum num, den;
     for (std::size_t j = 0; j < state.particles.n_owned(); ++j)
       {
         const Real R  = state.particles.radius[j];
@@ -838,10 +886,11 @@ namespace fsi::sph
         if (r2 >= R * R)
           continue;
         const Real w = WendlandC2Kernel::value(std::sqrt(r2), R) * state.particles.volume[j];
-        num += w * state.particles.pressure[j];
-        den += w;
+        num.add(w * state.particles.pressure[j]);
+        den.add(w);
       }
-    return den > 0. ? num / den : 0.;
+    const Real d = den.value();
+    return d > 0. ? num.value() / d : 0.;
   }
 
 

@@ -13,6 +13,7 @@
 #include "fluid/panel_boundary.h"
 #include "fluid/parameters.h"
 #include "fluid/particle_set.h"
+#include "fluid/stage_sums.h"
 
 #include <exception>
 #include <functional>
@@ -346,21 +347,22 @@ namespace fsi::sph
                 PairSums *buffer, Real alpha) const;
 
     /** The ghost pairs of particle @p i, added to @p sums, with the fluid's
-     * force and power on each panel of the block (@p panel_force,
-     * @p panel_power; corner ghosts split between their two panels).
-     * Returns dE_body/fluid/dt / omega_i. */
+     * force and power on each panel added to @p panel_sums (summed over
+     * the particle's consecutive ghosts of a panel first; corner ghosts
+     * split between their two panels). Returns dE_body/fluid/dt / omega_i. */
     template <class Pair>
     Real
-    ghost_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, Vec2 *panel_force,
-                Real *panel_power, Real alpha_w, PairSums &sums) const;
+    ghost_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, StageSums &panel_sums,
+                Real alpha_w, PairSums &sums) const;
 
     /** Pass 2 over block @p b: each particle's sums, its derivatives and
      * energy rates. */
     void
     sum_pass(std::size_t b, bool first_stage);
 
-    /** The stage's energy rates, panel forces and powers and the boundary
-     * force from the blocks' partial sums, in block order. */
+    /** The stage's sums: the threads' merged into stage_sums (and the
+     * rounded panel forces and powers, and at the first stage the boundary
+     * force). */
     void
     reduce_stage_sums(bool first_stage);
 
@@ -375,6 +377,10 @@ namespace fsi::sph
      * the averaged pressure, eq. (1)), appended to the stage arrays. */
     void
     add_ghosts(bool first_stage);
+
+    /** The step's energy rates: rates_acc summed exactly into step_sums. */
+    void
+    sum_step_rates();
 
     /** The end of the RK4 step: x, v, rho of the weighted stage sums, P, omega. */
     void
@@ -476,8 +482,12 @@ namespace fsi::sph
     // Runge-Kutta state: start of step, accumulated slopes, stage state.
     std::vector<Vec2> x0, v0, dx_acc, dv_acc;
     std::vector<Real> rho0, drho_acc;
-    std::vector<Vec2> xs, vs;
-    std::vector<Real> rhos;
+    /** Per particle, its energy rates summed over the step's stages with
+     * the RK4 weights (summed exactly over the particles at the end). */
+    std::vector<EnergyRates> rates_acc;
+    Real                     stage_weight = 1.; ///< RK4 weight of the stage being evaluated
+    std::vector<Vec2>        xs, vs;
+    std::vector<Real>        rhos;
 
     // Stage data of fluid [0, n) and ghosts [n, n + n_ghosts).
     std::vector<Vec2>     all_x, all_v, grad_rho, grad_p;
@@ -504,8 +514,6 @@ namespace fsi::sph
     bool              step_open         = false; ///< between begin_step() and finish_step()
     double            step_wall_start   = 0.;    ///< wall clock at begin_step() [s]
     double            step_phases_start = 0.;    ///< phase_seconds() at begin_step() [s]
-    std::vector<Vec2> step_force_sum;            ///< per panel, sum of RK4 weight x stage force
-    std::vector<Real> step_power_sum;            ///< per panel, sum of RK4 weight x stage power
     /** Per fluid particle, the largest radius among its candidates and itself
      * (mixed radii: the reach of its ghosts). */
     std::vector<Real>          partner_radius;
@@ -518,14 +526,13 @@ namespace fsi::sph
     std::vector<std::size_t> mirror_end, mirror_offset, mirror_first_block;
     std::vector<PairSums>    mirror_sums, own_sums;
 
-    // Per-block partial sums, reduced in block order.
-    std::vector<EnergyRates>   block_rates;
-    std::vector<Vec2>          block_force;    ///< n_blocks x n_panels
-    std::vector<Real>          block_power;    ///< n_blocks x n_panels
-    std::vector<Vec2>          block_boundary; ///< n_blocks
-    EnergyRates                stage_rates;
-    std::vector<Vec2>          stage_force; ///< per panel
-    std::vector<Real>          stage_power; ///< per panel
+    // Sums over the particles, exact (fluid/stage_sums.h): each thread's,
+    // the stage's (merged) and the step's (RK4-weighted over its stages;
+    // its energy rates from rates_acc).
+    std::vector<StageSums>     thread_sums;
+    StageSums                  stage_sums, step_sums;
+    std::vector<Vec2>          stage_force; ///< per panel, of stage_sums
+    std::vector<Real>          stage_power; ///< per panel, of stage_sums
     std::vector<Real>          pressure_sum;
     std::vector<std::uint32_t> pressure_count;
 

@@ -339,10 +339,9 @@ namespace fsi::sph
     accel.resize(n);
     drho.resize(n);
     own_sums.resize(n);
-    block_rates.assign(n_blocks, EnergyRates());
-    block_force.assign(n_blocks * np, Vec2());
-    block_power.assign(n_blocks * np, 0.);
-    block_boundary.assign(n_blocks, Vec2());
+    thread_sums.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    for (StageSums &t : thread_sums)
+      t.clear(np);
 
     // Symmetric sweep: each fluid pair is evaluated once, by the lower index
     // i (its half list [upper(i), split(i))); the terms of j go into the
@@ -363,28 +362,24 @@ namespace fsi::sph
   Solver::pair_pass(const Pair &pair, const std::size_t b)
   {
     const std::size_t n       = state.particles.n_owned();
-    const std::size_t np      = state.panels.n_panels();
     const Real        alpha   = prm.alpha_delta;
     const Real        alpha_w = prm.wall_alpha < 0. ? prm.alpha_delta : prm.wall_alpha;
-    EnergyRates       rates;
-    Vec2             *panel_force = block_force.data() + b * np;
-    Real             *panel_power = block_power.data() + b * np;
-    const std::size_t base        = b * particle_block_size;
-    const std::size_t i_end       = std::min(n, base + particle_block_size);
-    PairSums *const   buffer      = mirror_sums.data() + mirror_offset[b];
+    StageSums        &mine    = thread_sums[static_cast<std::size_t>(omp_get_thread_num())];
+    const std::size_t base    = b * particle_block_size;
+    const std::size_t i_end   = std::min(n, base + particle_block_size);
+    PairSums *const   buffer  = mirror_sums.data() + mirror_offset[b];
     std::fill(buffer, buffer + (mirror_end[b] - base), PairSums());
     for (std::size_t i = base; i < i_end; ++i)
       {
         // Loaded once here: read inside the pair loop they were gathered at
         // every vector of pairs.
-        const ParticleI part_i = pair.particle_i(i);
-        PairSums        sums   = fluid_pairs(pair, part_i, i, base, buffer, alpha);
-        const Real      boundary_power =
-          ghost_pairs(pair, part_i, i, panel_force, panel_power, alpha_w, sums);
-        own_sums[i] = sums;
-        rates.body_fluid += part_i.omega * boundary_power; // eq. (29) / (40)
+        const ParticleI part_i         = pair.particle_i(i);
+        PairSums        sums           = fluid_pairs(pair, part_i, i, base, buffer, alpha);
+        const Real      boundary_power = ghost_pairs(pair, part_i, i, mine, alpha_w, sums);
+        own_sums[i]                    = sums;
+        rates_acc[i].body_fluid +=
+          stage_weight * (part_i.omega * boundary_power); // eq. (29) / (40)
       }
-    block_rates[b] = rates;
   }
 
 
@@ -448,13 +443,28 @@ namespace fsi::sph
   template <class Pair>
   Real
   Solver::ghost_pairs(const Pair &pair, const ParticleI &part_i, const std::size_t i,
-                      Vec2 *const panel_force, Real *const panel_power, const Real alpha_w,
-                      PairSums &sums) const
+                      StageSums &panel_sums, const Real alpha_w, PairSums &sums) const
   {
     // Ghost neighbours: also the boundary power, eq. (29) / (40), and the
-    // force of the fluid on the panel, eq. (44).
+    // force of the fluid on the panel, eq. (44). The force and power on a
+    // panel are summed over a run of ghosts of that panel, then added to the
+    // exact sums: the same numbers for any split of the particles.
     const std::size_t n              = state.particles.n_owned();
     Real              boundary_power = 0.; // dE_body/fluid/dt / omega_i
+    int               run_panel      = -1;
+    Vec2              run_force;
+    Real              run_power = 0.;
+    const auto        flush     = [&]() {
+      if (run_panel < 0)
+        return;
+      const auto k = static_cast<std::size_t>(run_panel);
+      panel_sums.force_x[k].add(run_force.x);
+      panel_sums.force_y[k].add(run_force.y);
+      panel_sums.power[k].add(run_power);
+      run_panel = -1;
+      run_force = Vec2();
+      run_power = 0.;
+    };
     for (const ParticleIndex *jp = neighbors.split(i); jp != neighbors.end(i); ++jp)
       {
         const ParticleIndex j  = *jp;
@@ -475,8 +485,13 @@ namespace fsi::sph
         const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
         if (pb < 0)
           {
-            panel_force[pa] += f_on_body;
-            panel_power[pa] += part_i.omega * pair_power;
+            if (pa != run_panel)
+              {
+                flush();
+                run_panel = pa;
+              }
+            run_force += f_on_body;
+            run_power += part_i.omega * pair_power;
             continue;
           }
         // Corner ghost: the force split along the two normals, the power
@@ -485,15 +500,19 @@ namespace fsi::sph
         const Real det = cross(na, nb);
         const Real ca  = cross(f_on_body, nb) / det;
         const Real cb  = cross(na, f_on_body) / det;
-        panel_force[pa] += ca * na;
-        panel_force[pb] += cb * nb;
+        const Vec2 fa = ca * na, fb = cb * nb;
+        panel_sums.force_x[pa].add(fa.x);
+        panel_sums.force_y[pa].add(fa.y);
+        panel_sums.force_x[pb].add(fb.x);
+        panel_sums.force_y[pb].add(fb.y);
         const Real common = (-part_i.p + 0.5 * t.visc) * wj * part_i.omega;
         const Real powa   = common * dot(ghost.wall_a[gi], t.G);
         const Real powb   = common * dot(ghost.wall_b[gi], t.G);
         const Real rest   = part_i.omega * pair_power - powa - powb;
-        panel_power[pa] += powa + 0.5 * rest;
-        panel_power[pb] += powb + 0.5 * rest;
+        panel_sums.power[pa].add(powa + 0.5 * rest);
+        panel_sums.power[pb].add(powb + 0.5 * rest);
       }
+    flush();
     return boundary_power;
   }
 
@@ -506,8 +525,7 @@ namespace fsi::sph
     // that reach it, in block order), its derivatives and energy rates.
     const std::size_t n     = state.particles.n_owned();
     const Vec2        g     = prm.gravity;
-    EnergyRates      &rates = block_rates[b];
-    Vec2              boundary;
+    StageSums        &mine  = thread_sums[static_cast<std::size_t>(omp_get_thread_num())];
     const std::size_t base  = b * particle_block_size;
     const std::size_t i_end = std::min(n, base + particle_block_size);
     for (std::size_t i = base; i < i_end; ++i)
@@ -523,19 +541,24 @@ namespace fsi::sph
               s.dissipation += a.dissipation;
             }
         const Real wi = all_omega[i], rhoi = all_rho[i];
-        const Vec2 vi = all_v[i];
-        const Real mi = state.particles.mass[i];
-        const Vec2 ai = Vec2(s.fx, s.fy) / rhoi + g; // eq. (13) / (33)
-        accel[i]      = ai;
-        drho[i]       = s.drho;
-        rates.potential += -mi * dot(vi, g);                 // eq. (18)
-        rates.kinetic += mi * dot(vi, ai);                   // eq. (21)
-        rates.compressible += wi * all_p[i] / rhoi * s.drho; // eq. (26)
-        rates.viscous += wi * s.dissipation;                 // eq. (27) / (39)
+        const Vec2 vi  = all_v[i];
+        const Real mi  = state.particles.mass[i];
+        const Vec2 ai  = Vec2(s.fx, s.fy) / rhoi + g; // eq. (13) / (33)
+        accel[i]       = ai;
+        drho[i]        = s.drho;
+        EnergyRates &r = rates_acc[i];
+        const Real   w = stage_weight;
+        r.potential += w * (-mi * dot(vi, g));                 // eq. (18)
+        r.kinetic += w * (mi * dot(vi, ai));                   // eq. (21)
+        r.compressible += w * (wi * all_p[i] / rhoi * s.drho); // eq. (26)
+        r.viscous += w * (wi * s.dissipation);                 // eq. (27) / (39)
         if (first_stage)
-          boundary += (wi * rhoi) * (ai - g);
+          {
+            const Vec2 f = (wi * rhoi) * (ai - g);
+            mine.boundary_x.add(f.x);
+            mine.boundary_y.add(f.y);
+          }
       }
-    block_boundary[b] = boundary;
   }
 
 
@@ -543,26 +566,20 @@ namespace fsi::sph
   void
   Solver::reduce_stage_sums(const bool first_stage)
   {
-    // In block order: the same sums for any number of threads.
-    const std::size_t n        = state.particles.n_owned();
-    const std::size_t np       = state.panels.n_panels();
-    const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
-    stage_rates                = EnergyRates();
-    stage_force.assign(np, Vec2());
-    stage_power.assign(np, 0.);
-    Vec2 boundary;
-    for (std::size_t b = 0; b < n_blocks; ++b)
+    // Exact: the same sums for any number of threads.
+    const std::size_t np = state.panels.n_panels();
+    stage_sums.clear(np);
+    for (const StageSums &t : thread_sums)
+      stage_sums.merge(t);
+    stage_force.resize(np);
+    stage_power.resize(np);
+    for (std::size_t k = 0; k < np; ++k)
       {
-        stage_rates += block_rates[b];
-        boundary += block_boundary[b];
-        for (std::size_t k = 0; k < np; ++k)
-          {
-            stage_force[k] += block_force[b * np + k];
-            stage_power[k] += block_power[b * np + k];
-          }
+        stage_force[k] = stage_sums.force(k);
+        stage_power[k] = stage_sums.power[k].value();
       }
     if (first_stage)
-      state.boundary_force = boundary;
+      state.boundary_force = stage_sums.boundary();
   }
 
 

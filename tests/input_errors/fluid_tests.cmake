@@ -30,3 +30,6 @@ fsi_add_input_error_test(NAME input_error.fluid.zone_without_spacing PRM input_e
 fsi_add_input_error_test(NAME input_error.fluid.wall_viscosity_not_a_number PRM ../prm/fluid/dam_break_marrone.prm
   REGEX "--set 'Fluid/Wall viscosity alpha=strong': Fluid/Wall viscosity alpha: 'strong' is neither a number nor 'acoustic'"
   ARGS -- --set "Fluid/Wall viscosity alpha=strong")
+fsi_add_input_error_test(NAME input_error.fluid.wall_approach_factor_out_of_range PRM ../prm/fluid/dam_break_marrone.prm
+  REGEX "--set 'Fluid/Wall approach factor=2': Fluid/Wall approach factor: must be in \\[0, 1\\]"
+  ARGS -- --set "Fluid/Wall approach factor=2")

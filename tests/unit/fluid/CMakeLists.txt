@@ -8,6 +8,7 @@ add_executable(test_fluid
   test_determinism.cc
   test_energy.cc
   test_equation_of_state.cc
+  test_exact_sum.cc
   test_hydrostatic.cc
   test_kernel.cc
   test_panel_boundary.cc

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-// Diagnostics and particle data are bit-identical for 1 and 2 threads.
+// Diagnostics and particle data are bit-identical for 1, 2 and 3 threads.
 #include "fluid/errors.h"
 #include "fluid/solver.h"
 
@@ -45,42 +45,43 @@ namespace
   }
 } // namespace
 
-TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalResults)
+TEST(Determinism, OneTwoAndThreeThreadsGiveBitIdenticalResults)
 {
   const int saved = omp_get_max_threads();
   for (const std::string scheme : {"Riemann", "delta-SPH"})
-    {
-      const RunRecord a = run(scheme, 1);
-      const RunRecord b = run(scheme, 2);
-      ASSERT_EQ(a.history.size(), b.history.size());
-      for (std::size_t k = 0; k < a.history.size(); ++k)
-        {
-          const Diagnostics &da = a.history[k], &db = b.history[k];
-          EXPECT_EQ(da.E_P, db.E_P) << scheme << " step " << k;
-          EXPECT_EQ(da.E_K, db.E_K) << scheme << " step " << k;
-          EXPECT_EQ(da.E_C, db.E_C) << scheme << " step " << k;
-          EXPECT_EQ(da.E_V, db.E_V) << scheme << " step " << k;
-          EXPECT_EQ(da.E_body_fluid, db.E_body_fluid) << scheme << " step " << k;
-          EXPECT_EQ(da.closure, db.closure) << scheme << " step " << k;
-          EXPECT_EQ(da.E_K_state, db.E_K_state) << scheme << " step " << k;
-          EXPECT_EQ(da.momentum, db.momentum) << scheme << " step " << k;
-          EXPECT_EQ(da.v_max, db.v_max) << scheme << " step " << k;
-          EXPECT_EQ(da.front_x, db.front_x) << scheme << " step " << k;
-          EXPECT_EQ(da.n_ghosts, db.n_ghosts) << scheme << " step " << k;
-          EXPECT_EQ(da.n_pair_interactions, db.n_pair_interactions);
-        }
-      EXPECT_EQ(a.x, b.x) << scheme;
-      EXPECT_EQ(a.p, b.p) << scheme;
-      ASSERT_EQ(a.loads.size(), b.loads.size());
-      for (std::size_t k = 0; k < a.loads.size(); ++k)
-        {
-          EXPECT_EQ(a.loads[k].force, b.loads[k].force);
-          EXPECT_EQ(a.loads[k].power, b.loads[k].power);
-          EXPECT_EQ(a.loads[k].averaged_pressure, b.loads[k].averaged_pressure);
-        }
-      // The run moved: the comparison is not between two states at rest.
-      EXPECT_GT(a.history.back().v_max, 0.1);
-    }
+    for (const int threads : {2, 3})
+      {
+        const RunRecord a = run(scheme, 1);
+        const RunRecord b = run(scheme, threads);
+        ASSERT_EQ(a.history.size(), b.history.size());
+        for (std::size_t k = 0; k < a.history.size(); ++k)
+          {
+            const Diagnostics &da = a.history[k], &db = b.history[k];
+            EXPECT_EQ(da.E_P, db.E_P) << scheme << " step " << k;
+            EXPECT_EQ(da.E_K, db.E_K) << scheme << " step " << k;
+            EXPECT_EQ(da.E_C, db.E_C) << scheme << " step " << k;
+            EXPECT_EQ(da.E_V, db.E_V) << scheme << " step " << k;
+            EXPECT_EQ(da.E_body_fluid, db.E_body_fluid) << scheme << " step " << k;
+            EXPECT_EQ(da.closure, db.closure) << scheme << " step " << k;
+            EXPECT_EQ(da.E_K_state, db.E_K_state) << scheme << " step " << k;
+            EXPECT_EQ(da.momentum, db.momentum) << scheme << " step " << k;
+            EXPECT_EQ(da.v_max, db.v_max) << scheme << " step " << k;
+            EXPECT_EQ(da.front_x, db.front_x) << scheme << " step " << k;
+            EXPECT_EQ(da.n_ghosts, db.n_ghosts) << scheme << " step " << k;
+            EXPECT_EQ(da.n_pair_interactions, db.n_pair_interactions);
+          }
+        EXPECT_EQ(a.x, b.x) << scheme;
+        EXPECT_EQ(a.p, b.p) << scheme;
+        ASSERT_EQ(a.loads.size(), b.loads.size());
+        for (std::size_t k = 0; k < a.loads.size(); ++k)
+          {
+            EXPECT_EQ(a.loads[k].force, b.loads[k].force);
+            EXPECT_EQ(a.loads[k].power, b.loads[k].power);
+            EXPECT_EQ(a.loads[k].averaged_pressure, b.loads[k].averaged_pressure);
+          }
+        // The run moved: the comparison is not between two states at rest.
+        EXPECT_GT(a.history.back().v_max, 0.1);
+      }
   omp_set_num_threads(saved);
 }
 
@@ -210,4 +211,35 @@ TEST(Determinism, StageVerbsComeInPairsAndMakeTheSameStepAsStep)
   EXPECT_EQ(a.time(), b.time());
   EXPECT_EQ(a.particles().position, b.particles().position);
   EXPECT_EQ(a.diagnostics().E_V, b.diagnostics().E_V);
+}
+
+
+
+TEST(Determinism, SumsOverParticlesDoNotDependOnTheirOrder)
+{
+  // The same particles stored in reverse order: the sums over particles of
+  // the diagnostics are exact sums, the same bits (a sum formed per block of
+  // 256 in storage order would in general change in the last bits).
+  Solver s(test::dam_break("Riemann"));
+  s.initialize();
+  for (int k = 0; k < 20; ++k)
+    s.step(s.stable_time_step());
+  const Diagnostics          a     = s.diagnostics();
+  const Real                 probe = s.probe_pressure({0.05, 0.05});
+  const Vec2                 first = s.particles().position[0];
+  Solver::State              state = s.save_state();
+  const std::size_t          n     = state.particles.n_owned();
+  std::vector<ParticleIndex> reversed(n);
+  for (std::size_t i = 0; i < n; ++i)
+    reversed[i] = static_cast<ParticleIndex>(n - 1 - i);
+  state.particles.reorder(reversed);
+  s.restore_state(state);
+  const Diagnostics b = s.diagnostics();
+  EXPECT_FALSE(s.particles().position[0] == first); // reordered
+  EXPECT_EQ(a.E_K_state, b.E_K_state);
+  EXPECT_EQ(a.E_P_state, b.E_P_state);
+  EXPECT_EQ(a.mass, b.mass);
+  EXPECT_EQ(a.momentum, b.momentum);
+  EXPECT_EQ(probe, s.probe_pressure({0.05, 0.05}));
+  EXPECT_GT(a.E_K_state, 0.);
 }

@@ -2,10 +2,18 @@
 // Wall slivers: a particle that ends a step a sliver beyond a wall is put
 // back (mirrored position, reflected relative normal velocity) with its
 // energy change reported; farther beyond, the crossing check still stops.
+// The step of a particle that approaches a wall is bounded so that it ends
+// at most a sliver beyond it.
 #include "fluid/errors.h"
 #include "fluid/panel_boundary.h"
+#include "fluid/solver.h"
+
+#include "cases.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 using namespace fsi::sph;
 
@@ -82,4 +90,81 @@ TEST(WallBounce, LeavesFartherCrossingsToTheCrossingCheck)
   EXPECT_TRUE(b.deeper_crossing);
   EXPECT_EQ(after[0].y, -1e-4);
   EXPECT_THROW(pb.check_crossing(geo, geo, before, after, {7}, 1, 0.), RuntimeError);
+}
+
+
+
+TEST(WallApproach, BoundsTheStepByTheDistanceAndSlackOverTheSpeedOfApproach)
+{
+  // Floor y = 0 on [0, 1] moving up at 0.5 m/s; R = 0.04, slack 0.0125 R.
+  const PanelBoundary        pb = floor_moving_up(0.5);
+  std::vector<PanelGeometry> geo;
+  pb.geometry_at(0., geo);
+  const auto dt_of = [&](const Vec2 &x, const Vec2 &v) {
+    const std::vector<Vec2> xs{x}, vs{v};
+    const std::vector<Real> R{0.04};
+    const ParticleView      one{xs.data(), vs.data(), nullptr, nullptr, nullptr, R.data(), 1};
+    return PanelBoundary::approach_time_step(geo, one, 0.0125, 0.5);
+  };
+  const Real inf = std::numeric_limits<Real>::infinity();
+  // d = 0.002, slack 5e-4, approach 2 + 0.5 m/s relative to the floor.
+  EXPECT_NEAR(dt_of({0.5, 0.002}, {0.3, -2.}), 0.5 * 0.0025 / 2.5, 1e-16);
+  // Rising slower than the floor: the floor catches up at 0.1 m/s.
+  EXPECT_NEAR(dt_of({0.5, 0.002}, {0., 0.4}), 0.5 * 0.0025 / 0.1, 1e-15);
+  // Rising faster: moving away from it.
+  EXPECT_EQ(dt_of({0.5, 0.002}, {0., 0.6}), inf);
+  // Beyond R, beside the panel, or on its dry side: no bound.
+  EXPECT_EQ(dt_of({0.5, 0.041}, {0., -2.}), inf);
+  EXPECT_EQ(dt_of({1.01, 0.002}, {0., -2.}), inf);
+  EXPECT_EQ(dt_of({0.5, -0.002}, {0., -2.}), inf);
+  // Of several particles the smallest bound, the same in any order.
+  const std::vector<Vec2> xs{{0.2, 0.01}, {0.5, 0.002}, {0.7, 0.03}};
+  const std::vector<Vec2> vs{{0., -4.}, {0., -2.}, {0., 1.}};
+  const std::vector<Real> R(3, 0.04);
+  const ParticleView      three{xs.data(), vs.data(), nullptr, nullptr, nullptr, R.data(), 3};
+  EXPECT_NEAR(PanelBoundary::approach_time_step(geo, three, 0.0125, 0.5),
+              std::min(0.5 * 0.0105 / 4.5, 0.5 * 0.0025 / 2.5), 1e-16);
+}
+
+
+
+namespace
+{
+  /** One particle at (0.5, 0.005), dx/2 above the floor of a tank, shot at
+   * it at 20 m/s: R = 0.04, dt of eq. (9) 5e-4 s, in which it would move
+   * 0.01 m, twice its distance to the floor. */
+  Parameters
+  particle_shot_at_the_floor(const Real approach_factor)
+  {
+    Parameters p;
+    p.scheme               = "Riemann";
+    p.speed_of_sound       = 30.;
+    p.gravity              = {0., 0.};
+    p.particle_spacing     = 0.01;
+    p.kernel_radius_ratio  = 4.;
+    p.walls                = {test::open_tank(1., 1.)};
+    p.fluid_blocks         = {{{{0.495, 0.}, {0.505, 0.01}}, {0., -20.}}};
+    p.wall_approach_factor = approach_factor;
+    return p;
+  }
+} // namespace
+
+TEST(WallApproach, AParticleShotAtTheFloorNeverEndsAStepBeyondIt)
+{
+  Solver fast(particle_shot_at_the_floor(0.));
+  fast.initialize();
+  EXPECT_NEAR(fast.stable_time_step(), 5e-4, 1e-15);
+  EXPECT_THROW(fast.step(fast.stable_time_step()), RuntimeError);
+
+  Solver bounded(particle_shot_at_the_floor(0.5));
+  bounded.initialize();
+  // 0.5 (d + 0.05 dx) / v_n.
+  EXPECT_NEAR(bounded.stable_time_step(), 0.5 * 0.0055 / 20., 1e-15);
+  for (int s = 0; s < 40; ++s)
+    {
+      ASSERT_NO_THROW(bounded.step(bounded.stable_time_step())) << "step " << s;
+      EXPECT_GT(bounded.particles().position[0].y, 0.) << "step " << s;
+    }
+  // It came back up: the floor (its ghost, or a bounce) turned it round.
+  EXPECT_GT(bounded.particles().velocity[0].y, 0.);
 }

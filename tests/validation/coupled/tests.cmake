@@ -430,7 +430,7 @@ fsi_add_case_test(NAME app.history_h5_coupled
 # "Convex corners"). The run reaches 0.7 s; the tip's largest downstream
 # displacement is between 35 and 60 mm and comes between 0.2 and 0.3 s (the
 # issue's bounds from the published curves, which we have no digitized copy
-# of; we measure 42.0 mm at 0.244 s); eq. (28) closes to round-off (2.6e-15).
+# of; we measure 42.0 mm at 0.244 s); eq. (28) closes to round-off (3.5e-15).
 fsi_add_case_test(NAME validation.coupled.elastic_obstruction
   PRM prm/coupled/elastic_obstruction.prm
   LABELS validation coupled
@@ -439,11 +439,12 @@ fsi_add_case_test(NAME validation.coupled.elastic_obstruction
          "peak --column tip_ux --min-value 0.035 --max-value 0.060 --t-min 0.2 --t-max 0.3"
          "ratio --numerator closure --denominator E_M --below 1e-12")
 
-# The same at dx = 1 mm (about 30 min). It fails today: the run stops at
-# t = 0.366 s with a spray particle on the floor at the far bottom corner
-# (d = 22 um, moving down at 1.95 m/s) through it by 72 um, beyond the 50 um
-# sliver bounce (doc/validation/elastic_obstruction.md, "The 1 mm run"). The
-# peak up to there: 42.1 mm at 0.241 s.
+# The same at dx = 1 mm (about 30 min). Until the wall-approach bound on the
+# step (Fluid/Wall approach factor, 2026-12-17) it stopped at t = 0.366 s with a
+# spray particle on the floor at the far bottom corner (d = 22 um, moving down
+# at 1.95 m/s) through it by 72 um, beyond the 50 um sliver bounce; it now
+# reaches 0.7 s in 14,003 steps (doc/validation/elastic_obstruction.md, "The
+# 1 mm run"): peak 42.1 mm at 0.241 s, closure 4.8e-15.
 fsi_add_case_test(NAME long.coupled.elastic_obstruction_dx1mm
   PRM prm/coupled/elastic_obstruction.prm
   LABELS long coupled

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file stage_sums.h
+ * @brief The sums over particles of an RK stage (energy rates, boundary
+ * force, panel forces and powers), exact, so that they do not depend on how
+ * the particles are split between threads (or ranks).
+ */
+#ifndef FSI_FLUID_STAGE_SUMS_H
+#define FSI_FLUID_STAGE_SUMS_H
+
+#include "fluid/energy_ledger.h"
+#include "fluid/exact_sum.h"
+#include "fluid/types.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace fsi::sph
+{
+  /**
+   * Each particle adds its contributions (its energy rates, eqs. 18-29; at
+   * the first stage its part of the boundary force; per panel its ghost
+   * pairs' force and power, summed in its ghost-list order) to the sums of
+   * the thread that treats it; the threads' sums are merged after the sweep.
+   * The merged sums are the exact sums of the same contributions for any
+   * number of threads, rounded once when read (doc/theory/parallel.md,
+   * section 5.2).
+   */
+  struct StageSums
+  {
+    ExactSum              potential, kinetic, compressible, viscous, body_fluid;
+    ExactSum              boundary_x, boundary_y;
+    std::vector<ExactSum> force_x, force_y, power; ///< per panel
+
+    /** Every sum zero, with @p n_panels panels. */
+    void
+    clear(const std::size_t n_panels)
+    {
+      for (ExactSum *s : {&potential, &kinetic, &compressible, &viscous, &body_fluid, &boundary_x,
+                          &boundary_y})
+        s->clear();
+      force_x.resize(n_panels);
+      force_y.resize(n_panels);
+      power.resize(n_panels);
+      for (std::size_t k = 0; k < n_panels; ++k)
+        {
+          force_x[k].clear();
+          force_y[k].clear();
+          power[k].clear();
+        }
+    }
+
+    /** Adds the terms of @p other, @p times times (an RK4 weight: exact). */
+    void
+    merge(const StageSums &other, const int times = 1)
+    {
+      for (int t = 0; t < times; ++t)
+        {
+          potential.merge(other.potential);
+          kinetic.merge(other.kinetic);
+          compressible.merge(other.compressible);
+          viscous.merge(other.viscous);
+          body_fluid.merge(other.body_fluid);
+          boundary_x.merge(other.boundary_x);
+          boundary_y.merge(other.boundary_y);
+          for (std::size_t k = 0; k < force_x.size(); ++k)
+            {
+              force_x[k].merge(other.force_x[k]);
+              force_y[k].merge(other.force_y[k]);
+              power[k].merge(other.power[k]);
+            }
+        }
+    }
+
+    /** The energy rates, each rounded once. */
+    EnergyRates
+    rates() const
+    {
+      EnergyRates r;
+      r.potential    = potential.value();
+      r.kinetic      = kinetic.value();
+      r.compressible = compressible.value();
+      r.viscous      = viscous.value();
+      r.body_fluid   = body_fluid.value();
+      return r;
+    }
+
+    Vec2
+    boundary() const
+    {
+      return {boundary_x.value(), boundary_y.value()};
+    }
+
+    Vec2
+    force(const std::size_t k) const
+    {
+      return {force_x[k].value(), force_y[k].value()};
+    }
+  };
+} // namespace fsi::sph
+
+#endif
