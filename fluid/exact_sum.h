@@ -50,9 +50,9 @@ namespace fsi::sph
       const unsigned biased = static_cast<unsigned>(bits >> 52) & 0x7ffu;
       if (biased == 0x7ffu) // infinity or NaN
         {
-          nonfinite |= (bits & ((std::uint64_t(1) << 52) - 1)) ?
-                         nan_bit :
-                         ((bits >> 63) ? minus_inf_bit : plus_inf_bit);
+          nonfinite |= (bits & ((std::uint64_t(1) << 52) - 1))
+                         ? nan_bit
+                         : ((bits >> 63) ? minus_inf_bit : plus_inf_bit);
           return;
         }
       // x = mantissa 2^(position - 1074), position >= 0 (zero adds nothing).
@@ -124,9 +124,9 @@ namespace fsi::sph
       const auto d = [&](const int k) -> std::uint64_t {
         return k >= 0 ? static_cast<std::uint64_t>(s.words[k]) : 0;
       };
-      u128 head = (static_cast<u128>(d(top)) << 64) |
-                               (static_cast<u128>(d(top - 1)) << 32) | d(top - 2);
-      int lowest = 32 * (top - 2); // bit 0 of head, in units of 2^-1074
+      u128 head =
+        (static_cast<u128>(d(top)) << 64) | (static_cast<u128>(d(top - 1)) << 32) | d(top - 2);
+      int  lowest = 32 * (top - 2); // bit 0 of head, in units of 2^-1074
       bool sticky = false;
       for (int k = top - 3; k >= 0 && !sticky; --k)
         sticky = s.words[k] != 0;
@@ -135,12 +135,12 @@ namespace fsi::sph
       while (!((head >> leading) & 1))
         --leading;
       const int drop_head = leading - 63;
-      sticky = sticky || (head & ((static_cast<u128>(1) << drop_head) - 1)) != 0;
-      std::uint64_t M = static_cast<std::uint64_t>(head >> drop_head);
+      sticky              = sticky || (head & ((static_cast<u128>(1) << drop_head) - 1)) != 0;
+      std::uint64_t M     = static_cast<std::uint64_t>(head >> drop_head);
       lowest += drop_head;
       // The significand: 53 bits rounded to nearest even; of a subnormal
       // (below 2^52 units) the bits from 2^-1074 up, which are all there is.
-      const int drop = std::max(11, -lowest);
+      const int           drop = std::max(11, -lowest);
       const std::uint64_t rest = M & ((std::uint64_t(1) << drop) - 1);
       const std::uint64_t half = std::uint64_t(1) << (drop - 1);
       M >>= drop;

@@ -36,8 +36,8 @@ namespace fsi::sph
     void
     clear(const std::size_t n_panels)
     {
-      for (ExactSum *s : {&potential, &kinetic, &compressible, &viscous, &body_fluid, &boundary_x,
-                          &boundary_y})
+      for (ExactSum *s :
+           {&potential, &kinetic, &compressible, &viscous, &body_fluid, &boundary_x, &boundary_y})
         s->clear();
       force_x.resize(n_panels);
       force_y.resize(n_panels);

@@ -94,8 +94,8 @@ TEST(ExactSum, AgreesWithALongDoubleSumOfFewBinades)
   // Integers below 2^40: every partial sum of up to 2^20 of them is exact in
   // double, so the plain sum is the reference.
   std::mt19937_64                             rng(3);
-  std::uniform_int_distribution<std::int64_t> integer(-(std::int64_t(1) << 40),
-                                                      std::int64_t(1) << 40);
+  std::uniform_int_distribution<std::int64_t> integer(-(std::int64_t(1) << 40), std::int64_t(1)
+                                                                                  << 40);
   ExactSum                                    s;
   double                                      plain = 0.;
   for (int k = 0; k < 100000; ++k)
@@ -116,7 +116,7 @@ TEST(ExactSum, TheSameBitsForAnyOrderAndAnySplitting)
   double naive = 0.;
   for (const double t : terms)
     naive += t;
-  std::vector<double> shuffled = terms;
+  std::vector<double> shuffled      = terms;
   bool                naive_differs = false;
   for (int trial = 0; trial < 100; ++trial)
     {
