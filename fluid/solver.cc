@@ -79,6 +79,9 @@ namespace fsi::sph
       return p;
     }
 
+    /** The communicator of a solver that was given none (stateless). */
+    SerialCommunicator one_rank;
+
     /** Verlet skin of the fluid candidate list, in units of max_i R_i: a
      * larger skin means fewer rebuilds but more candidates to test at every
      * stage ((1 + skin)^2 per neighbour). Only speed depends on it. */
@@ -93,12 +96,13 @@ namespace fsi::sph
 
 
 
-  Solver::Solver(const Parameters &parameters)
+  Solver::Solver(const Parameters &parameters, Communicator *const communicator)
     : prm(validated(parameters))
     , eos(parameters.reference_density, parameters.speed_of_sound)
     , scheme(parameters.scheme_type())
     , reconstruction(parameters.reconstruction_type())
     , limiter(parameters.limiter_type())
+    , comm(communicator ? communicator : &one_rank)
   {
     for (const auto &wall : prm.walls)
       {
@@ -131,8 +135,10 @@ namespace fsi::sph
     candidates_valid = false;
     if (state.particles.n_owned() == 0)
       throw InputError("Fluid blocks", "the fluid blocks contain no particle.");
-    radius_min    = *std::min_element(state.particles.radius.begin(), state.particles.radius.end());
-    radius_max    = *std::max_element(state.particles.radius.begin(), state.particles.radius.end());
+    radius_min =
+      comm->min(*std::min_element(state.particles.radius.begin(), state.particles.radius.end()));
+    radius_max =
+      comm->max(*std::max_element(state.particles.radius.begin(), state.particles.radius.end()));
     verlet_skin   = verlet_skin_ratio * radius_max;
     state.time    = 0.;
     state.n_steps = 0;
@@ -212,10 +218,9 @@ namespace fsi::sph
         const ParticleView view{p.position.data(), p.velocity.data(), p.density.data(),
                                 p.pressure.data(), nullptr,           p.radius.data(),
                                 p.n_owned()};
-        dt = std::min(dt, PanelBoundary::approach_time_step(now, view,
-                                                            prm.wall_bounce_tolerance /
-                                                              prm.kernel_radius_ratio,
-                                                            prm.wall_approach_factor));
+        dt = std::min(dt, comm->min(PanelBoundary::approach_time_step(
+                            now, view, prm.wall_bounce_tolerance / prm.kernel_radius_ratio,
+                            prm.wall_approach_factor)));
       }
     return dt;
   }
@@ -267,6 +272,7 @@ namespace fsi::sph
 #pragma omp parallel for schedule(dynamic, 1024) reduction(max : d2)
         for (std::size_t i = 0; i < n; ++i)
           d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
+        d2 = comm->max(d2);
         return 4. * d2 < verlet_skin * verlet_skin;
       }
     // Mixed radii: particle i has its own skin s_i (verlet_skin_i, set at
@@ -278,7 +284,7 @@ namespace fsi::sph
     for (std::size_t i = 0; i < n; ++i)
       if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
         moved = true;
-    return !moved;
+    return !(comm->max(moved ? 1. : 0.) > 0.);
   }
 
 
@@ -562,14 +568,21 @@ namespace fsi::sph
         mine.viscous.add(r.viscous);
         mine.body_fluid.add(r.body_fluid);
       }
+    ExactSum rates[5];
     for (const StageSums &t : thread_sums)
       {
-        step_sums.potential.merge(t.potential);
-        step_sums.kinetic.merge(t.kinetic);
-        step_sums.compressible.merge(t.compressible);
-        step_sums.viscous.merge(t.viscous);
-        step_sums.body_fluid.merge(t.body_fluid);
+        rates[0].merge(t.potential);
+        rates[1].merge(t.kinetic);
+        rates[2].merge(t.compressible);
+        rates[3].merge(t.viscous);
+        rates[4].merge(t.body_fluid);
       }
+    comm->sum(rates, 5);
+    step_sums.potential.merge(rates[0]);
+    step_sums.kinetic.merge(rates[1]);
+    step_sums.compressible.merge(rates[2]);
+    step_sums.viscous.merge(rates[3]);
+    step_sums.body_fluid.merge(rates[4]);
   }
 
 
@@ -834,19 +847,24 @@ namespace fsi::sph
         vmax2 = std::max(vmax2, v2);
         front = std::max(front, state.particles.position[i].x);
       }
-    Sums all;
+    ExactSum all[5]; // E_K_state, E_P_state, mass, momentum
     for (const Sums &t : sums)
       {
-        all.ek.merge(t.ek);
-        all.ep.merge(t.ep);
-        all.m.merge(t.m);
-        all.px.merge(t.px);
-        all.py.merge(t.py);
+        all[0].merge(t.ek);
+        all[1].merge(t.ep);
+        all[2].merge(t.m);
+        all[3].merge(t.px);
+        all[4].merge(t.py);
       }
-    d.E_K_state = all.ek.value();
-    d.E_P_state = all.ep.value();
-    d.mass      = all.m.value();
-    d.momentum  = Vec2(all.px.value(), all.py.value());
+    comm->sum(all, 5);
+    double extrema[2] = {vmax2, front};
+    comm->max(extrema, 2);
+    vmax2       = extrema[0];
+    front       = extrema[1];
+    d.E_K_state = all[0].value();
+    d.E_P_state = all[1].value();
+    d.mass      = all[2].value();
+    d.momentum  = Vec2(all[3].value(), all[4].value());
     d.v_max     = std::sqrt(vmax2);
     d.front_x   = front;
     return d;
@@ -878,7 +896,8 @@ namespace fsi::sph
   Solver::probe_pressure(const Vec2 &point) const
   {
     // Shepard normalization over the fluid particles (exact sums).
-    ExactSum num, den;
+    ExactSum  nd[2];
+    ExactSum &num = nd[0], &den = nd[1];
     for (std::size_t j = 0; j < state.particles.n_owned(); ++j)
       {
         const Real R  = state.particles.radius[j];
@@ -889,6 +908,7 @@ namespace fsi::sph
         num.add(w * state.particles.pressure[j]);
         den.add(w);
       }
+    comm->sum(nd, 2);
     const Real d = den.value();
     return d > 0. ? num.value() / d : 0.;
   }

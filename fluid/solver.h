@@ -7,6 +7,7 @@
 #define FSI_FLUID_SOLVER_H
 
 #include "fluid/cell_list.h"
+#include "fluid/communicator.h"
 #include "fluid/energy_ledger.h"
 #include "fluid/equation_of_state.h"
 #include "fluid/pair_physics.h"
@@ -120,8 +121,10 @@ namespace fsi::sph
   {
   public:
     /** Validate @p parameters (throws InputError) and add the walls of the
-     * parameters as panel groups 0, ..., walls.size() - 1. */
-    explicit Solver(const Parameters &parameters);
+     * parameters as panel groups 0, ..., walls.size() - 1. The collectives
+     * (extrema, sums over particles) go through @p communicator (one rank
+     * if null; it must outlive the solver). */
+    explicit Solver(const Parameters &parameters, Communicator *communicator = nullptr);
 
     /** Generate the particles and reset time and energies. */
     void
@@ -537,6 +540,9 @@ namespace fsi::sph
     std::vector<std::uint32_t> pressure_count;
 
     PhaseTimes times;
+
+    /** The ranks' collectives (SerialCommunicator by default). */
+    Communicator *comm;
   };
 } // namespace fsi::sph
 

@@ -571,6 +571,7 @@ namespace fsi::sph
     stage_sums.clear(np);
     for (const StageSums &t : thread_sums)
       stage_sums.merge(t);
+    stage_sums.reduce(*comm);
     stage_force.resize(np);
     stage_power.resize(np);
     for (std::size_t k = 0; k < np; ++k)

@@ -8,6 +8,7 @@
 #ifndef FSI_FLUID_STAGE_SUMS_H
 #define FSI_FLUID_STAGE_SUMS_H
 
+#include "fluid/communicator.h"
 #include "fluid/energy_ledger.h"
 #include "fluid/exact_sum.h"
 #include "fluid/types.h"
@@ -70,6 +71,18 @@ namespace fsi::sph
               power[k].merge(other.power[k]);
             }
         }
+    }
+
+    /** Every sum over the ranks of @p comm (exact). */
+    void
+    reduce(Communicator &comm)
+    {
+      for (ExactSum *s :
+           {&potential, &kinetic, &compressible, &viscous, &body_fluid, &boundary_x, &boundary_y})
+        comm.sum(s, 1);
+      comm.sum(force_x.data(), force_x.size());
+      comm.sum(force_y.data(), force_y.size());
+      comm.sum(power.data(), power.size());
     }
 
     /** The energy rates, each rounded once. */

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // The fluid's collectives: one rank (SerialCommunicator) returns its input;
 // K virtual ranks (ThreadCommunicator) give every rank the same results, and
-// exact sums the same bits as one rank summing every term.
+// exact sums the same bits as one rank summing every term; a solver on one
+// virtual rank takes the steps of a serial one.
 #include "fluid/communicator.h"
+#include "fluid/solver.h"
 
+#include "cases.h"
 #include "thread_communicator.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +14,7 @@
 #include <cstring>
 #include <mutex>
 #include <random>
+#include <tuple>
 #include <vector>
 
 using namespace fsi::sph;
@@ -149,4 +153,50 @@ TEST(Communicator, BroadcastAndSparseExchangeBetweenVirtualRanks)
           EXPECT_EQ(received[s], expected) << "K = " << K << ", from " << s << " to " << r;
         }
     });
+}
+
+
+
+TEST(Communicator, ASolverOnOneVirtualRankTakesTheStepsOfASerialOne)
+{
+  // Every collective of the solver (extrema, the sums over particles of the
+  // stages, the step, the diagnostics and the probes) through one virtual
+  // rank: the same bits as without a communicator.
+  const auto run = [](Communicator *comm) {
+    Parameters p = test::dam_break("Riemann");
+    p.probes     = {{"corner", {0.05, 0.02}}};
+    Solver s(p, comm);
+    s.initialize();
+    std::vector<Diagnostics> history;
+    std::vector<Real>        probe;
+    for (int k = 0; k < 30; ++k)
+      {
+        s.step(s.stable_time_step());
+        history.push_back(s.diagnostics());
+        probe.push_back(s.probe_pressure({0.05, 0.02}));
+      }
+    return std::make_tuple(history, probe, s.particles().position, s.panel_loads(0));
+  };
+  const auto serial = run(nullptr);
+  ThreadCommunicator::run(1, [&](Communicator &comm) {
+    const auto  one = run(&comm);
+    const auto &a = std::get<0>(serial), &b = std::get<0>(one);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+      {
+        EXPECT_EQ(a[k].E_K, b[k].E_K);
+        EXPECT_EQ(a[k].E_TOT, b[k].E_TOT);
+        EXPECT_EQ(a[k].closure, b[k].closure);
+        EXPECT_EQ(a[k].E_K_state, b[k].E_K_state);
+        EXPECT_EQ(a[k].momentum, b[k].momentum);
+        EXPECT_EQ(a[k].v_max, b[k].v_max);
+        EXPECT_EQ(a[k].boundary_force, b[k].boundary_force);
+      }
+    EXPECT_EQ(std::get<1>(serial), std::get<1>(one));
+    EXPECT_EQ(std::get<2>(serial), std::get<2>(one));
+    ASSERT_EQ(std::get<3>(serial).size(), std::get<3>(one).size());
+    for (std::size_t k = 0; k < std::get<3>(serial).size(); ++k)
+      EXPECT_EQ(std::get<3>(serial)[k].force, std::get<3>(one)[k].force);
+    EXPECT_GT(a.back().v_max, 0.1);
+  });
 }
