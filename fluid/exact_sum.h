@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 namespace fsi::sph
 {
@@ -174,6 +175,20 @@ namespace fsi::sph
     std::int64_t                      pending   = 0;
     unsigned                          nonfinite = 0;
   };
+
+
+  /** The sums of per-thread accumulators of @p K sums each (exact: the
+   * same for any number of threads and any split of the terms). */
+  template <std::size_t K>
+  std::array<ExactSum, K>
+  merged(const std::vector<std::array<ExactSum, K>> &per_thread)
+  {
+    std::array<ExactSum, K> all;
+    for (const auto &t : per_thread)
+      for (std::size_t k = 0; k < K; ++k)
+        all[k].merge(t[k]);
+    return all;
+  }
 } // namespace fsi::sph
 
 #endif

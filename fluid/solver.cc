@@ -519,7 +519,13 @@ namespace fsi::sph
     complete_rk_step(dt);
     check_finite();
     sum_step_rates();
-    state.ledger.add_stage(1., step_sums.rates());
+    EnergyRates rates;
+    rates.potential    = step_rates[0].value();
+    rates.kinetic      = step_rates[1].value();
+    rates.compressible = step_rates[2].value();
+    rates.viscous      = step_rates[3].value();
+    rates.body_fluid   = step_rates[4].value();
+    state.ledger.add_stage(1., rates);
     state.ledger.end_step(dt);
     book_panel_loads(dt);
     move_panels(dt);
@@ -554,35 +560,21 @@ namespace fsi::sph
   {
     // Eq. (P5) of doc/theory/parallel.md: each particle's RK4-weighted rates
     // of the step, summed exactly (each thread's sums, then merged).
-    const std::size_t n = state.particles.n_owned();
-    for (StageSums &t : thread_sums)
-      t.clear(0);
+    const std::size_t                    n = state.particles.n_owned();
+    std::vector<std::array<ExactSum, 5>> sums(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n; ++i)
       {
-        StageSums         &mine = thread_sums[static_cast<std::size_t>(omp_get_thread_num())];
-        const EnergyRates &r    = rates_acc[i];
-        mine.potential.add(r.potential);
-        mine.kinetic.add(r.kinetic);
-        mine.compressible.add(r.compressible);
-        mine.viscous.add(r.viscous);
-        mine.body_fluid.add(r.body_fluid);
+        auto              &t = sums[static_cast<std::size_t>(omp_get_thread_num())];
+        const EnergyRates &r = rates_acc[i];
+        t[0].add(r.potential);
+        t[1].add(r.kinetic);
+        t[2].add(r.compressible);
+        t[3].add(r.viscous);
+        t[4].add(r.body_fluid);
       }
-    ExactSum rates[5];
-    for (const StageSums &t : thread_sums)
-      {
-        rates[0].merge(t.potential);
-        rates[1].merge(t.kinetic);
-        rates[2].merge(t.compressible);
-        rates[3].merge(t.viscous);
-        rates[4].merge(t.body_fluid);
-      }
-    comm->sum(rates, 5);
-    step_sums.potential.merge(rates[0]);
-    step_sums.kinetic.merge(rates[1]);
-    step_sums.compressible.merge(rates[2]);
-    step_sums.viscous.merge(rates[3]);
-    step_sums.body_fluid.merge(rates[4]);
+    step_rates = merged(sums);
+    comm->sum(step_rates.data(), step_rates.size());
   }
 
 
@@ -826,37 +818,26 @@ namespace fsi::sph
 
     // Exact sums (each thread's, merged): the same for any thread count.
     const std::size_t n = state.particles.n_owned();
-    struct Sums
-    {
-      ExactSum ek, ep, m, px, py;
-    };
-    std::vector<Sums> sums(static_cast<std::size_t>(omp_get_max_threads()));
-    Real              vmax2 = 0., front = -std::numeric_limits<Real>::max();
+    // E_K_state, E_P_state, mass, momentum.
+    std::vector<std::array<ExactSum, 5>> sums(static_cast<std::size_t>(omp_get_max_threads()));
+    Real                                 vmax2 = 0., front = -std::numeric_limits<Real>::max();
 #pragma omp parallel for schedule(dynamic, 1024) reduction(max : vmax2, front)
     for (std::size_t i = 0; i < n; ++i)
       {
-        Sums      &t  = sums[static_cast<std::size_t>(omp_get_thread_num())];
+        auto      &t  = sums[static_cast<std::size_t>(omp_get_thread_num())];
         const Real mi = state.particles.mass[i];
         const Vec2 vi = state.particles.velocity[i];
         const Real v2 = norm_square(vi);
-        t.ek.add(0.5 * mi * v2);
-        t.ep.add(-mi * dot(prm.gravity, state.particles.position[i] - prm.potential_datum));
-        t.m.add(mi);
-        t.px.add(mi * vi.x);
-        t.py.add(mi * vi.y);
+        t[0].add(0.5 * mi * v2);
+        t[1].add(-mi * dot(prm.gravity, state.particles.position[i] - prm.potential_datum));
+        t[2].add(mi);
+        t[3].add(mi * vi.x);
+        t[4].add(mi * vi.y);
         vmax2 = std::max(vmax2, v2);
         front = std::max(front, state.particles.position[i].x);
       }
-    ExactSum all[5]; // E_K_state, E_P_state, mass, momentum
-    for (const Sums &t : sums)
-      {
-        all[0].merge(t.ek);
-        all[1].merge(t.ep);
-        all[2].merge(t.m);
-        all[3].merge(t.px);
-        all[4].merge(t.py);
-      }
-    comm->sum(all, 5);
+    std::array<ExactSum, 5> all = merged(sums);
+    comm->sum(all.data(), all.size());
     double extrema[2] = {vmax2, front};
     comm->max(extrema, 2);
     vmax2       = extrema[0];

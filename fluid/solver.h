@@ -16,6 +16,7 @@
 #include "fluid/particle_set.h"
 #include "fluid/stage_sums.h"
 
+#include <array>
 #include <exception>
 #include <functional>
 #include <map>
@@ -381,7 +382,7 @@ namespace fsi::sph
     void
     add_ghosts(bool first_stage);
 
-    /** The step's energy rates: rates_acc summed exactly into step_sums. */
+    /** The step's energy rates: rates_acc summed exactly into step_rates. */
     void
     sum_step_rates();
 
@@ -530,10 +531,12 @@ namespace fsi::sph
     std::vector<PairSums>    mirror_sums, own_sums;
 
     // Sums over the particles, exact (fluid/stage_sums.h): each thread's,
-    // the stage's (merged) and the step's (RK4-weighted over its stages;
-    // its energy rates from rates_acc).
+    // the stage's (merged) and the step's (RK4-weighted over its stages);
+    // the step's energy rates (E_P, E_K, E_C, E_V, E_body/fluid) from
+    // rates_acc.
     std::vector<StageSums>     thread_sums;
     StageSums                  stage_sums, step_sums;
+    std::array<ExactSum, 5>    step_rates;
     std::vector<Vec2>          stage_force; ///< per panel, of stage_sums
     std::vector<Real>          stage_power; ///< per panel, of stage_sums
     std::vector<Real>          pressure_sum;

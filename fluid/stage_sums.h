@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 /**
  * @file stage_sums.h
- * @brief The sums over particles of an RK stage (energy rates, boundary
- * force, panel forces and powers), exact, so that they do not depend on how
- * the particles are split between threads (or ranks).
+ * @brief The sums over particles of an RK stage (boundary force, panel
+ * forces and powers), exact, so that they do not depend on how the particles
+ * are split between threads (or ranks).
  */
 #ifndef FSI_FLUID_STAGE_SUMS_H
 #define FSI_FLUID_STAGE_SUMS_H
 
 #include "fluid/communicator.h"
-#include "fluid/energy_ledger.h"
 #include "fluid/exact_sum.h"
 #include "fluid/types.h"
 
@@ -19,9 +18,9 @@
 namespace fsi::sph
 {
   /**
-   * Each particle adds its contributions (its energy rates, eqs. 18-29; at
-   * the first stage its part of the boundary force; per panel its ghost
-   * pairs' force and power, summed in its ghost-list order) to the sums of
+   * Each particle adds its contributions (at the first stage its part of the
+   * boundary force; per panel its ghost pairs' force and power, summed over
+   * each run of a panel's ghosts in its list) to the sums of
    * the thread that treats it; the threads' sums are merged after the sweep.
    * The merged sums are the exact sums of the same contributions for any
    * number of threads, rounded once when read (doc/theory/parallel.md,
@@ -29,7 +28,6 @@ namespace fsi::sph
    */
   struct StageSums
   {
-    ExactSum              potential, kinetic, compressible, viscous, body_fluid;
     ExactSum              boundary_x, boundary_y;
     std::vector<ExactSum> force_x, force_y, power; ///< per panel
 
@@ -37,9 +35,8 @@ namespace fsi::sph
     void
     clear(const std::size_t n_panels)
     {
-      for (ExactSum *s :
-           {&potential, &kinetic, &compressible, &viscous, &body_fluid, &boundary_x, &boundary_y})
-        s->clear();
+      boundary_x.clear();
+      boundary_y.clear();
       force_x.resize(n_panels);
       force_y.resize(n_panels);
       power.resize(n_panels);
@@ -57,11 +54,6 @@ namespace fsi::sph
     {
       for (int t = 0; t < times; ++t)
         {
-          potential.merge(other.potential);
-          kinetic.merge(other.kinetic);
-          compressible.merge(other.compressible);
-          viscous.merge(other.viscous);
-          body_fluid.merge(other.body_fluid);
           boundary_x.merge(other.boundary_x);
           boundary_y.merge(other.boundary_y);
           for (std::size_t k = 0; k < force_x.size(); ++k)
@@ -77,25 +69,11 @@ namespace fsi::sph
     void
     reduce(Communicator &comm)
     {
-      for (ExactSum *s :
-           {&potential, &kinetic, &compressible, &viscous, &body_fluid, &boundary_x, &boundary_y})
-        comm.sum(s, 1);
+      comm.sum(&boundary_x, 1);
+      comm.sum(&boundary_y, 1);
       comm.sum(force_x.data(), force_x.size());
       comm.sum(force_y.data(), force_y.size());
       comm.sum(power.data(), power.size());
-    }
-
-    /** The energy rates, each rounded once. */
-    EnergyRates
-    rates() const
-    {
-      EnergyRates r;
-      r.potential    = potential.value();
-      r.kinetic      = kinetic.value();
-      r.compressible = compressible.value();
-      r.viscous      = viscous.value();
-      r.body_fluid   = body_fluid.value();
-      return r;
     }
 
     Vec2
