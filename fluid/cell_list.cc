@@ -15,27 +15,16 @@ namespace fsi::sph
 {
   void
   CellList::build(const std::vector<Vec2> &points, const std::size_t n, const Real cell_size,
-                  const std::size_t max_cells, const int search_range)
+                  const std::size_t max_cells, const int search_range,
+                  const std::uint32_t *const gid)
   {
     SPH_ASSERT(cell_size > 0., "cell size must be positive");
-    SPH_ASSERT(search_range >= 1, "search range must be at least 1");
-    size  = cell_size;
-    range = search_range;
-    Vec2 lo{std::numeric_limits<Real>::max(), std::numeric_limits<Real>::max()};
-    Vec2 hi{-lo.x, -lo.y};
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        lo.x = std::min(lo.x, points[k].x);
-        lo.y = std::min(lo.y, points[k].y);
-        hi.x = std::max(hi.x, points[k].x);
-        hi.y = std::max(hi.y, points[k].y);
-      }
+    Vec2 lo, hi;
+    bounding_box(points, n, lo, hi);
     if (n == 0)
       lo = hi = Vec2();
-    origin                    = lo - Vec2(0.5 * size, 0.5 * size);
-    n_x                       = static_cast<int>((hi.x - origin.x) / size) + 2;
-    n_y                       = static_cast<int>((hi.y - origin.y) / size) + 2;
-    const std::size_t n_cells = static_cast<std::size_t>(n_x) * n_y;
+    const Grid        grid    = grid_over(lo, hi, cell_size);
+    const std::size_t n_cells = static_cast<std::size_t>(grid.n_x) * grid.n_y;
     if (max_cells > 0 && n_cells > max_cells)
       {
         // The point farthest from the median of the points: the one that left.
@@ -59,6 +48,51 @@ namespace fsi::sph
              "around the fluid or reduce the time step)";
         throw SpanError(s.str(), far);
       }
+    build_on(grid, points, n, search_range, gid);
+  }
+
+
+
+  CellList::Grid
+  CellList::grid_over(const Vec2 &lo, const Vec2 &hi, const Real cell_size)
+  {
+    Grid g;
+    g.size   = cell_size;
+    g.origin = lo - Vec2(0.5 * cell_size, 0.5 * cell_size);
+    g.n_x    = static_cast<int>((hi.x - g.origin.x) / cell_size) + 2;
+    g.n_y    = static_cast<int>((hi.y - g.origin.y) / cell_size) + 2;
+    return g;
+  }
+
+
+
+  void
+  CellList::bounding_box(const std::vector<Vec2> &points, const std::size_t n, Vec2 &lo, Vec2 &hi)
+  {
+    lo = Vec2{std::numeric_limits<Real>::max(), std::numeric_limits<Real>::max()};
+    hi = Vec2{-lo.x, -lo.y};
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        lo.x = std::min(lo.x, points[k].x);
+        lo.y = std::min(lo.y, points[k].y);
+        hi.x = std::max(hi.x, points[k].x);
+        hi.y = std::max(hi.y, points[k].y);
+      }
+  }
+
+
+
+  void
+  CellList::build_on(const Grid &grid, const std::vector<Vec2> &points, const std::size_t n,
+                     const int search_range, const std::uint32_t *const gid)
+  {
+    SPH_ASSERT(search_range >= 1, "search range must be at least 1");
+    size                      = grid.size;
+    origin                    = grid.origin;
+    n_x                       = grid.n_x;
+    n_y                       = grid.n_y;
+    range                     = search_range;
+    const std::size_t n_cells = static_cast<std::size_t>(n_x) * n_y;
 
     // Stable counting sort by row-major cell index.
     cell_start.assign(n_cells + 1, 0);
@@ -74,15 +108,29 @@ namespace fsi::sph
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t k = 0; k < n; ++k)
       sorted[fill[key[k]]++] = static_cast<ParticleIndex>(k);
+    if (gid == nullptr)
+      return;
+    // Each cell in gid order: an insertion sort, a cell holds a few points
+    // and most are already in order (owned particles are stored by gid).
+    for (std::size_t c = 0; c < n_cells; ++c)
+      for (std::uint32_t k = cell_start[c] + 1; k < cell_start[c + 1]; ++k)
+        {
+          const ParticleIndex p = sorted[k];
+          std::uint32_t       m = k;
+          for (; m > cell_start[c] && gid[sorted[m - 1]] > gid[p]; --m)
+            sorted[m] = sorted[m - 1];
+          sorted[m] = p;
+        }
   }
 
 
 
   void
   CellList::build_graded(const std::vector<Vec2> &points, const std::vector<Real> &radii,
-                         const std::size_t n, const Real cell_size, const std::size_t max_cells)
+                         const std::size_t n, const Real cell_size, const std::size_t max_cells,
+                         const std::uint32_t *const gid)
   {
-    build(points, n, cell_size, max_cells, 1);
+    build(points, n, cell_size, max_cells, 1, gid);
     cell_max_radius.assign(cell_start.size() - 1, 0.);
     max_radius = 0.;
     for (std::size_t c = 0; c + 1 < cell_start.size(); ++c)
@@ -163,9 +211,12 @@ namespace fsi::sph
   void
   NeighborList::build(const CellList &cells, const std::vector<Vec2> &points,
                       const std::vector<Real> &radii, const std::size_t n_targets, const Real skin,
-                      const Real skin_ratio)
+                      const Real skin_ratio, const PointLayout &layout)
   {
-    const std::size_t n_blocks = (n_targets + particle_block_size - 1) / particle_block_size;
+    const std::size_t    n_blocks = (n_targets + particle_block_size - 1) / particle_block_size;
+    const std::size_t    n_fluid  = layout.n_fluid > 0 ? layout.n_fluid : n_targets;
+    const std::uint32_t *gid      = layout.gid;
+    SPH_ASSERT(n_fluid >= n_targets, "every target must be a fluid point");
     prepare(n_targets);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
@@ -185,9 +236,9 @@ namespace fsi::sph
                                  skin_ratio);
             first[i] = static_cast<std::uint32_t>(list.size());
             for (const ParticleIndex j : found)
-              if (j >= n_targets)
+              if (j >= n_fluid)
                 others.push_back(j);
-              else if (j > i)
+              else if (gid != nullptr ? gid[j] > gid[i] : j > i)
                 higher.push_back(j);
               else
                 list.push_back(j);

@@ -31,14 +31,44 @@ namespace fsi::sph
   class CellList
   {
   public:
+    /** A grid of square cells: cell (0, 0) has its lower corner at origin. */
+    struct Grid
+    {
+      Vec2 origin;
+      Real size = 0.;
+      int  n_x  = 0;
+      int  n_y  = 0;
+    };
+
+    /** The grid build() lays over points with the bounding box [lo, hi]:
+     * half a cell of margin below, cells of @p cell_size. Ranks that know
+     * the global bounding box (a max reduction) lay the same grid. */
+    static Grid
+    grid_over(const Vec2 &lo, const Vec2 &hi, Real cell_size);
+
+    /** The bounding box of the points [0, n); for none, lo = +max and
+     * hi = -max, which a min/max reduction over ranks ignores. */
+    static void
+    bounding_box(const std::vector<Vec2> &points, std::size_t n, Vec2 &lo, Vec2 &hi);
+
+    /** As build(), on a grid given (a global grid on several ranks: every
+     * point must lie in it). */
+    void
+    build_on(const Grid &grid, const std::vector<Vec2> &points, std::size_t n, int search_range = 1,
+             const std::uint32_t *gid = nullptr);
+
     /**
      * Sort the points [0, n) of @p points into cells of size @p cell_size.
      * Throws RuntimeError if the bounding box would need more than
-     * @p max_cells cells (a particle far away from the others).
+     * @p max_cells cells (a particle far away from the others). Within a
+     * cell the points are in the order of their global indices @p gid (one
+     * per point, all distinct), or of their storage indices without: the
+     * cells then depend on the global indices only, not on where each point
+     * is stored (doc/theory/parallel.md, section 2, condition 2).
      */
     void
     build(const std::vector<Vec2> &points, std::size_t n, Real cell_size, std::size_t max_cells = 0,
-          int search_range = 1);
+          int search_range = 1, const std::uint32_t *gid = nullptr);
 
     /**
      * The same, for points of very different radii (resolution zones): cells
@@ -48,7 +78,7 @@ namespace fsi::sph
      */
     void
     build_graded(const std::vector<Vec2> &points, const std::vector<Real> &radii, std::size_t n,
-                 Real cell_size, std::size_t max_cells = 0);
+                 Real cell_size, std::size_t max_cells = 0, const std::uint32_t *gid = nullptr);
 
     /** Built by build_graded(). */
     bool
@@ -130,6 +160,17 @@ namespace fsi::sph
 
 
 
+  /** How the points of a NeighborList are told apart: by default by their
+   * storage index (fluid = the targets; j is an upper neighbour of i when
+   * j > i). */
+  struct PointLayout
+  {
+    const std::uint32_t *gid     = nullptr; ///< global index per point, or nullptr
+    std::size_t          n_fluid = 0;       ///< fluid points [0, n_fluid); 0: the targets
+  };
+
+
+
   /**
    * Neighbour lists of the target points [0, n_targets) (the fluid
    * particles) among all points of a stage (fluid and ghost particles),
@@ -139,6 +180,13 @@ namespace fsi::sph
    * [begin(i), split(i)) and [split(i), end(i)). The fluid part holds first
    * the neighbours j < i, then those j > i, [upper(i), split(i)) (the half
    * list of the symmetric interaction sweep); each part in cell order.
+   *
+   * On several ranks (doc/theory/parallel.md) "fluid" and "lower/upper" are
+   * told by a PointLayout instead of by storage indices: fluid points are
+   * [0, n_fluid) (owned targets first, then the halo), and j is an upper
+   * neighbour of i when gid_j > gid_i. With the cells built from the same
+   * gids, the lists are then the same pairs in the same order however the
+   * points are stored.
    */
   class NeighborList
   {
@@ -147,7 +195,8 @@ namespace fsi::sph
      * with r_ij < R_ij + @p skin (a Verlet list for @p skin > 0). */
     void
     build(const CellList &cells, const std::vector<Vec2> &points, const std::vector<Real> &radii,
-          std::size_t n_targets, Real skin = 0., Real skin_ratio = 0.);
+          std::size_t n_targets, Real skin = 0., Real skin_ratio = 0.,
+          const PointLayout &layout = PointLayout());
 
     /** First neighbour of target i. */
     const ParticleIndex *

@@ -454,8 +454,8 @@ namespace fsi::sph
   void
   PanelBoundary::build_ghosts(const std::vector<PanelGeometry> &geometry,
                               const ParticleView &particles, const GhostOptions &options,
-                              GhostSet &ghosts, std::vector<Real> *pressure_sum,
-                              std::vector<std::uint32_t> *pressure_count,
+                              GhostSet &ghosts, std::vector<ExactSum> *pressure_sum,
+                              std::vector<std::uint64_t> *pressure_count,
                               std::vector<GhostSet>      *scratch) const
   {
     const TaitEquationOfState eos(options.rho0, options.c0);
@@ -510,18 +510,14 @@ namespace fsi::sph
     concatenate(block_ghosts, n_blocks, ghosts);
     if (average)
       {
-        pressure_sum->assign(n_panels, 0.);
+        pressure_sum->assign(n_panels, ExactSum());
         pressure_count->assign(n_panels, 0);
         for (std::size_t k = 0; k < n_panels; ++k)
-          {
-            ExactSum total;
-            for (std::size_t t = 0; t < n_threads; ++t)
-              {
-                total.merge(thread_psum[t * n_panels + k]);
-                (*pressure_count)[k] += thread_pcount[t * n_panels + k];
-              }
-            (*pressure_sum)[k] = total.value();
-          }
+          for (std::size_t t = 0; t < n_threads; ++t)
+            {
+              (*pressure_sum)[k].merge(thread_psum[t * n_panels + k]);
+              (*pressure_count)[k] += thread_pcount[t * n_panels + k];
+            }
       }
   }
 
@@ -577,7 +573,7 @@ namespace fsi::sph
                                 const std::size_t n) const
   {
     BounceResult result;
-    result.panel_energy.assign(after.size(), 0.);
+    result.panel_energy.assign(after.size(), ExactSum());
     // Find (in parallel) the panel each particle slipped through, if any.
     // One pass serves the crossing check too: deeper crossings are flagged.
     // Only the panels whose swept region a path meets can be crossed by it
@@ -607,14 +603,10 @@ namespace fsi::sph
     }
     result.deeper_crossing = deeper;
     // Apply them; the energies are exact sums (the same in any order).
-    ExactSum              dE_K, dE_P;
-    std::vector<ExactSum> panel_energy;
     for (std::size_t i = 0; i < n; ++i)
       {
         if (through[i] < 0)
           continue;
-        if (panel_energy.empty())
-          panel_energy.resize(after.size());
         const PanelGeometry &g  = after[through[i]];
         const Real           d1 = dot(x_after[i] - g.a, g.normal);
         const Real s  = std::clamp(dot(x_after[i] - g.a, g.tangent) / g.length, Real(0), Real(1));
@@ -625,18 +617,14 @@ namespace fsi::sph
         const Real m     = mass[i];
         const Real dK    = 0.5 * m * (dot(v_new, v_new) - dot(v[i], v[i]));
         const Real dP    = -m * dot(gravity, x_new - x_after[i]);
-        dE_K.add(dK);
-        dE_P.add(dP);
-        panel_energy[through[i]].add(dK);
-        panel_energy[through[i]].add(dP);
+        result.dE_K.add(dK);
+        result.dE_P.add(dP);
+        result.panel_energy[through[i]].add(dK);
+        result.panel_energy[through[i]].add(dP);
         x_after[i] = x_new;
         v[i]       = v_new;
         ++result.n_bounced;
       }
-    result.dE_K = dE_K.value();
-    result.dE_P = dE_P.value();
-    for (std::size_t k = 0; k < panel_energy.size(); ++k)
-      result.panel_energy[k] = panel_energy[k].value();
     return result;
   }
 

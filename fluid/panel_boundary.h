@@ -7,6 +7,7 @@
 #ifndef FSI_FLUID_PANEL_BOUNDARY_H
 #define FSI_FLUID_PANEL_BOUNDARY_H
 
+#include "fluid/exact_sum.h"
 #include "fluid/types.h"
 
 #include <cstdint>
@@ -160,17 +161,19 @@ namespace fsi::sph
      * 120 degrees apart (a corner) it also gets the double mirror image
      * across both. Ghost order is deterministic.
      *
-     * If @p pressure_sum is not null, it receives for every panel the sum of
-     * P_i over the particles within R_i of the panel on its wet side
+     * If @p pressure_sum is not null, it receives for every panel the exact
+     * sum of P_i over the particles within R_i of the panel on its wet side
      * (projection on the panel) and @p pressure_count their number: eq. (1).
+     * Both are this call's particles' share, to be reduced over the ranks
+     * before use.
      *
      * @p scratch, if given, keeps the per-block ghost buffers from one call
      * to the next (no allocation once they have grown).
      */
     void
     build_ghosts(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
-                 const GhostOptions &options, GhostSet &ghosts, std::vector<Real> *pressure_sum,
-                 std::vector<std::uint32_t> *pressure_count,
+                 const GhostOptions &options, GhostSet &ghosts, std::vector<ExactSum> *pressure_sum,
+                 std::vector<std::uint64_t> *pressure_count,
                  std::vector<GhostSet>      *scratch = nullptr) const;
 
     /**
@@ -206,13 +209,14 @@ namespace fsi::sph
     approach_time_step(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
                        Real slack_per_radius, Real factor);
 
-    /** What bounce_slivers() did. */
+    /** What bounce_slivers() did to this call's particles (exact sums, to
+     * be reduced over the ranks before use). */
     struct BounceResult
     {
-      std::size_t       n_bounced = 0;  ///< particles put back
-      Real              dE_K      = 0.; ///< change of sum 1/2 m v^2 [J/m]
-      Real              dE_P      = 0.; ///< change of -sum m g . x [J/m]
-      std::vector<Real> panel_energy;   ///< dE_K + dE_P per panel [J/m]
+      std::uint64_t         n_bounced = 0; ///< particles put back
+      ExactSum              dE_K;          ///< change of sum 1/2 m v^2 [J/m]
+      ExactSum              dE_P;          ///< change of -sum m g . x [J/m]
+      std::vector<ExactSum> panel_energy;  ///< dE_K + dE_P per panel [J/m]
       /** Some particle crossed a panel by more than its slack: the caller
        * runs check_crossing() (which throws) only then. */
       bool deeper_crossing = false;

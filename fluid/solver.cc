@@ -247,7 +247,10 @@ namespace fsi::sph
   void
   Solver::update_candidates()
   {
-    if (candidates_valid && x_verlet.size() == state.particles.n_owned() && candidates_hold())
+    // candidates_hold() is a collective: every rank calls it, and a rank
+    // whose list is invalid (after a reorder or a restore) votes for the
+    // rebuild in it, so that every rank rebuilds at the same stage.
+    if (candidates_hold())
       return;
     build_candidates();
     set_partner_radius();
@@ -265,13 +268,17 @@ namespace fsi::sph
     // Exactness: a pair with r_ij < R_ij now had r_ij < R_ij + 2 max_k |x_k -
     // x_verlet_k| at the build, so the list holds every neighbour while
     // 2 max |x - x_verlet| < skin. The max is thread-count independent.
-    const std::size_t n = state.particles.n_owned();
+    const std::size_t n     = state.particles.n_owned();
+    const bool        valid = candidates_valid && x_verlet.size() == n;
     if (radius_min == radius_max)
       {
-        Real d2 = 0.;
+        Real d2 = valid ? 0. : std::numeric_limits<Real>::infinity();
+        if (valid)
+          {
 #pragma omp parallel for schedule(dynamic, 1024) reduction(max : d2)
-        for (std::size_t i = 0; i < n; ++i)
-          d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
+            for (std::size_t i = 0; i < n; ++i)
+              d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
+          }
         d2 = comm->max(d2);
         return 4. * d2 < verlet_skin * verlet_skin;
       }
@@ -279,11 +286,14 @@ namespace fsi::sph
     // the build), a pair the sum of its two, so a pair with r_ij < R_ij now
     // had r_ij < R_ij + s_i + s_j at the build while every particle has
     // moved by less than its own skin.
-    bool moved = false;
+    bool moved = !valid;
+    if (valid)
+      {
 #pragma omp parallel for schedule(dynamic, 1024) reduction(|| : moved)
-    for (std::size_t i = 0; i < n; ++i)
-      if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
-        moved = true;
+        for (std::size_t i = 0; i < n; ++i)
+          if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
+            moved = true;
+      }
     return !(comm->max(moved ? 1. : 0.) > 0.);
   }
 
@@ -640,25 +650,31 @@ namespace fsi::sph
         const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
         for (std::size_t i = 0; i < n; ++i)
           bounce_slack[i] = f * state.particles.radius[i];
-        const auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position,
-                                                   state.particles.velocity, state.particles.mass,
-                                                   bounce_slack, prm.gravity, n);
+        auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position,
+                                             state.particles.velocity, state.particles.mass,
+                                             bounce_slack, prm.gravity, n);
+        // Over every rank's particles: a count, exact energies, a flag.
+        comm->sum(&b.n_bounced, 1);
         if (b.n_bounced > 0)
           {
+            comm->sum(&b.dE_K, 1);
+            comm->sum(&b.dE_P, 1);
+            comm->sum(b.panel_energy.data(), b.panel_energy.size());
+            const Real dE_K = b.dE_K.value(), dE_P = b.dE_P.value();
             state.n_wall_bounces += b.n_bounced;
-            state.ledger.E_K += b.dE_K;
-            state.ledger.E_P += b.dE_P;
-            state.ledger.E_bf += b.dE_K + b.dE_P;
-            state.E_wall_bounces += b.dE_K + b.dE_P;
+            state.ledger.E_K += dE_K;
+            state.ledger.E_P += dE_P;
+            state.ledger.E_bf += dE_K + dE_P;
+            state.E_wall_bounces += dE_K + dE_P;
             for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
               for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
                 {
-                  const Real e = b.panel_energy[state.panels.first_panel(g) + k];
+                  const Real e = b.panel_energy[state.panels.first_panel(g) + k].value();
                   state.loads[g][k].work += e;
                   state.loads[g][k].bounce_work += e;
                 }
           }
-        check = b.deeper_crossing;
+        check = comm->max(b.deeper_crossing ? 1. : 0.) > 0.;
       }
     if (check)
       state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id,
@@ -675,8 +691,9 @@ namespace fsi::sph
         {
           const std::size_t gk = state.panels.first_panel(g) + k;
           PanelLoad        &l  = state.loads[g][k];
-          l.n_averaged         = pressure_count[gk];
-          l.averaged_pressure = pressure_count[gk] > 0 ? pressure_sum[gk] / pressure_count[gk] : 0.;
+          l.n_averaged         = static_cast<unsigned int>(pressure_count[gk]);
+          l.averaged_pressure =
+            pressure_count[gk] > 0 ? pressure_sum[gk].value() / Real(pressure_count[gk]) : 0.;
           l.force             = stage_force[gk];
           l.power_first_stage = stage_power[gk];
         }
@@ -725,10 +742,17 @@ namespace fsi::sph
       all_x.data(), all_v.data(), all_rho.data(), all_p.data(), all_omega.data(), all_R.data(), n};
     state.panels.build_ghosts(geometry, fluid, opt, ghost, first_stage ? &pressure_sum : nullptr,
                               first_stage ? &pressure_count : nullptr, &ghost_scratch);
-    if (first_stage && pressure_sum.size() != state.panels.n_panels())
+    if (first_stage)
       {
-        pressure_sum.assign(state.panels.n_panels(), 0.);
-        pressure_count.assign(state.panels.n_panels(), 0);
+        if (pressure_sum.size() != state.panels.n_panels())
+          {
+            pressure_sum.assign(state.panels.n_panels(), ExactSum());
+            pressure_count.assign(state.panels.n_panels(), 0);
+          }
+        // Eq. (1) over every rank's particles (each particle counted by its
+        // owner only).
+        comm->sum(pressure_sum.data(), pressure_sum.size());
+        comm->sum(pressure_count.data(), pressure_count.size());
       }
     all_x.insert(all_x.end(), ghost.position.begin(), ghost.position.end());
     all_v.insert(all_v.end(), ghost.velocity.begin(), ghost.velocity.end());

@@ -407,8 +407,10 @@ namespace fsi::sph
     void
     update_candidates();
 
-    /** Whether the candidates still hold every neighbour (no particle has
-     * moved by half the skin, or by its own skin, since the build). */
+    /** Whether the candidates are valid and still hold every neighbour (no
+     * particle has moved by half the skin, or by its own skin, since the
+     * build), on every rank: a collective, called by every rank at every
+     * stage. */
     bool
     candidates_hold() const;
 
@@ -537,10 +539,10 @@ namespace fsi::sph
     std::vector<StageSums>     thread_sums;
     StageSums                  stage_sums, step_sums;
     std::array<ExactSum, 5>    step_rates;
-    std::vector<Vec2>          stage_force; ///< per panel, of stage_sums
-    std::vector<Real>          stage_power; ///< per panel, of stage_sums
-    std::vector<Real>          pressure_sum;
-    std::vector<std::uint32_t> pressure_count;
+    std::vector<Vec2>          stage_force;    ///< per panel, of stage_sums
+    std::vector<Real>          stage_power;    ///< per panel, of stage_sums
+    std::vector<ExactSum>      pressure_sum;   ///< eq. (1), per panel, over the ranks
+    std::vector<std::uint64_t> pressure_count; ///< eq. (1), per panel, over the ranks
 
     PhaseTimes times;
 

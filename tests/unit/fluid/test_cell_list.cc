@@ -181,3 +181,93 @@ TEST(CellList, GradedCellsFindTheSameNeighborsAsBruteForceWithRadiiOneToSixteen)
     }
   EXPECT_GT(total, 20000u);
 }
+
+// Issue 18, plan step 2 (doc/theory/parallel.md, section 2, conditions 1-2):
+// the lists depend on the points' global indices only, not on where each
+// point is stored. The same cloud (fluid points, then "ghost" points that
+// are neighbours but not targets) is stored once in gid order and once with
+// its fluid part shuffled, keeping each point's gid; the cells and every
+// list, mapped back through the storage permutation, are the same, in the
+// same order, for uniform cells with a Verlet skin and for graded cells.
+TEST(NeighborList, DependsOnTheGlobalIndicesOnlyNotOnTheStorageOrder)
+{
+  const std::size_t                    n_fluid = 2000, n_ghosts = 300;
+  const RandomCloud                    fluid = make_cloud(n_fluid, 2024);
+  RandomCloud                          ref   = fluid;
+  std::mt19937                         gen(5);
+  std::uniform_real_distribution<Real> u(0., 1.);
+  for (std::size_t k = 0; k < n_ghosts; ++k) // a row of ghosts below y = 0
+    {
+      ref.x.emplace_back(u(gen), -0.02 * u(gen));
+      ref.R.push_back(0.02);
+    }
+  // Storage position k of the shuffled set holds point perm[k] of ref.
+  std::vector<ParticleIndex> perm(n_fluid + n_ghosts);
+  for (std::size_t k = 0; k < perm.size(); ++k)
+    perm[k] = static_cast<ParticleIndex>(k);
+  std::shuffle(perm.begin(), perm.begin() + n_fluid, gen);
+  RandomCloud                shuffled;
+  std::vector<std::uint32_t> gid;
+  for (const ParticleIndex p : perm)
+    {
+      shuffled.x.push_back(ref.x[p]);
+      shuffled.R.push_back(ref.R[p]);
+      gid.push_back(p);
+    }
+  PointLayout layout;
+  layout.gid     = gid.data();
+  layout.n_fluid = n_fluid;
+
+  for (const bool graded : {false, true})
+    {
+      SCOPED_TRACE(graded ? "graded cells" : "uniform cells");
+      const Real skin = graded ? 0. : 0.006, ratio = graded ? 0.15 : 0.;
+      CellList   cells_ref, cells_shuffled;
+      if (graded)
+        {
+          cells_ref.build_graded(ref.x, ref.R, ref.x.size(), 0.01);
+          cells_shuffled.build_graded(shuffled.x, shuffled.R, shuffled.x.size(), 0.01, 0,
+                                      gid.data());
+        }
+      else
+        {
+          cells_ref.build(ref.x, ref.x.size(), 0.04 + skin);
+          cells_shuffled.build(shuffled.x, shuffled.x.size(), 0.04 + skin, 0, 1, gid.data());
+        }
+      ASSERT_EQ(cells_ref.cell_start, cells_shuffled.cell_start);
+      for (std::size_t k = 0; k < cells_ref.sorted.size(); ++k)
+        ASSERT_EQ(perm[cells_shuffled.sorted[k]], cells_ref.sorted[k]) << "cell entry " << k;
+
+      NeighborList list_ref, list_shuffled;
+      list_ref.build(cells_ref, ref.x, ref.R, n_fluid, skin, ratio);
+      list_shuffled.build(cells_shuffled, shuffled.x, shuffled.R, n_fluid, skin, ratio, layout);
+      std::size_t n_upper = 0, n_ghost_pairs = 0;
+      for (std::size_t k = 0; k < n_fluid; ++k)
+        {
+          const ParticleIndex        i = perm[k];
+          std::vector<ParticleIndex> mapped;
+          for (const ParticleIndex *j = list_shuffled.begin(k); j != list_shuffled.end(k); ++j)
+            mapped.push_back(perm[*j]);
+          ASSERT_EQ(mapped, std::vector<ParticleIndex>(list_ref.begin(i), list_ref.end(i)))
+            << "particle " << i;
+          ASSERT_EQ(list_shuffled.upper(k) - list_shuffled.begin(k),
+                    list_ref.upper(i) - list_ref.begin(i));
+          ASSERT_EQ(list_shuffled.split(k) - list_shuffled.begin(k),
+                    list_ref.split(i) - list_ref.begin(i));
+          n_upper += list_ref.split(i) - list_ref.upper(i);
+          n_ghost_pairs += list_ref.end(i) - list_ref.split(i);
+        }
+      // The lists hold upper fluid pairs and ghost pairs to compare.
+      EXPECT_GT(n_upper, 5000u);
+      EXPECT_GT(n_ghost_pairs, 100u);
+      // Without the gids the shuffled lists would differ: the test can tell.
+      NeighborList by_storage;
+      by_storage.build(cells_shuffled, shuffled.x, shuffled.R, n_fluid, skin, ratio,
+                       PointLayout{nullptr, n_fluid});
+      std::size_t n_different = 0;
+      for (std::size_t k = 0; k < n_fluid; ++k)
+        n_different += (by_storage.upper(k) - by_storage.begin(k)) !=
+                       (list_shuffled.upper(k) - list_shuffled.begin(k));
+      EXPECT_GT(n_different, n_fluid / 2);
+    }
+}

@@ -33,7 +33,7 @@ namespace
 
   GhostSet
   ghosts_of(const PanelBoundary &pb, const OneParticle &q, const Vec2 &g = Vec2(0., -9.81),
-            std::vector<Real> *psum = nullptr, std::vector<std::uint32_t> *pcount = nullptr)
+            std::vector<ExactSum> *psum = nullptr, std::vector<std::uint64_t> *pcount = nullptr)
   {
     std::vector<PanelGeometry> geo;
     pb.geometry_at(0., geo);
@@ -185,13 +185,13 @@ TEST(PanelBoundary, GhostVelocityIsMirroredAboutTheWallVelocity)
 TEST(PanelBoundary, AveragesPressureOverParticlesWithinRadiusOnWetSide)
 {
   const PanelBoundary        pb = corner_walls();
-  std::vector<Real>          psum;
-  std::vector<std::uint32_t> pcount;
+  std::vector<ExactSum>      psum;
+  std::vector<std::uint64_t> pcount;
   ghosts_of(pb, OneParticle({0.8, 0.1}, {}, 0.3), Vec2(), &psum, &pcount);
   ASSERT_EQ(psum.size(), 2u);
   EXPECT_EQ(pcount[0], 0u); // 0.8 from the left wall > R
   EXPECT_EQ(pcount[1], 1u);
-  EXPECT_EQ(psum[1], 500.);
+  EXPECT_EQ(psum[1].value(), 500.);
 }
 
 TEST(PanelBoundary, DetectsAParticleCrossingAPanel)

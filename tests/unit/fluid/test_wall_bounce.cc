@@ -50,10 +50,10 @@ TEST(WallBounce, PutsASliverBackWithAnElasticBounceOnAFixedWall)
   EXPECT_EQ(after[1].y, 0.1);
   EXPECT_EQ(v[1].y, -1.);
   // A fixed wall: kinetic energy kept; the particle rose by 2e-6 m.
-  EXPECT_NEAR(b.dE_K, 0., 1e-15);
-  EXPECT_NEAR(b.dE_P, 2. * 9.81 * 2e-6, 1e-15);
+  EXPECT_NEAR(b.dE_K.value(), 0., 1e-15);
+  EXPECT_NEAR(b.dE_P.value(), 2. * 9.81 * 2e-6, 1e-15);
   ASSERT_EQ(b.panel_energy.size(), 1u);
-  EXPECT_NEAR(b.panel_energy[0], b.dE_K + b.dE_P, 1e-18);
+  EXPECT_NEAR(b.panel_energy[0].value(), b.dE_K.value() + b.dE_P.value(), 1e-18);
   const std::vector<std::uint32_t> id = {0, 1};
   EXPECT_NO_THROW(pb.check_crossing(geo, geo, before, after, id, 2, 0.));
 }
@@ -72,7 +72,7 @@ TEST(WallBounce, ReflectsTheVelocityRelativeToAMovingWall)
   EXPECT_EQ(b.n_bounced, 1u);
   // Relative normal velocity -0.3 becomes +0.3: v = 0.2 + 0.3.
   EXPECT_NEAR(v[0].y, 0.5, 1e-15);
-  EXPECT_NEAR(b.dE_K, 0.5 * (0.25 - 0.01), 1e-15);
+  EXPECT_NEAR(b.dE_K.value(), 0.5 * (0.25 - 0.01), 1e-15);
 }
 
 
