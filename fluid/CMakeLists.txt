@@ -4,6 +4,7 @@ add_library(fsi_fluid STATIC
   cell_list.cc
   decomposition.cc
   energy_ledger.cc
+  halo.cc
   kernel_wendland_c2.cc
   panel_boundary.cc
   panel_sweep.cc

@@ -10,6 +10,7 @@ add_executable(test_fluid
   test_energy.cc
   test_equation_of_state.cc
   test_exact_sum.cc
+  test_halo.cc
   test_hydrostatic.cc
   test_kernel.cc
   test_panel_boundary.cc

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+/**
+ * @file halo.cc
+ * @brief Halo: the particles of other ranks within reach, and the exchange
+ * of their fields.
+ */
+#include "fluid/halo.h"
+
+#include "fluid/errors.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+#include <tuple>
+
+namespace fsi::sph
+{
+  namespace
+  {
+    template <class T>
+    std::vector<std::uint8_t>
+    to_bytes(const std::vector<T> &values)
+    {
+      std::vector<std::uint8_t> bytes(values.size() * sizeof(T));
+      if (!values.empty())
+        std::memcpy(bytes.data(), values.data(), bytes.size());
+      return bytes;
+    }
+
+    template <class T>
+    std::vector<T>
+    from_bytes(const std::vector<std::uint8_t> &bytes)
+    {
+      std::vector<T> values(bytes.size() / sizeof(T));
+      if (!values.empty())
+        std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
+      return values;
+    }
+  } // namespace
+
+
+
+  void
+  Halo::build(Communicator &comm, const std::vector<Vec2> &x, const std::vector<std::uint32_t> &gid,
+              const Real cell_size, const std::size_t max_cells)
+  {
+    SPH_ASSERT(gid.size() == x.size(), "one gid per owned particle");
+    SPH_ASSERT(std::is_sorted(gid.begin(), gid.end()), "owned particles are stored in gid order");
+    const unsigned int n_ranks = comm.size(), me = comm.rank();
+    const std::size_t  n = x.size();
+
+    // The global grid: the bounding box of every rank's particles.
+    Vec2 lo, hi;
+    CellList::bounding_box(x, n, lo, hi);
+    double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
+    comm.max(box, 4);
+    lo = Vec2(-box[0], -box[1]);
+    hi = Vec2(box[2], box[3]);
+    if (!(lo.x <= hi.x)) // no particle anywhere
+      lo = hi = Vec2();
+    global_grid               = CellList::grid_over(lo, hi, cell_size);
+    const std::size_t n_cells = static_cast<std::size_t>(global_grid.n_x) * global_grid.n_y;
+    if (max_cells > 0 && n_cells > max_cells)
+      {
+        std::ostringstream s;
+        s << "the particles of all ranks span [" << lo.x << ", " << hi.x << "] x [" << lo.y << ", "
+          << hi.y << "] m, which needs " << n_cells
+          << " cells; a particle has probably left the domain";
+        throw RuntimeError(s.str());
+      }
+
+    // The cells this rank's particles occupy, to every other rank.
+    CellList probe; // for cell_index() on the global grid only
+    probe.origin = global_grid.origin;
+    probe.size   = global_grid.size;
+    probe.n_x    = global_grid.n_x;
+    probe.n_y    = global_grid.n_y;
+    std::vector<std::uint32_t> cell(n), occupied(n);
+    for (std::size_t i = 0; i < n; ++i)
+      cell[i] = occupied[i] = static_cast<std::uint32_t>(probe.cell_index(x[i]));
+    std::sort(occupied.begin(), occupied.end());
+    occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
+    std::vector<std::vector<std::uint8_t>> to_send(n_ranks), received;
+    for (unsigned int p = 0; p < n_ranks; ++p)
+      if (p != me)
+        to_send[p] = to_bytes(occupied);
+    comm.exchange(to_send, received);
+
+    // For each other rank: the cells next to one of its cells, and the
+    // owned particles in them.
+    send_index.assign(n_ranks, {});
+    std::vector<std::uint8_t> near(n_cells, 0);
+    for (unsigned int p = 0; p < n_ranks; ++p)
+      {
+        if (p == me)
+          continue;
+        const std::vector<std::uint32_t> theirs = from_bytes<std::uint32_t>(received[p]);
+        if (theirs.empty())
+          continue;
+        std::fill(near.begin(), near.end(), 0);
+        for (const std::uint32_t c : theirs)
+          {
+            const int cx = static_cast<int>(c % global_grid.n_x);
+            const int cy = static_cast<int>(c / global_grid.n_x);
+            for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, global_grid.n_y - 1); ++jy)
+              for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, global_grid.n_x - 1); ++jx)
+                near[static_cast<std::size_t>(jy) * global_grid.n_x + jx] = 1;
+          }
+        for (std::size_t i = 0; i < n; ++i)
+          if (near[cell[i]])
+            send_index[p].push_back(static_cast<std::uint32_t>(i));
+      }
+
+    // Their gids, so that every receiver orders its halo by gid.
+    for (unsigned int p = 0; p < n_ranks; ++p)
+      {
+        std::vector<std::uint32_t> g;
+        g.reserve(send_index[p].size());
+        for (const std::uint32_t i : send_index[p])
+          g.push_back(gid[i]);
+        to_send[p] = to_bytes(g);
+      }
+    comm.exchange(to_send, received);
+    std::vector<std::tuple<std::uint32_t, unsigned int, std::uint32_t>> all; // gid, source, k
+    std::vector<std::vector<std::uint32_t>>                             from(n_ranks);
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      {
+        from[s] = from_bytes<std::uint32_t>(received[s]);
+        for (std::uint32_t k = 0; k < from[s].size(); ++k)
+          all.emplace_back(from[s][k], s, k);
+      }
+    std::sort(all.begin(), all.end());
+    halo_gid.resize(all.size());
+    place.assign(n_ranks, {});
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      place[s].resize(from[s].size());
+    for (std::size_t e = 0; e < all.size(); ++e)
+      {
+        const auto [g, s, k] = all[e];
+        SPH_ASSERT(e == 0 || g != halo_gid[e - 1], "a particle is owned by one rank only");
+        halo_gid[e] = g;
+        place[s][k] = static_cast<std::uint32_t>(e);
+      }
+  }
+
+
+
+  std::size_t
+  Halo::n_sent() const
+  {
+    std::size_t n = 0;
+    for (const auto &s : send_index)
+      n += s.size();
+    return n;
+  }
+
+
+
+  void
+  Halo::exchange(Communicator &comm, const double *const owned, const std::size_t m,
+                 std::vector<double> &halo) const
+  {
+    const unsigned int                     n_ranks = comm.size();
+    std::vector<std::vector<std::uint8_t>> to_send(n_ranks), received;
+    for (unsigned int p = 0; p < n_ranks; ++p)
+      {
+        std::vector<std::uint8_t> &bytes = to_send[p];
+        bytes.resize(send_index[p].size() * m * sizeof(double));
+        for (std::size_t k = 0; k < send_index[p].size(); ++k)
+          std::memcpy(bytes.data() + k * m * sizeof(double), owned + send_index[p][k] * m,
+                      m * sizeof(double));
+      }
+    comm.exchange(to_send, received);
+    halo.resize(halo_gid.size() * m);
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      {
+        SPH_ASSERT(received[s].size() == place[s].size() * m * sizeof(double),
+                   "a rank sent another number of values than the halo was built for");
+        for (std::size_t k = 0; k < place[s].size(); ++k)
+          std::memcpy(halo.data() + place[s][k] * m, received[s].data() + k * m * sizeof(double),
+                      m * sizeof(double));
+      }
+  }
+} // namespace fsi::sph
