@@ -15,8 +15,8 @@
 namespace fsi::sph
 {
   /**
-   * Runs @p first(b) for every block b in [0, @p n_blocks), then @p second(b)
-   * for every block, on the OpenMP team (each block's work writes its own
+   * Runs @p first(b) for every block b in [0, @p n_first), then @p second(b)
+   * for every b in [0, @p n_second), on the OpenMP team (each block's work writes its own
    * entries only, so the results do not depend on the threads).
    *
    * Without @p team_task: two worksharing loops with dynamic schedules. With
@@ -30,18 +30,18 @@ namespace fsi::sph
    */
   template <class First, class Second>
   double
-  run_block_passes(const std::size_t n_blocks, const First &first, const Second &second,
-                   const std::function<void()> *team_task)
+  run_block_passes(const std::size_t n_first, const First &first, const std::size_t n_second,
+                   const Second &second, const std::function<void()> *team_task)
   {
     if (team_task == nullptr)
       {
 #pragma omp parallel
         {
 #pragma omp for schedule(dynamic, 1)
-          for (std::size_t b = 0; b < n_blocks; ++b)
+          for (std::size_t b = 0; b < n_first; ++b)
             first(b);
 #pragma omp for schedule(dynamic, 1)
-          for (std::size_t b = 0; b < n_blocks; ++b)
+          for (std::size_t b = 0; b < n_second; ++b)
             second(b);
         }
         return 0.;
@@ -61,10 +61,10 @@ namespace fsi::sph
         task_seconds = omp_get_wtime() - t;
       }
 #pragma omp taskloop grainsize(1)
-      for (std::size_t b = 0; b < n_blocks; ++b)
+      for (std::size_t b = 0; b < n_first; ++b)
         first(b);
 #pragma omp taskloop grainsize(1)
-      for (std::size_t b = 0; b < n_blocks; ++b)
+      for (std::size_t b = 0; b < n_second; ++b)
         second(b);
     }
     return task_seconds;

@@ -64,6 +64,14 @@ namespace fsi::sph
   {
     SPH_ASSERT(n_halo() == 0, "reorder() requires an empty halo");
     SPH_ASSERT(permutation.size() == owned, "permutation of the wrong size");
+    reorder_or_select(permutation);
+  }
+
+
+
+  void
+  ParticleSet::reorder_or_select(const std::vector<ParticleIndex> &permutation)
+  {
     permute(position, permutation);
     permute(velocity, permutation);
     permute(density, permutation);
@@ -73,5 +81,18 @@ namespace fsi::sph
     permute(radius, permutation);
     permute(flags, permutation);
     permute(id, permutation);
+    owned = permutation.size();
+  }
+
+
+
+  void
+  ParticleSet::keep(const std::vector<ParticleIndex> &selection)
+  {
+    SPH_ASSERT(n_halo() == 0, "keep() requires an empty halo");
+    for (std::size_t k = 0; k < selection.size(); ++k)
+      SPH_ASSERT(selection[k] < owned && (k == 0 || selection[k - 1] < selection[k]),
+                 "the selection must be ascending owned indices");
+    reorder_or_select(selection);
   }
 } // namespace fsi::sph

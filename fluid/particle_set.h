@@ -70,6 +70,12 @@ namespace fsi::sph
     void
     reorder(const std::vector<ParticleIndex> &permutation);
 
+    /** Keep the owned particles at the ascending indices @p selection (in
+     * their order) and drop the others: a rank's share of the particles
+     * (doc/theory/parallel.md). Requires an empty halo. */
+    void
+    keep(const std::vector<ParticleIndex> &selection);
+
     std::vector<Vec2>          position; ///< x_i [m]
     std::vector<Vec2>          velocity; ///< v_i [m/s]
     std::vector<Real>          density;  ///< rho_i [kg/m^3]
@@ -81,6 +87,10 @@ namespace fsi::sph
     std::vector<std::uint32_t> id;       ///< creation index, kept by reorder()
 
   private:
+    /** Particle k becomes the one at permutation[k], for k < its size. */
+    void
+    reorder_or_select(const std::vector<ParticleIndex> &permutation);
+
     std::size_t owned = 0;
   };
 } // namespace fsi::sph

@@ -6,6 +6,7 @@
  */
 #include "fluid/solver.h"
 
+#include "fluid/decomposition.h"
 #include "fluid/errors.h"
 #include "fluid/kernel_wendland_c2.h"
 #include "fluid/particle_generator.h"
@@ -145,6 +146,8 @@ namespace fsi::sph
     state.n_pairs = 0;
     times         = PhaseTimes();
     reorder_particles();
+    if (comm->size() > 1)
+      distribute();
     for (auto &group : state.loads)
       std::fill(group.begin(), group.end(), PanelLoad());
     const Diagnostics d = diagnostics();
@@ -233,6 +236,9 @@ namespace fsi::sph
     // Stable counting sort by cell (cell size R_min, = R_max without
     // resolution zones): neighbours end up close in memory. Deterministic,
     // hence thread-count independent.
+    if (distributed)
+      throw RuntimeError("the particles cannot be reordered on several ranks yet (issue 18, plan "
+                         "step 5); set Fluid/Reorder interval beyond the run's steps");
     CellList          sort_cells;
     const std::size_t n = state.particles.n_owned();
     naming_the_escapee(state.particles.id, state.particles.position, n, [&]() {
@@ -251,7 +257,21 @@ namespace fsi::sph
     // whose list is invalid (after a reorder or a restore) votes for the
     // rebuild in it, so that every rank rebuilds at the same stage.
     if (candidates_hold())
-      return;
+      {
+        if (distributed)
+          receive_halo();
+        return;
+      }
+    if (distributed)
+      {
+        // The halo of this build (the cells of the candidate grid), then
+        // its fields (M1); the candidates over owned + halo.
+        const std::size_t n = state.particles.n_owned();
+        halo.build(*comm, all_x, owned_gid, radius_max + verlet_skin, 64 * n + 1000000);
+        point_gid = owned_gid;
+        point_gid.insert(point_gid.end(), halo.gids().begin(), halo.gids().end());
+        receive_halo();
+      }
     build_candidates();
     set_partner_radius();
     set_mirror_layout();
@@ -330,6 +350,16 @@ namespace fsi::sph
   Solver::build_candidates_with_skins()
   {
     const std::size_t n = state.particles.n_owned();
+    if (distributed)
+      {
+        // Owned and halo particles on the global grid, each cell in gid
+        // order, lower and upper by gid: the lists of one rank (section 2 of
+        // doc/theory/parallel.md). The halo's lists serve the held blocks.
+        cells.build_on(halo.grid(), all_x, n_fluid, 1, point_gid.data());
+        candidates.build(cells, all_x, all_R, n_fluid, verlet_skin, 0.,
+                         PointLayout{point_gid.data(), n_fluid});
+        return;
+      }
     if (radius_min == radius_max)
       {
         naming_the_escapee(state.particles.id, all_x, n, [&]() {
@@ -373,35 +403,147 @@ namespace fsi::sph
   void
   Solver::set_mirror_layout()
   {
-    // The buffers of the symmetric interaction sweep, which depend on the
-    // candidates only. Per block, one past the largest candidate j > i of
-    // its particles (at least past the block): the particles its share of
-    // the sweep can reach while the candidates hold; the buffer's offset;
-    // the first block whose buffer reaches it.
-    const std::size_t n        = state.particles.n_owned();
-    const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
-    mirror_end.resize(n_blocks);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < n_blocks; ++b)
+    // The held blocks: one rank, every block of storage indices; several,
+    // the blocks of gids of the owned and halo particles, members merged in
+    // gid order (both parts are).
+    const std::size_t n  = state.particles.n_owned();
+    const std::size_t nf = n_fluid;
+    const std::size_t B  = particle_block_size;
+    held_members.resize(nf);
+    held_begin.clear();
+    for (std::size_t k = 0; k < nf; ++k)
+      held_members[k] = static_cast<ParticleIndex>(k);
+    if (distributed)
       {
-        const std::size_t i_end = std::min(n, (b + 1) * particle_block_size);
-        std::size_t       last  = i_end - 1;
-        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
-          for (const ParticleIndex *j = candidates.upper(i); j != candidates.end(i); ++j)
-            last = std::max<std::size_t>(last, *j);
-        mirror_end[b] = last + 1;
+        std::vector<ParticleIndex> local = held_members;
+        std::merge(local.begin(), local.begin() + n, local.begin() + n, local.end(),
+                   held_members.begin(), [&](const ParticleIndex a, const ParticleIndex b) {
+                     return point_gid[a] < point_gid[b];
+                   });
       }
-    mirror_offset.assign(n_blocks + 1, 0);
-    for (std::size_t b = 0; b < n_blocks; ++b)
-      mirror_offset[b + 1] = mirror_offset[b] + (mirror_end[b] - b * particle_block_size);
-    mirror_sums.resize(mirror_offset[n_blocks]);
-    mirror_first_block.resize(n_blocks);
-    // mirror_end's running maximum is non-decreasing.
-    for (std::size_t b = 0, p = 0, reach = 0; b < n_blocks; ++b)
+    for (std::size_t k = 0, last = std::size_t(-1); k < nf; ++k)
       {
-        while (reach <= b * particle_block_size)
-          reach = std::max(reach, mirror_end[p++]);
-        mirror_first_block[b] = p - 1;
+        const std::size_t c = distributed ? point_gid[held_members[k]] / B : k / B;
+        if (c != last)
+          held_begin.push_back(k);
+        last = c;
+      }
+    held_begin.push_back(nf);
+    const std::size_t n_held = held_begin.size() - 1;
+
+    // Per held block, the owned particles its share of the sweep can reach
+    // while the candidates hold: its owned members and their owned
+    // candidates j > i (one rank: [b B, one past the largest), as before).
+    mirror_lo.resize(n_held);
+    mirror_end.resize(n_held);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t h = 0; h < n_held; ++h)
+      {
+        std::size_t lo = n, hi = 0;
+        for (std::size_t k = held_begin[h]; k < held_begin[h + 1]; ++k)
+          {
+            const ParticleIndex i = held_members[k];
+            if (i < n)
+              {
+                lo = std::min<std::size_t>(lo, i);
+                hi = std::max<std::size_t>(hi, i + 1);
+              }
+            for (const ParticleIndex *j = candidates.upper(i); j != candidates.split(i); ++j)
+              if (*j < n)
+                {
+                  lo = std::min<std::size_t>(lo, *j);
+                  hi = std::max<std::size_t>(hi, *j + 1);
+                }
+          }
+        mirror_lo[h]  = hi > 0 ? lo : 0;
+        mirror_end[h] = hi;
+      }
+    mirror_offset.assign(n_held + 1, 0);
+    for (std::size_t h = 0; h < n_held; ++h)
+      mirror_offset[h + 1] = mirror_offset[h] + (mirror_end[h] - mirror_lo[h]);
+    mirror_sums.resize(mirror_offset[n_held]);
+    // Per block of owned particles, the held blocks that reach it, ascending.
+    const std::size_t n_blocks = (n + B - 1) / B;
+    sum_begin.assign(n_blocks + 1, 0);
+    for (std::size_t h = 0; h < n_held; ++h)
+      if (mirror_end[h] > mirror_lo[h])
+        for (std::size_t b = mirror_lo[h] / B; b <= (mirror_end[h] - 1) / B; ++b)
+          ++sum_begin[b + 1];
+    for (std::size_t b = 0; b < n_blocks; ++b)
+      sum_begin[b + 1] += sum_begin[b];
+    sum_blocks.resize(sum_begin[n_blocks]);
+    std::vector<std::size_t> fill(sum_begin.begin(), sum_begin.end() - 1);
+    for (std::size_t h = 0; h < n_held; ++h)
+      if (mirror_end[h] > mirror_lo[h])
+        for (std::size_t b = mirror_lo[h] / B; b <= (mirror_end[h] - 1) / B; ++b)
+          sum_blocks[fill[b]++] = static_cast<std::uint32_t>(h);
+  }
+
+
+
+  void
+  Solver::distribute()
+  {
+    if (radius_min != radius_max)
+      throw RuntimeError(
+        "resolution zones cannot run on several ranks yet (issue 18, plan step 4)");
+    if (state.panels.n_panels() > 0)
+      throw RuntimeError("walls and panels cannot run on several ranks yet (issue 18, plan step 4: "
+                         "the ghost records)");
+    // Every rank has generated and sorted every particle, so the gids and
+    // the boxes are the same on all; each keeps its box's particles.
+    const std::size_t   n = state.particles.n_owned();
+    const Decomposition d =
+      Decomposition::bisect(state.particles.position, std::vector<Real>(n, 1.), comm->size());
+    std::vector<ParticleIndex> mine;
+    for (std::size_t i = 0; i < n; ++i)
+      if (d.owner(state.particles.position[i]) == comm->rank())
+        mine.push_back(static_cast<ParticleIndex>(i));
+    state.particles.keep(mine);
+    owned_gid.assign(mine.begin(), mine.end());
+    distributed      = true;
+    candidates_valid = false;
+  }
+
+
+
+  void
+  Solver::receive_halo()
+  {
+    // M1 of doc/theory/parallel.md section 4.3: x, v, rho, P, omega, R.
+    const std::size_t     n = state.particles.n_owned();
+    constexpr std::size_t m = 8;
+    std::vector<double>   out(n * m), in;
+#pragma omp parallel for schedule(dynamic, 1024)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        double *o = out.data() + i * m;
+        o[0]      = all_x[i].x;
+        o[1]      = all_x[i].y;
+        o[2]      = all_v[i].x;
+        o[3]      = all_v[i].y;
+        o[4]      = all_rho[i];
+        o[5]      = all_p[i];
+        o[6]      = all_omega[i];
+        o[7]      = all_R[i];
+      }
+    halo.exchange(*comm, out.data(), m, in);
+    n_fluid = n + halo.size();
+    all_x.resize(n_fluid);
+    all_v.resize(n_fluid);
+    all_rho.resize(n_fluid);
+    all_p.resize(n_fluid);
+    all_omega.resize(n_fluid);
+    all_R.resize(n_fluid);
+    for (std::size_t k = 0; k < halo.size(); ++k)
+      {
+        const double *r  = in.data() + k * m;
+        all_x[n + k]     = Vec2(r[0], r[1]);
+        all_v[n + k]     = Vec2(r[2], r[3]);
+        all_rho[n + k]   = r[4];
+        all_p[n + k]     = r[5];
+        all_omega[n + k] = r[6];
+        all_R[n + k]     = r[7];
       }
   }
 
@@ -706,6 +848,7 @@ namespace fsi::sph
   {
     const std::size_t n = state.particles.n_owned();
     // Fluid part of the stage arrays: EOS (8), omega = m / rho.
+    n_fluid = n;
     all_x.resize(n);
     all_v.resize(n);
     all_rho.resize(n);
@@ -807,7 +950,18 @@ namespace fsi::sph
       uniform ? neighbor_sweep<true, false, true>() : neighbor_sweep<true, false, false>();
     else
       uniform ? neighbor_sweep<false, false, true>() : neighbor_sweep<false, false, false>();
-    state.n_pairs += neighbors.n_pairs();
+    if (distributed)
+      {
+        // The owned particles' pairs (the halo's lists are this rank's
+        // helpers), over the ranks.
+        std::uint64_t pairs = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          pairs += static_cast<std::uint64_t>(neighbors.end(i) - neighbors.begin(i));
+        comm->sum(&pairs, 1);
+        state.n_pairs += pairs;
+      }
+    else
+      state.n_pairs += neighbors.n_pairs();
     lap(times.gradients);
 
     const double alongside_before = times.alongside;
@@ -823,19 +977,21 @@ namespace fsi::sph
   Solver::diagnostics() const
   {
     Diagnostics d;
-    d.time                = state.time;
-    d.E_P                 = state.ledger.E_P;
-    d.E_K                 = state.ledger.E_K;
-    d.E_C                 = state.ledger.E_C;
-    d.E_V                 = state.ledger.E_V;
-    d.E_TOT               = state.ledger.total();
-    d.E_M                 = state.ledger.mechanical();
-    d.E_body_fluid        = state.ledger.E_bf;
-    d.closure             = state.ledger.closure();
-    d.n_wall_bounces      = state.n_wall_bounces;
-    d.E_wall_bounces      = state.E_wall_bounces;
-    d.boundary_force      = state.boundary_force;
-    d.n_particles         = state.particles.n_owned();
+    d.time              = state.time;
+    d.E_P               = state.ledger.E_P;
+    d.E_K               = state.ledger.E_K;
+    d.E_C               = state.ledger.E_C;
+    d.E_V               = state.ledger.E_V;
+    d.E_TOT             = state.ledger.total();
+    d.E_M               = state.ledger.mechanical();
+    d.E_body_fluid      = state.ledger.E_bf;
+    d.closure           = state.ledger.closure();
+    d.n_wall_bounces    = state.n_wall_bounces;
+    d.E_wall_bounces    = state.E_wall_bounces;
+    d.boundary_force    = state.boundary_force;
+    std::uint64_t n_all = state.particles.n_owned();
+    comm->sum(&n_all, 1);
+    d.n_particles         = static_cast<decltype(d.n_particles)>(n_all);
     d.n_ghosts            = ghost.size();
     d.n_steps             = state.n_steps;
     d.n_pair_interactions = state.n_pairs;

@@ -10,6 +10,7 @@
 #include "fluid/communicator.h"
 #include "fluid/energy_ledger.h"
 #include "fluid/equation_of_state.h"
+#include "fluid/halo.h"
 #include "fluid/pair_physics.h"
 #include "fluid/panel_boundary.h"
 #include "fluid/parameters.h"
@@ -338,13 +339,16 @@ namespace fsi::sph
     void
     interaction_sweep(const Pair &pair, bool first_stage, const std::function<void()> *team_task);
 
-    /** Pass 1 over block @p b: the pairs of its particles. */
+    /** Pass 1 over held block @p h: the pairs of its members (owned: all
+     * their pairs; halo: only the j-terms of their owned upper neighbours,
+     * doc/theory/parallel.md section 4.4). */
     template <class Pair>
     void
-    pair_pass(const Pair &pair, std::size_t b);
+    pair_pass(const Pair &pair, std::size_t h);
 
-    /** The fluid pairs (i, j > i) of particle @p i: its sums, and j's terms
-     * into @p buffer (its block's, which starts at particle @p base). */
+    /** The fluid pairs (i, j > i) of particle @p i: its sums, and the terms
+     * of the owned j into @p buffer (its held block's, which starts at
+     * owned particle @p base). */
     template <class Pair>
     PairSums
     fluid_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, std::size_t base,
@@ -359,8 +363,8 @@ namespace fsi::sph
     ghost_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, StageSums &panel_sums,
                 Real alpha_w, PairSums &sums) const;
 
-    /** Pass 2 over block @p b: each particle's sums, its derivatives and
-     * energy rates. */
+    /** Pass 2 over block @p b of the owned particles: each particle's sums,
+     * its derivatives and energy rates. */
     void
     sum_pass(std::size_t b, bool first_stage);
 
@@ -428,8 +432,8 @@ namespace fsi::sph
     void
     set_partner_radius();
 
-    /** The layout of the symmetric sweep's buffers (mirror_end,
-     * mirror_offset, mirror_first_block), which depends on the candidates. */
+    /** The held blocks and the layout of the symmetric sweep's buffers,
+     * which depend on the candidates. */
     void
     set_mirror_layout();
 
@@ -472,6 +476,22 @@ namespace fsi::sph
     /** Cell-sort the particles. */
     void
     reorder_particles();
+
+    /** Several ranks: keep this rank's box of the particles (fixed boxes of
+     * plan step 4, doc/theory/parallel.md), their gids the indices of one
+     * rank's order. Throws RuntimeError for what is not built yet. */
+    void
+    distribute();
+
+    /** Several ranks: the halo's fields from their owners (M1), appended
+     * to the stage arrays of the owned particles. */
+    void
+    receive_halo();
+
+    /** Several ranks: the halo's gradients from their owners (M2). */
+    template <bool density_gradient>
+    void
+    receive_halo_gradients();
 
     Parameters          prm;
     TaitEquationOfState eos;
@@ -525,12 +545,29 @@ namespace fsi::sph
     std::vector<Real>          partner_radius;
     std::vector<PanelGeometry> geometry;
 
-    // Symmetric interaction sweep (solver_sweeps.cc): per block, one past
-    // the largest index its half lists reach, its buffer's offset, and the
-    // first block whose buffer reaches it; the buffers; each particle's own
-    // sums.
-    std::vector<std::size_t> mirror_end, mirror_offset, mirror_first_block;
-    std::vector<PairSums>    mirror_sums, own_sums;
+    // Several ranks (doc/theory/parallel.md): the owned particles' gids
+    // (their indices in one rank's order), the gids of the stage's fluid
+    // points (owned [0, n_owned), then the halo [n_owned, n_fluid), in gid
+    // order each), the halo. One rank: no gids (the storage index is the
+    // gid), n_fluid = n_owned.
+    bool                       distributed = false;
+    std::vector<std::uint32_t> owned_gid, point_gid;
+    Halo                       halo;
+    std::size_t                n_fluid = 0;
+
+    // Symmetric interaction sweep (solver_sweeps.cc). The held blocks: the
+    // blocks of particle_block_size gids with a member among the fluid
+    // points (one rank: every block), their members in gid order
+    // (held_members[held_begin[h], held_begin[h + 1])). Per held block, the
+    // owned particles its buffer covers, [mirror_lo, mirror_end), and the
+    // buffer's offset in mirror_sums; per block of owned particles, the
+    // held blocks whose buffers reach it, ascending
+    // (sum_blocks[sum_begin[b], sum_begin[b + 1])); each particle's own sums.
+    std::vector<std::size_t>   held_begin;
+    std::vector<ParticleIndex> held_members;
+    std::vector<std::size_t>   mirror_lo, mirror_end, mirror_offset, sum_begin;
+    std::vector<std::uint32_t> sum_blocks;
+    std::vector<PairSums>      mirror_sums, own_sums;
 
     // Sums over the particles, exact (fluid/stage_sums.h): each thread's,
     // the stage's (merged) and the step's (RK4-weighted over its stages);

@@ -113,6 +113,9 @@ namespace fsi::sph
   {
     if (step_open)
       throw RuntimeError("checkpoint: a step is open");
+    if (distributed)
+      throw RuntimeError(
+        "checkpoints cannot be written on several ranks yet (issue 18, plan step 5)");
     Record            r;
     const auto       &p       = state.particles;
     const std::size_t n       = p.n_owned();
@@ -172,6 +175,9 @@ namespace fsi::sph
   void
   Solver::restore_checkpoint(const Record &record)
   {
+    if (distributed)
+      throw RuntimeError(
+        "checkpoints cannot be restored on several ranks yet (issue 18, plan step 5)");
     const Reader      in(record);
     const std::size_t n   = in.size("particles/density");
     const auto        x   = in.vectors("particles/position", n);
@@ -261,6 +267,7 @@ namespace fsi::sph
         // The build's inputs: positions, radii and (mixed radii) skins.
         all_x         = x_build;
         all_R         = state.particles.radius;
+        n_fluid       = state.particles.n_owned();
         verlet_skin_i = skins;
         build_candidates_with_skins();
         set_partner_radius();

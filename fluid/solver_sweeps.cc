@@ -69,9 +69,13 @@ namespace fsi::sph
     // (fluid) and the ghosts within R_ij found in the ghost cells. With
     // gradients, the pairs are summed into the renormalized gradients in a
     // second, vectorized pass over the list just made.
+    // Several ranks: the halo particles (n_fluid > n) get their fluid
+    // neighbours too, for the held blocks' pairs, but no ghosts and no
+    // gradients (those come from their owners, M2).
     const std::size_t n        = state.particles.n_owned();
+    const std::size_t nf       = n_fluid;
     const std::size_t n_all    = all_x.size();
-    const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
+    const std::size_t n_blocks = (nf + particle_block_size - 1) / particle_block_size;
     if constexpr (gradients)
       {
         if constexpr (density_gradient)
@@ -82,7 +86,7 @@ namespace fsi::sph
             grad_v.resize(n_all);
           }
       }
-    neighbors.prepare(n);
+    neighbors.prepare(nf);
 
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t b = 0; b < n_blocks; ++b)
@@ -94,12 +98,20 @@ namespace fsi::sph
         // slower on two threads than on one).
         thread_local std::vector<ParticleIndex> list;
         list.clear();
-        const std::size_t i_end = std::min(n, (b + 1) * particle_block_size);
+        const std::size_t i_end = std::min(nf, (b + 1) * particle_block_size);
         for (std::size_t i = b * particle_block_size; i < i_end; ++i)
           {
             const std::size_t first   = list.size();
             const std::size_t m_lower = fluid_neighbors<uniform>(i, list);
             const std::size_t middle  = list.size();
+            if (i >= n)
+              {
+                neighbors.set_range(i, static_cast<std::uint32_t>(first),
+                                    static_cast<std::uint32_t>(first + m_lower),
+                                    static_cast<std::uint32_t>(middle),
+                                    static_cast<std::uint32_t>(middle));
+                continue;
+              }
             ghost_neighbors(i, list);
             neighbors.set_range(i, static_cast<std::uint32_t>(first),
                                 static_cast<std::uint32_t>(first + m_lower),
@@ -112,7 +124,54 @@ namespace fsi::sph
         neighbors.block(b).assign(list.begin(), list.end());
       }
     if constexpr (gradients)
-      ghost_gradients<density_gradient>();
+      {
+        if (distributed)
+          receive_halo_gradients<density_gradient>();
+        ghost_gradients<density_gradient>();
+      }
+  }
+
+
+
+  template <bool density_gradient>
+  void
+  Solver::receive_halo_gradients()
+  {
+    // M2 of doc/theory/parallel.md section 4.3: grad rho (delta-SPH) or
+    // grad P and grad v (MUSCL), as the owners computed them.
+    const std::size_t     n = state.particles.n_owned();
+    constexpr std::size_t m = density_gradient ? 2 : 6;
+    std::vector<double>   out(n * m), in;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        double *o = out.data() + i * m;
+        if constexpr (density_gradient)
+          {
+            o[0] = grad_rho[i].x;
+            o[1] = grad_rho[i].y;
+          }
+        else
+          {
+            o[0] = grad_p[i].x;
+            o[1] = grad_p[i].y;
+            o[2] = grad_v[i].xx;
+            o[3] = grad_v[i].xy;
+            o[4] = grad_v[i].yx;
+            o[5] = grad_v[i].yy;
+          }
+      }
+    halo.exchange(*comm, out.data(), m, in);
+    for (std::size_t k = 0; k < halo.size(); ++k)
+      {
+        const double *r = in.data() + k * m;
+        if constexpr (density_gradient)
+          grad_rho[n + k] = Vec2(r[0], r[1]);
+        else
+          {
+            grad_p[n + k] = Vec2(r[0], r[1]);
+            grad_v[n + k] = {r[2], r[3], r[4], r[5]};
+          }
+      }
   }
 
 
@@ -162,7 +221,7 @@ namespace fsi::sph
     // ghosts (they push it back: a particle a sliver beyond is put back at
     // the end of the step, one deeper has crossed the wall); one farther
     // beyond is on the other side of a body.
-    const std::size_t n = state.particles.n_owned();
+    const std::size_t n = n_fluid; // ghosts follow the fluid points
     if (all_x.size() == n)
       return;
     constexpr Real behind      = 0.5;
@@ -278,7 +337,7 @@ namespace fsi::sph
   {
     // The mirrored gradient, with the hydrostatic part of eq. (16) continued
     // instead of mirrored: grad phi_G = M grad phi_i + (I - M) grad phi_hyd.
-    const std::size_t n  = state.particles.n_owned();
+    const std::size_t n  = n_fluid; // ghosts follow the fluid points
     const std::size_t ng = all_x.size() - n;
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t g = 0; g < ng; ++g)
@@ -336,6 +395,7 @@ namespace fsi::sph
     const std::size_t n        = state.particles.n_owned();
     const std::size_t np       = state.panels.n_panels();
     const std::size_t n_blocks = (n + particle_block_size - 1) / particle_block_size;
+    const std::size_t n_held   = held_begin.size() - 1;
     accel.resize(n);
     drho.resize(n);
     own_sums.resize(n);
@@ -345,13 +405,15 @@ namespace fsi::sph
 
     // Symmetric sweep: each fluid pair is evaluated once, by the lower index
     // i (its half list [upper(i), split(i))); the terms of j go into the
-    // buffer of i's block, which covers the particles [b B, mirror_end[b])
-    // (the layout is set with the candidates, update_candidates()). A
-    // particle's sum is then its own terms plus the buffers of the blocks
-    // that reach it, in block order: the same for any number of threads.
-    const auto pass_pairs = [&](const std::size_t b) { pair_pass(pair, b); };
+    // buffer of i's block, which covers the owned particles
+    // [mirror_lo[h], mirror_end[h]) (the layout is set with the candidates,
+    // update_candidates()). A particle's sum is then its own terms plus the
+    // buffers of the blocks that reach it, in block order: the same for any
+    // number of threads, and of ranks (a halo member of a block evaluates
+    // its pairs with the owned particles again, for their sums).
+    const auto pass_pairs = [&](const std::size_t h) { pair_pass(pair, h); };
     const auto pass_sums  = [&](const std::size_t b) { sum_pass(b, first_stage); };
-    times.alongside += run_block_passes(n_blocks, pass_pairs, pass_sums, team_task);
+    times.alongside += run_block_passes(n_held, pass_pairs, n_blocks, pass_sums, team_task);
     reduce_stage_sums(first_stage);
   }
 
@@ -359,24 +421,26 @@ namespace fsi::sph
 
   template <class Pair>
   void
-  Solver::pair_pass(const Pair &pair, const std::size_t b)
+  Solver::pair_pass(const Pair &pair, const std::size_t h)
   {
     const std::size_t n       = state.particles.n_owned();
     const Real        alpha   = prm.alpha_delta;
     const Real        alpha_w = prm.wall_alpha < 0. ? prm.alpha_delta : prm.wall_alpha;
     StageSums        &mine    = thread_sums[static_cast<std::size_t>(omp_get_thread_num())];
-    const std::size_t base    = b * particle_block_size;
-    const std::size_t i_end   = std::min(n, base + particle_block_size);
-    PairSums *const   buffer  = mirror_sums.data() + mirror_offset[b];
-    std::fill(buffer, buffer + (mirror_end[b] - base), PairSums());
-    for (std::size_t i = base; i < i_end; ++i)
+    const std::size_t base    = mirror_lo[h];
+    PairSums *const   buffer  = mirror_sums.data() + mirror_offset[h];
+    std::fill(buffer, buffer + (mirror_end[h] - base), PairSums());
+    for (std::size_t k = held_begin[h]; k < held_begin[h + 1]; ++k)
       {
+        const std::size_t i = held_members[k];
         // Loaded once here: read inside the pair loop they were gathered at
         // every vector of pairs.
-        const ParticleI part_i         = pair.particle_i(i);
-        PairSums        sums           = fluid_pairs(pair, part_i, i, base, buffer, alpha);
-        const Real      boundary_power = ghost_pairs(pair, part_i, i, mine, alpha_w, sums);
-        own_sums[i]                    = sums;
+        const ParticleI part_i = pair.particle_i(i);
+        PairSums        sums   = fluid_pairs(pair, part_i, i, base, buffer, alpha);
+        if (i >= n) // a halo member: its own sums are its owner's
+          continue;
+        const Real boundary_power = ghost_pairs(pair, part_i, i, mine, alpha_w, sums);
+        own_sums[i]               = sums;
         rates_acc[i].body_fluid +=
           stage_weight * (part_i.omega * boundary_power); // eq. (29) / (40)
       }
@@ -427,14 +491,21 @@ namespace fsi::sph
         to_drho[k]        = t.drho_j;
         to_dissipation[k] = t.dissipation_j;
       }
-    for (std::ptrdiff_t k = 0; k < nu; ++k)
-      {
-        PairSums &a = buffer[jb[k] - base];
-        a.fx += to_fx[k];
-        a.fy += to_fy[k];
-        a.drho += to_drho[k];
-        a.dissipation += to_dissipation[k];
-      }
+    const auto push = [&](const std::ptrdiff_t k) {
+      PairSums &a = buffer[jb[k] - base];
+      a.fx += to_fx[k];
+      a.fy += to_fy[k];
+      a.drho += to_drho[k];
+      a.dissipation += to_dissipation[k];
+    };
+    const std::size_t n_own = state.particles.n_owned();
+    if (n_fluid == n_own) // one rank, or no halo
+      for (std::ptrdiff_t k = 0; k < nu; ++k)
+        push(k);
+    else
+      for (std::ptrdiff_t k = 0; k < nu; ++k)
+        if (jb[k] < n_own) // a halo particle's terms are its owner's
+          push(k);
     return {fx, fy, drho_i, dissipation};
   }
 
@@ -449,8 +520,8 @@ namespace fsi::sph
     // force of the fluid on the panel, eq. (44). The force and power on a
     // panel are summed over a run of ghosts of that panel, then added to the
     // exact sums: the same numbers for any split of the particles.
-    const std::size_t n              = state.particles.n_owned();
-    Real              boundary_power = 0.; // dE_body/fluid/dt / omega_i
+    const std::size_t n              = n_fluid; // ghosts follow the fluid points
+    Real              boundary_power = 0.;      // dE_body/fluid/dt / omega_i
     int               run_panel      = -1;
     Vec2              run_force;
     Real              run_power = 0.;
@@ -531,10 +602,10 @@ namespace fsi::sph
     for (std::size_t i = base; i < i_end; ++i)
       {
         PairSums s = own_sums[i];
-        for (std::size_t c = mirror_first_block[b]; c <= b; ++c)
-          if (i < mirror_end[c])
+        for (std::size_t q = sum_begin[b]; q < sum_begin[b + 1]; ++q)
+          if (const std::size_t h = sum_blocks[q]; mirror_lo[h] <= i && i < mirror_end[h])
             {
-              const PairSums &a = mirror_sums[mirror_offset[c] + (i - c * particle_block_size)];
+              const PairSums &a = mirror_sums[mirror_offset[h] + (i - mirror_lo[h])];
               s.fx += a.fx;
               s.fy += a.fy;
               s.drho += a.drho;

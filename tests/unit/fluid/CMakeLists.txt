@@ -7,6 +7,7 @@ add_executable(test_fluid
   test_communicator.cc
   test_decomposition.cc
   test_determinism.cc
+  test_distributed.cc
   test_energy.cc
   test_equation_of_state.cc
   test_exact_sum.cc
