@@ -89,7 +89,7 @@ namespace fsi::sph
     // For each other rank: the cells next to one of its cells, and the
     // owned particles in them.
     send_index.assign(n_ranks, {});
-    std::vector<std::uint8_t> near(n_cells, 0);
+    near.assign(n_ranks, {});
     for (unsigned int p = 0; p < n_ranks; ++p)
       {
         if (p == me)
@@ -97,17 +97,18 @@ namespace fsi::sph
         const std::vector<std::uint32_t> theirs = from_bytes<std::uint32_t>(received[p]);
         if (theirs.empty())
           continue;
-        std::fill(near.begin(), near.end(), 0);
+        std::vector<std::uint8_t> &near_p = near[p];
+        near_p.assign(n_cells, 0);
         for (const std::uint32_t c : theirs)
           {
             const int cx = static_cast<int>(c % global_grid.n_x);
             const int cy = static_cast<int>(c / global_grid.n_x);
             for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, global_grid.n_y - 1); ++jy)
               for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, global_grid.n_x - 1); ++jx)
-                near[static_cast<std::size_t>(jy) * global_grid.n_x + jx] = 1;
+                near_p[static_cast<std::size_t>(jy) * global_grid.n_x + jx] = 1;
           }
         for (std::size_t i = 0; i < n; ++i)
-          if (near[cell[i]])
+          if (near_p[cell[i]])
             send_index[p].push_back(static_cast<std::uint32_t>(i));
       }
 
@@ -141,6 +142,25 @@ namespace fsi::sph
         halo_gid[e] = g;
         place[s][k] = static_cast<std::uint32_t>(e);
       }
+  }
+
+
+
+  std::vector<std::vector<std::uint32_t>>
+  Halo::near_ranks(const std::vector<Vec2> &x, const std::size_t n) const
+  {
+    CellList probe; // for cell_index() on the global grid only
+    probe.origin = global_grid.origin;
+    probe.size   = global_grid.size;
+    probe.n_x    = global_grid.n_x;
+    probe.n_y    = global_grid.n_y;
+    std::vector<std::vector<std::uint32_t>> out(near.size());
+    for (std::size_t p = 0; p < near.size(); ++p)
+      if (!near[p].empty())
+        for (std::size_t i = 0; i < n; ++i)
+          if (near[p][probe.cell_index(x[i])])
+            out[p].push_back(static_cast<std::uint32_t>(i));
+    return out;
   }
 
 

@@ -70,6 +70,18 @@ namespace fsi::sph
       return halo_gid;
     }
 
+    /**
+     * For each rank p (none for this one), the indices (ascending) of the
+     * points @p x [0, n) in a cell in or next to one of p's cells at the
+     * build: the points p may need, e.g. this rank's wall ghosts (section
+     * 4.5). While the candidates hold, p's particles have moved by less
+     * than half the skin since the build, so a point within R_max of one of
+     * them is in such a cell (points beyond the grid count in its border
+     * cells, a superset).
+     */
+    std::vector<std::vector<std::uint32_t>>
+    near_ranks(const std::vector<Vec2> &x, std::size_t n) const;
+
     /** The number of (particle, rank) pairs this rank sends per exchange. */
     std::size_t
     n_sent() const;
@@ -85,6 +97,7 @@ namespace fsi::sph
 
   private:
     CellList::Grid                          global_grid;
+    std::vector<std::vector<std::uint8_t>>  near;       ///< per rank: cells next to its cells
     std::vector<std::vector<std::uint32_t>> send_index; ///< per rank: owned indices, ascending
     std::vector<std::vector<std::uint32_t>> place;      ///< per rank: halo entry of each received
     std::vector<std::uint32_t>              halo_gid;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -487,9 +488,6 @@ namespace fsi::sph
     if (radius_min != radius_max)
       throw RuntimeError(
         "resolution zones cannot run on several ranks yet (issue 18, plan step 4)");
-    if (state.panels.n_panels() > 0)
-      throw RuntimeError("walls and panels cannot run on several ranks yet (issue 18, plan step 4: "
-                         "the ghost records)");
     // Every rank has generated and sorted every particle, so the gids and
     // the boxes are the same on all; each keeps its box's particles.
     const std::size_t   n = state.particles.n_owned();
@@ -503,6 +501,112 @@ namespace fsi::sph
     owned_gid.assign(mine.begin(), mine.end());
     distributed      = true;
     candidates_valid = false;
+  }
+
+
+
+  void
+  Solver::exchange_ghosts()
+  {
+    // The ghost grid of one rank: over every rank's ghosts (A2).
+    const unsigned int n_ranks = comm->size(), me = comm->rank();
+    const std::size_t  ng = ghost.size();
+    Vec2               lo, hi;
+    CellList::bounding_box(ghost.position, ng, lo, hi);
+    double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
+    comm->max(box, 4);
+    lo = Vec2(-box[0], -box[1]);
+    hi = Vec2(box[2], box[3]);
+    if (!(lo.x <= hi.x)) // no ghost anywhere
+      lo = hi = Vec2();
+    ghost_grid = CellList::grid_over(lo, hi, radius_max);
+
+    // Ghost records (section 4.5) to the ranks near them: x, v, P, rho,
+    // omega, R, the panels, the wall parts of v, the mother's gid.
+    constexpr std::size_t m = 15;
+    ghost_send              = halo.near_ranks(ghost.position, ng);
+    ghost_send.resize(n_ranks);
+    std::vector<std::vector<std::uint8_t>> to_send(n_ranks), received;
+    for (unsigned int p = 0; p < n_ranks; ++p)
+      {
+        std::vector<double> rec;
+        rec.reserve(ghost_send[p].size() * m);
+        for (const std::uint32_t g : ghost_send[p])
+          rec.insert(rec.end(),
+                     {ghost.position[g].x, ghost.position[g].y, ghost.velocity[g].x,
+                      ghost.velocity[g].y, ghost.pressure[g], ghost.density[g], ghost.volume[g],
+                      ghost.radius[g], double(ghost.panel_a[g]), double(ghost.panel_b[g]),
+                      ghost.wall_a[g].x, ghost.wall_a[g].y, ghost.wall_b[g].x, ghost.wall_b[g].y,
+                      double(owned_gid[ghost.mother[g]])});
+        to_send[p].resize(rec.size() * sizeof(double));
+        if (!rec.empty())
+          std::memcpy(to_send[p].data(), rec.data(), to_send[p].size());
+      }
+    comm->exchange(to_send, received);
+
+    // Merged by mother gid; a mother's ghosts all come from its owner, in
+    // the order it pushed them: one rank's ghost order.
+    std::vector<std::vector<double>> records(n_ranks);
+    struct Entry
+    {
+      std::uint32_t mother_gid, k, source;
+    };
+    std::vector<Entry> entries;
+    for (std::uint32_t g = 0; g < ng; ++g)
+      entries.push_back({owned_gid[ghost.mother[g]], g, me});
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      {
+        records[s].resize(received[s].size() / sizeof(double));
+        if (!records[s].empty())
+          std::memcpy(records[s].data(), received[s].data(), received[s].size());
+        for (std::uint32_t k = 0; k * m < records[s].size(); ++k)
+          entries.push_back({static_cast<std::uint32_t>(records[s][k * m + 14]), k, s});
+      }
+    std::sort(entries.begin(), entries.end(), [](const Entry &a, const Entry &b) {
+      return a.mother_gid != b.mother_gid ? a.mother_gid < b.mother_gid : a.k < b.k;
+    });
+    GhostSet merged;
+    merged.resize(entries.size());
+    own_ghost_at.assign(ng, 0);
+    ghost_received_at.assign(n_ranks, {});
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      ghost_received_at[s].resize(records[s].size() / m);
+    for (std::size_t e = 0; e < entries.size(); ++e)
+      {
+        const Entry &en = entries[e];
+        if (en.source == me)
+          {
+            const std::uint32_t g = en.k;
+            merged.position[e]    = ghost.position[g];
+            merged.velocity[e]    = ghost.velocity[g];
+            merged.pressure[e]    = ghost.pressure[g];
+            merged.density[e]     = ghost.density[g];
+            merged.volume[e]      = ghost.volume[g];
+            merged.radius[e]      = ghost.radius[g];
+            merged.mother[e]      = ghost.mother[g];
+            merged.panel_a[e]     = ghost.panel_a[g];
+            merged.panel_b[e]     = ghost.panel_b[g];
+            merged.mirror[e]      = ghost.mirror[g];
+            merged.wall_a[e]      = ghost.wall_a[g];
+            merged.wall_b[e]      = ghost.wall_b[g];
+            own_ghost_at[g]       = static_cast<std::uint32_t>(e);
+            continue;
+          }
+        const double *r                    = records[en.source].data() + en.k * m;
+        merged.position[e]                 = Vec2(r[0], r[1]);
+        merged.velocity[e]                 = Vec2(r[2], r[3]);
+        merged.pressure[e]                 = r[4];
+        merged.density[e]                  = r[5];
+        merged.volume[e]                   = r[6];
+        merged.radius[e]                   = r[7];
+        merged.panel_a[e]                  = static_cast<std::int32_t>(r[8]);
+        merged.panel_b[e]                  = static_cast<std::int32_t>(r[9]);
+        merged.wall_a[e]                   = Vec2(r[10], r[11]);
+        merged.wall_b[e]                   = Vec2(r[12], r[13]);
+        merged.mother[e]                   = foreign_mother;
+        ghost_received_at[en.source][en.k] = static_cast<std::uint32_t>(e);
+      }
+    std::swap(ghost, merged);
   }
 
 
@@ -897,6 +1001,8 @@ namespace fsi::sph
         comm->sum(pressure_sum.data(), pressure_sum.size());
         comm->sum(pressure_count.data(), pressure_count.size());
       }
+    if (distributed)
+      exchange_ghosts();
     all_x.insert(all_x.end(), ghost.position.begin(), ghost.position.end());
     all_v.insert(all_v.end(), ghost.velocity.begin(), ghost.velocity.end());
     all_rho.insert(all_rho.end(), ghost.density.begin(), ghost.density.end());
@@ -936,7 +1042,9 @@ namespace fsi::sph
 
     // The ghosts in cells of size max R_i (mixed radii).
     const std::size_t ng = ghost.size();
-    if (radius_min == radius_max)
+    if (distributed)
+      ghost_cells.build_on(ghost_grid, ghost.position, ng, 1);
+    else if (radius_min == radius_max)
       ghost_cells.build(ghost.position, ng, radius_max, 64 * (n + ng) + 1000000, 1);
     else
       ghost_cells.build_graded(ghost.position, ghost.radius, ng, radius_min,

@@ -488,6 +488,12 @@ namespace fsi::sph
     void
     receive_halo();
 
+    /** Several ranks: this rank's ghosts to the ranks near them and theirs
+     * here, merged in mother-gid order (section 4.5); the ghost grid over
+     * every rank's ghosts. */
+    void
+    exchange_ghosts();
+
     /** Several ranks: the halo's gradients from their owners (M2). */
     template <bool density_gradient>
     void
@@ -554,6 +560,14 @@ namespace fsi::sph
     std::vector<std::uint32_t> owned_gid, point_gid;
     Halo                       halo;
     std::size_t                n_fluid = 0;
+    // Several ranks, the stage's ghosts: the grid over every rank's, which
+    // of this rank's go to each rank (indices among them), where this
+    // rank's and the received ones are in the merged set. A received
+    // ghost's mother is foreign_mother.
+    CellList::Grid                          ghost_grid;
+    std::vector<std::vector<std::uint32_t>> ghost_send, ghost_received_at;
+    std::vector<std::uint32_t>              own_ghost_at;
+    static constexpr ParticleIndex          foreign_mother = ~ParticleIndex(0);
 
     // Symmetric interaction sweep (solver_sweeps.cc). The held blocks: the
     // blocks of particle_block_size gids with a member among the fluid

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <utility>
@@ -342,10 +343,12 @@ namespace fsi::sph
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t g = 0; g < ng; ++g)
       {
-        const ParticleIndex i     = ghost.mother[g];
-        const Mat2         &M     = ghost.mirror[g];
-        const Mat2          IM    = {1. - M.xx, -M.xy, -M.yx, 1. - M.yy};
-        const Vec2          hyd_p = all_rho[i] * prm.gravity; // grad P of hydrostatics
+        const ParticleIndex i = ghost.mother[g];
+        if (i == foreign_mother) // another rank's: its owner sends it below
+          continue;
+        const Mat2 &M     = ghost.mirror[g];
+        const Mat2  IM    = {1. - M.xx, -M.xy, -M.yx, 1. - M.yy};
+        const Vec2  hyd_p = all_rho[i] * prm.gravity; // grad P of hydrostatics
         if constexpr (density_gradient)
           {
             const Real c    = eos.sound_speed(all_rho[i]);
@@ -357,6 +360,44 @@ namespace fsi::sph
             grad_v[n + g] = M * grad_v[i] * transpose(M);
           }
       }
+    if (!distributed)
+      return;
+    // The gradients of the ghosts sent with the records, from their
+    // mothers' owner (M2 of section 4.5).
+    constexpr std::size_t                  m       = density_gradient ? 2 : 6;
+    const unsigned int                     n_ranks = comm->size();
+    std::vector<std::vector<std::uint8_t>> to_send(n_ranks), received;
+    for (unsigned int p = 0; p < n_ranks; ++p)
+      {
+        std::vector<double> out;
+        for (const std::uint32_t k : ghost_send[p])
+          {
+            const std::size_t j = n + own_ghost_at[k];
+            if constexpr (density_gradient)
+              out.insert(out.end(), {grad_rho[j].x, grad_rho[j].y});
+            else
+              out.insert(out.end(), {grad_p[j].x, grad_p[j].y, grad_v[j].xx, grad_v[j].xy,
+                                     grad_v[j].yx, grad_v[j].yy});
+          }
+        to_send[p].resize(out.size() * sizeof(double));
+        if (!out.empty())
+          std::memcpy(to_send[p].data(), out.data(), to_send[p].size());
+      }
+    comm->exchange(to_send, received);
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      for (std::size_t k = 0; k < ghost_received_at[s].size(); ++k)
+        {
+          double r[6];
+          std::memcpy(r, received[s].data() + k * m * sizeof(double), m * sizeof(double));
+          const std::size_t j = n + ghost_received_at[s][k];
+          if constexpr (density_gradient)
+            grad_rho[j] = Vec2(r[0], r[1]);
+          else
+            {
+              grad_p[j] = Vec2(r[0], r[1]);
+              grad_v[j] = {r[2], r[3], r[4], r[5]};
+            }
+        }
   }
 
 

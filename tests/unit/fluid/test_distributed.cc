@@ -41,13 +41,33 @@ namespace
     std::map<std::uint32_t, Bits> particles;
   };
 
-  /** A dam-break column collapsing in free space (no walls yet: the ghost
-   * records of plan step 4 are not built), 24 x 48 particles, no reorder. */
+  /** A dam-break column collapsing in free space, 24 x 48 particles, no
+   * reorder (plan step 5). */
   Parameters
   free_column(const std::string &scheme)
   {
     Parameters p       = test::dam_break(scheme, 0.146, 24);
     p.walls            = {};
+    p.reorder_interval = 1000000;
+    return p;
+  }
+
+  /** The dam break in its tank: the boxes' edges cross the floor, the left
+   * wall and the corner, and the ghosts of one rank's particles are seen
+   * by another's. */
+  Parameters
+  dam_break_in_tank(const std::string &scheme)
+  {
+    Parameters p       = test::dam_break(scheme, 0.146, 24);
+    p.reorder_interval = 1000000;
+    return p;
+  }
+
+  /** The Table-2 water column at rest in its tank (2.5 mm: 40 x 56). */
+  Parameters
+  hydrostatic_tank()
+  {
+    Parameters p       = test::hydrostatic_column("Riemann", 0.0025);
     p.reorder_interval = 1000000;
     return p;
   }
@@ -100,39 +120,61 @@ namespace
       n_different += !(many.particles.at(id) == bits);
     EXPECT_EQ(n_different, 0u) << "of " << one.particles.size() << " particles";
   }
+
+  /** One rank, then K = 2, 3, 4 virtual ranks, compared. */
+  void
+  compare_ranks(const Parameters &p, const int n_steps, const Real v_min)
+  {
+    RunResult  one;
+    std::mutex m;
+    {
+      Solver s(p);
+      take_steps(s, n_steps, one, m, true);
+    }
+    EXPECT_GT(one.history.back().v_max, v_min); // the flow has moved
+    for (unsigned int K = 2; K <= 4; ++K)
+      {
+        SCOPED_TRACE("K = " + std::to_string(K));
+        RunResult many;
+        ThreadCommunicator::run(K, [&](Communicator &comm) {
+          Solver s(p, &comm);
+          take_steps(s, n_steps, many, m, comm.rank() == 0);
+        });
+        expect_same_bits(one, many);
+      }
+  }
 } // namespace
 
 TEST(Distributed, TwoThreeAndFourRanksTakeTheStepsOfOneBitForBit)
 {
-  constexpr int n_steps = 120;
   for (const std::string scheme : {"Riemann", "delta-SPH"})
     {
       SCOPED_TRACE(scheme);
-      RunResult  one;
-      std::mutex m;
-      {
-        Solver s(free_column(scheme));
-        take_steps(s, n_steps, one, m, true);
-      }
-      // The flow has moved: the column spreads and falls.
-      EXPECT_GT(one.history.back().v_max, 0.25);
-      for (unsigned int K = 2; K <= 4; ++K)
-        {
-          SCOPED_TRACE("K = " + std::to_string(K));
-          RunResult many;
-          ThreadCommunicator::run(K, [&](Communicator &comm) {
-            Solver s(free_column(scheme), &comm);
-            take_steps(s, n_steps, many, m, comm.rank() == 0);
-          });
-          expect_same_bits(one, many);
-        }
+      compare_ranks(free_column(scheme), 120, 0.25); // the column spreads and falls
     }
+}
+
+TEST(Distributed, WallGhostsAcrossTheBoxesGiveTheStepsOfOneRank)
+{
+  // Ghost records (section 4.5): mirrored by the owner of the mother, sent
+  // to the ranks near them, merged in mother-gid order, their gradients
+  // from the mother's owner; the ghost grid over every rank's ghosts.
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      SCOPED_TRACE(scheme);
+      compare_ranks(dam_break_in_tank(scheme), 150, 0.3);
+    }
+  SCOPED_TRACE("hydrostatic tank");
+  compare_ranks(hydrostatic_tank(), 150, 0.);
 }
 
 TEST(Distributed, WhatIsNotBuiltYetStopsWithAMessage)
 {
   ThreadCommunicator::run(2, [&](Communicator &comm) {
-    Solver walls(test::dam_break("Riemann"), &comm); // walls: ghost records to come
-    EXPECT_THROW(walls.initialize(), RuntimeError);
+    Solver s(test::dam_break("Riemann"), &comm); // reorders every 10 steps
+    s.initialize();
+    for (int k = 0; k < 9; ++k)
+      s.step(s.stable_time_step());
+    EXPECT_THROW(s.step(s.stable_time_step()), RuntimeError); // the reorder: plan step 5
   });
 }
