@@ -147,8 +147,6 @@ namespace fsi::sph
     state.n_pairs = 0;
     times         = PhaseTimes();
     reorder_particles();
-    if (comm->size() > 1)
-      distribute();
     for (auto &group : state.loads)
       std::fill(group.begin(), group.end(), PanelLoad());
     const Diagnostics d = diagnostics();
@@ -237,9 +235,11 @@ namespace fsi::sph
     // Stable counting sort by cell (cell size R_min, = R_max without
     // resolution zones): neighbours end up close in memory. Deterministic,
     // hence thread-count independent.
+    // Several ranks: every rank gathers every particle in gid order, sorts
+    // them as one rank does and keeps its box's (a replicated reorder, plan
+    // step 5 of doc/theory/parallel.md: O(N) per rank at each reorder).
     if (distributed)
-      throw RuntimeError("the particles cannot be reordered on several ranks yet (issue 18, plan "
-                         "step 5); set Fluid/Reorder interval beyond the run's steps");
+      gather_particles();
     CellList          sort_cells;
     const std::size_t n = state.particles.n_owned();
     naming_the_escapee(state.particles.id, state.particles.position, n, [&]() {
@@ -247,6 +247,8 @@ namespace fsi::sph
     });
     state.particles.reorder(sort_cells.sorted);
     candidates_valid = false; // indices changed
+    if (comm->size() > 1)
+      distribute();
   }
 
 
@@ -501,6 +503,55 @@ namespace fsi::sph
     owned_gid.assign(mine.begin(), mine.end());
     distributed      = true;
     candidates_valid = false;
+  }
+
+
+
+  void
+  Solver::gather_particles()
+  {
+    // Every rank's particles to every rank: x, v, rho, P, omega, m, R, id,
+    // gid; merged in gid order, the storage order of one rank.
+    constexpr std::size_t m  = 11;
+    const auto           &ps = state.particles;
+    const std::size_t     n  = ps.n_owned();
+    std::vector<double>   out;
+    out.reserve(n * m);
+    for (std::size_t i = 0; i < n; ++i)
+      out.insert(out.end(), {ps.position[i].x, ps.position[i].y, ps.velocity[i].x, ps.velocity[i].y,
+                             ps.density[i], ps.pressure[i], ps.volume[i], ps.mass[i], ps.radius[i],
+                             double(ps.id[i]), double(owned_gid[i])});
+    std::vector<std::vector<std::uint8_t>> to_send(comm->size()), received;
+    for (auto &b : to_send)
+      {
+        b.resize(out.size() * sizeof(double));
+        if (!out.empty())
+          std::memcpy(b.data(), out.data(), b.size());
+      }
+    comm->exchange(to_send, received);
+    std::vector<double> all;
+    for (const auto &b : received)
+      {
+        const std::size_t k = all.size();
+        all.resize(k + b.size() / sizeof(double));
+        if (!b.empty())
+          std::memcpy(all.data() + k, b.data(), b.size());
+      }
+    const std::size_t          n_all = all.size() / m;
+    std::vector<std::uint32_t> by_gid(n_all, 0);
+    for (std::size_t k = 0; k < n_all; ++k)
+      by_gid[static_cast<std::size_t>(all[k * m + 10])] = static_cast<std::uint32_t>(k);
+    ParticleSet every;
+    for (const std::uint32_t k : by_gid)
+      {
+        const double *r = all.data() + k * m;
+        every.add_owned(Vec2(r[0], r[1]), Vec2(r[2], r[3]), r[4], r[5], r[7], r[8]);
+        every.volume.back() = r[6];
+        every.id.back()     = static_cast<std::uint32_t>(r[9]);
+      }
+    state.particles = std::move(every);
+    owned_gid.clear();
+    distributed = false;
   }
 
 

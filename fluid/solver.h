@@ -483,6 +483,11 @@ namespace fsi::sph
     void
     distribute();
 
+    /** Several ranks: every rank's particles on every rank, in gid order
+     * (for the replicated reorder). */
+    void
+    gather_particles();
+
     /** Several ranks: the halo's fields from their owners (M1), appended
      * to the stage arrays of the owned particles. */
     void

@@ -168,13 +168,22 @@ TEST(Distributed, WallGhostsAcrossTheBoxesGiveTheStepsOfOneRank)
   compare_ranks(hydrostatic_tank(), 150, 0.);
 }
 
+TEST(Distributed, ReordersAndNewBoxesEveryTenStepsKeepTheBitsOfOneRank)
+{
+  // Plan step 5, replicated: at every reorder each rank gathers every
+  // particle, sorts them as one rank does (the new gids) and keeps the
+  // particles of new RCB boxes of the current positions (they migrate).
+  Parameters p       = test::dam_break("Riemann", 0.146, 24);
+  p.reorder_interval = 10;
+  compare_ranks(p, 150, 0.3);
+}
+
 TEST(Distributed, WhatIsNotBuiltYetStopsWithAMessage)
 {
   ThreadCommunicator::run(2, [&](Communicator &comm) {
-    Solver s(test::dam_break("Riemann"), &comm); // reorders every 10 steps
-    s.initialize();
-    for (int k = 0; k < 9; ++k)
-      s.step(s.stable_time_step());
-    EXPECT_THROW(s.step(s.stable_time_step()), RuntimeError); // the reorder: plan step 5
+    Parameters p       = test::dam_break("Riemann", 0.146, 20);
+    p.resolution_zones = {{{{0., 0.}, {0.3, 0.15}}, p.particle_spacing / 2.}};
+    Solver s(p, &comm); // resolution zones: the graded halo is to come
+    EXPECT_THROW(s.initialize(), RuntimeError);
   });
 }
