@@ -42,6 +42,7 @@ endif()
 add_subdirectory(unit/structure)
 add_subdirectory(unit/coupling)
 add_subdirectory(unit/app)
+add_subdirectory(mpi)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/validation/structure/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/validation/fluid/tests.cmake)
