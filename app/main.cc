@@ -194,8 +194,9 @@ main(int argc, char **argv)
           // Every rank would run the whole case into the same files.
           if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
             std::cerr << "fsi: error: started on " << n_ranks
-                      << " MPI ranks, but the domain decomposition is not built yet (issue 18): "
-                         "run one rank, with OpenMP threads (OMP_NUM_THREADS)\n";
+                      << " MPI ranks, but the driver does not run on several ranks yet (issue "
+                         "18; the SPH solver does: ctest -L mpi): run one rank, with OpenMP "
+                         "threads (OMP_NUM_THREADS)\n";
           return 2;
         }
       try

@@ -80,15 +80,16 @@ fsi_add_input_error_test(NAME input_error.app.set_without_equals PRM input_error
 
 # Under mpirun (label mpi): one rank runs as without it, and a bad input is
 # the same one line, exit 2; two ranks are refused with one line, printed by
-# rank 0 only, until the domain decomposition exists (issue 18), instead of
-# each rank running the whole case into the same files.
+# rank 0 only, until the driver runs on several ranks (issue 18; the SPH
+# solver does, tests/mpi), instead of each rank running the whole case into
+# the same files.
 find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
 if(FSI_MPIEXEC)
   fsi_add_input_error_test(NAME input_error.mpi.bad_input_one_rank PRM input_errors/valid_base.prm
     REGEX "--set 'Structure/Material/Density=-1': the value '-1' does not match the allowed pattern"
     ARGS --launcher "${FSI_MPIEXEC} -q -np 1" -- --set "Structure/Material/Density=-1")
   fsi_add_input_error_test(NAME input_error.mpi.two_ranks_refused PRM input_errors/valid_base.prm
-    REGEX "started on 2 MPI ranks, but the domain decomposition is not built yet \\(issue 18\\)"
+    REGEX "started on 2 MPI ranks, but the driver does not run on several ranks yet \\(issue 18; the SPH solver does: ctest -L mpi\\)"
     ARGS --launcher "${FSI_MPIEXEC} -q --oversubscribe -np 2")
   set_tests_properties(input_error.mpi.bad_input_one_rank input_error.mpi.two_ranks_refused
     PROPERTIES LABELS "input_error;app;mpi"
