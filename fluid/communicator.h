@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace fsi::sph
@@ -88,6 +89,30 @@ namespace fsi::sph
       return s.value();
     }
   };
+
+
+
+  /** The bytes of @p values, for Communicator::exchange(). */
+  template <class T>
+  std::vector<std::uint8_t>
+  to_bytes(const std::vector<T> &values)
+  {
+    std::vector<std::uint8_t> bytes(values.size() * sizeof(T));
+    if (!values.empty())
+      std::memcpy(bytes.data(), values.data(), bytes.size());
+    return bytes;
+  }
+
+  /** The values whose bytes to_bytes() gave. */
+  template <class T>
+  std::vector<T>
+  from_bytes(const std::vector<std::uint8_t> &bytes)
+  {
+    std::vector<T> values(bytes.size() / sizeof(T));
+    if (!values.empty())
+      std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
+    return values;
+  }
 
 
 

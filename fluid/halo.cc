@@ -15,31 +15,6 @@
 
 namespace fsi::sph
 {
-  namespace
-  {
-    template <class T>
-    std::vector<std::uint8_t>
-    to_bytes(const std::vector<T> &values)
-    {
-      std::vector<std::uint8_t> bytes(values.size() * sizeof(T));
-      if (!values.empty())
-        std::memcpy(bytes.data(), values.data(), bytes.size());
-      return bytes;
-    }
-
-    template <class T>
-    std::vector<T>
-    from_bytes(const std::vector<std::uint8_t> &bytes)
-    {
-      std::vector<T> values(bytes.size() / sizeof(T));
-      if (!values.empty())
-        std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
-      return values;
-    }
-  } // namespace
-
-
-
   void
   Halo::build(Communicator &comm, const std::vector<Vec2> &x, const std::vector<std::uint32_t> &gid,
               const Real cell_size, const std::size_t max_cells)

@@ -521,21 +521,13 @@ namespace fsi::sph
       out.insert(out.end(), {ps.position[i].x, ps.position[i].y, ps.velocity[i].x, ps.velocity[i].y,
                              ps.density[i], ps.pressure[i], ps.volume[i], ps.mass[i], ps.radius[i],
                              double(ps.id[i]), double(owned_gid[i])});
-    std::vector<std::vector<std::uint8_t>> to_send(comm->size()), received;
-    for (auto &b : to_send)
-      {
-        b.resize(out.size() * sizeof(double));
-        if (!out.empty())
-          std::memcpy(b.data(), out.data(), b.size());
-      }
+    std::vector<std::vector<std::uint8_t>> to_send(comm->size(), to_bytes(out)), received;
     comm->exchange(to_send, received);
     std::vector<double> all;
     for (const auto &b : received)
       {
-        const std::size_t k = all.size();
-        all.resize(k + b.size() / sizeof(double));
-        if (!b.empty())
-          std::memcpy(all.data() + k, b.data(), b.size());
+        const std::vector<double> part = from_bytes<double>(b);
+        all.insert(all.end(), part.begin(), part.end());
       }
     const std::size_t          n_all = all.size() / m;
     std::vector<std::uint32_t> by_gid(n_all, 0);
@@ -589,9 +581,7 @@ namespace fsi::sph
                       ghost.radius[g], double(ghost.panel_a[g]), double(ghost.panel_b[g]),
                       ghost.wall_a[g].x, ghost.wall_a[g].y, ghost.wall_b[g].x, ghost.wall_b[g].y,
                       double(owned_gid[ghost.mother[g]])});
-        to_send[p].resize(rec.size() * sizeof(double));
-        if (!rec.empty())
-          std::memcpy(to_send[p].data(), rec.data(), to_send[p].size());
+        to_send[p] = to_bytes(rec);
       }
     comm->exchange(to_send, received);
 
@@ -607,9 +597,7 @@ namespace fsi::sph
       entries.push_back({owned_gid[ghost.mother[g]], g, me});
     for (unsigned int s = 0; s < n_ranks; ++s)
       {
-        records[s].resize(received[s].size() / sizeof(double));
-        if (!records[s].empty())
-          std::memcpy(records[s].data(), received[s].data(), received[s].size());
+        records[s] = from_bytes<double>(received[s]);
         for (std::uint32_t k = 0; k * m < records[s].size(); ++k)
           entries.push_back({static_cast<std::uint32_t>(records[s][k * m + 14]), k, s});
       }

@@ -379,9 +379,7 @@ namespace fsi::sph
               out.insert(out.end(), {grad_p[j].x, grad_p[j].y, grad_v[j].xx, grad_v[j].xy,
                                      grad_v[j].yx, grad_v[j].yy});
           }
-        to_send[p].resize(out.size() * sizeof(double));
-        if (!out.empty())
-          std::memcpy(to_send[p].data(), out.data(), to_send[p].size());
+        to_send[p] = to_bytes(out);
       }
     comm->exchange(to_send, received);
     for (unsigned int s = 0; s < n_ranks; ++s)
