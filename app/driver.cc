@@ -28,10 +28,15 @@ namespace fsi::app
 
   namespace
   {
-    /** A failure of a solver during a step (the run stops with what it has). */
+    /** A failure of a solver during a step (the run stops with what it has).
+     * On several ranks only a failure that every rank has (SharedRuntimeError)
+     * is one: the ranks write the last state together; any other failure
+     * stops the MPI job (main.cc). */
     bool
-    is_solver_failure(const std::exception &e)
+    is_solver_failure(const std::exception &e, const unsigned int n_ranks)
     {
+      if (n_ranks > 1)
+        return dynamic_cast<const sph::SharedRuntimeError *>(&e) != nullptr;
       return dynamic_cast<const structure::NewtonFailure *>(&e) != nullptr ||
              dynamic_cast<const sph::RuntimeError *>(&e) != nullptr ||
              dynamic_cast<const coupling::PanelCrossing *>(&e) != nullptr;
@@ -62,9 +67,13 @@ namespace fsi::app
 
 
 
-  Driver::Driver(const RunParameters &parameters, std::ostream &log)
+  Driver::Driver(const RunParameters &parameters, std::ostream &log,
+                 sph::Communicator *communicator)
     : prm(parameters)
     , log(log)
+    , comm(communicator)
+    , rank(communicator ? communicator->rank() : 0)
+    , n_ranks(communicator ? communicator->size() : 1)
     , timer(log, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
   {
     dealii::TimerOutput::Scope section(timer, "setup");
@@ -85,7 +94,7 @@ namespace fsi::app
       {
         try
           {
-            fluid = std::make_unique<sph::Solver>(parameters.fluid);
+            fluid = std::make_unique<sph::Solver>(parameters.fluid, comm);
           }
         catch (const sph::InputError &e)
           {
@@ -188,7 +197,7 @@ namespace fsi::app
     if (solid)
       solid->write_output(prm.output.directory, n_field_outputs, solid_pvd);
     if (fluid)
-      write_particles(*fluid, prm.output.directory, n_field_outputs, fluid_pvd);
+      write_particles(*fluid, prm.output.directory, n_field_outputs, fluid_pvd, rank, n_ranks);
     ++n_field_outputs;
   }
 
@@ -214,7 +223,7 @@ namespace fsi::app
       }
     catch (const std::exception &e)
       {
-        if (is_solver_failure(e))
+        if (is_solver_failure(e, n_ranks))
           {
             if (fluid)
               fluid->restore_state(*fluid_before);
@@ -303,8 +312,13 @@ namespace fsi::app
     if (fluid)
       {
         fluid->initialize();
-        log << "Fluid: " << fluid->particles().n_owned() << " particles, scheme "
-            << prm.fluid.scheme << ", dt = " << fluid->stable_time_step() << " s\n";
+        const std::size_t n_particles =
+          n_ranks > 1 ? fluid->diagnostics().n_particles : fluid->particles().n_owned();
+        log << "Fluid: " << n_particles << " particles";
+        if (n_ranks > 1)
+          log << " on " << n_ranks << " MPI ranks (" << fluid->particles().n_owned()
+              << " on rank 0)";
+        log << ", scheme " << prm.fluid.scheme << ", dt = " << fluid->stable_time_step() << " s\n";
         if (!prm.fluid.resolution_zones.empty())
           {
             // Particles per resolution level (the spacing is R / (R/dx)).
@@ -318,6 +332,8 @@ namespace fsi::app
             log << "\n";
           }
       }
+    if (n_ranks > 1)
+      log << "Checkpoints: not written on several MPI ranks yet (issue 18)\n";
     if (coupler)
       {
         coupler->initialize();
@@ -380,9 +396,11 @@ namespace fsi::app
     if (resume)
       return restore(*resume, due, history);
     // A fresh run: the checkpoints of an earlier one would be taken for its own.
-    for (const auto &old : list_checkpoints(prm.output.directory))
-      std::remove(old.c_str());
-    history = std::make_unique<History>(prm.output.directory);
+    if (rank == 0)
+      for (const auto &old : list_checkpoints(prm.output.directory))
+        std::remove(old.c_str());
+    history = rank == 0 ? std::make_unique<History>(prm.output.directory)
+                        : std::make_unique<History>(History::NoFiles{});
     record(*history);
     write_fields();
     return {0., fluid ? fluid->stable_time_step() : prm.simulation.time_step, 0};
@@ -410,7 +428,8 @@ namespace fsi::app
       return {time_control.get_current_time(), time_control.get_next_step_size(),
               start.step + time_control.get_step_number()};
     };
-    while (!time_control.is_at_end() && !interrupt_requested)
+    int stop = 0;
+    while (!time_control.is_at_end() && (stop = stop_signal()) == 0)
       {
         if (fluid)
           time_control.set_desired_next_step_size(fluid->stable_time_step());
@@ -421,7 +440,7 @@ namespace fsi::app
           }
         catch (const std::exception &e)
           {
-            if (!is_solver_failure(e))
+            if (!is_solver_failure(e, n_ranks))
               throw;
             // The solvers are back at the last good state: write it (and a
             // checkpoint of it), then stop.
@@ -447,7 +466,8 @@ namespace fsi::app
         }
         if (coupler)
           check_stability(*history, loop_state(), due, progress.elapsed());
-        progress.update(static_cast<unsigned int>(loop_state().step), t);
+        if (rank == 0)
+          progress.update(static_cast<unsigned int>(loop_state().step), t);
       }
     // Interrupted (SIGINT, SIGTERM): a checkpoint, then what was reached
     // (after the checkpoint: a restart cuts it off again).
@@ -461,13 +481,25 @@ namespace fsi::app
           write_fields();
       }
     history->write_hdf5();
-    progress.finish(static_cast<unsigned int>(loop_state().step), time());
+    if (rank == 0)
+      progress.finish(static_cast<unsigned int>(loop_state().step), time());
     timer.print_summary();
     report_counters(static_cast<unsigned int>(loop_state().step), progress.elapsed());
     report_times(progress.elapsed());
     if (!interrupted)
       return 0;
-    return interrupt_requested == SIGTERM ? 143 : 130;
+    return stop == SIGTERM ? 143 : 130;
+  }
+
+
+
+  int
+  Driver::stop_signal() const
+  {
+    const int signal = interrupt_requested;
+    if (n_ranks == 1)
+      return signal;
+    return static_cast<int>(comm->max(static_cast<double>(signal)));
   }
 
 

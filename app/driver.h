@@ -54,8 +54,13 @@ namespace fsi::app
      * Builds the solvers named by Simulation/Solvers and, for a coupled run,
      * sets the solid up and checks the wet boundaries (may throw input
      * errors; writes nothing).
+     *
+     * @p communicator: the MPI ranks of a fluid run (nullptr: one rank).
+     * Every rank runs the loop; rank 0 alone writes the history, the log and
+     * the time series, each rank its piece of the particles.
      */
-    Driver(const RunParameters &parameters, std::ostream &log);
+    Driver(const RunParameters &parameters, std::ostream &log,
+           sph::Communicator *communicator = nullptr);
 
     /**
      * Runs to the end time, writing into the (already created) output
@@ -146,6 +151,10 @@ namespace fsi::app
      * checkpoints removed, the first history row and fields written). */
     LoopState
     begin(const CheckpointData *resume, Schedules &due, std::unique_ptr<History> &history);
+    /** The signal that asked the run to stop (0 if none); on several ranks
+     * the same on every rank (a collective: any rank's signal stops all). */
+    int
+    stop_signal() const;
     /** One line: steps, neighbour list rebuilds, Newton iterations, wall time, memory. */
     void
     report_counters(const unsigned int steps, const double wall) const;
@@ -155,6 +164,9 @@ namespace fsi::app
 
     const RunParameters                         prm;
     std::ostream                               &log;
+    sph::Communicator                          *comm;        ///< nullptr: one rank
+    unsigned int                                rank    = 0; ///< this MPI rank
+    unsigned int                                n_ranks = 1; ///< MPI ranks of the run
     std::unique_ptr<structure::Solid>           solid;
     std::unique_ptr<sph::Solver>                fluid;
     std::unique_ptr<coupling::Coupler>          coupler;

@@ -105,6 +105,8 @@ namespace fsi::app
   void
   Driver::write_checkpoint_now(const History &history, const LoopState &loop, const Schedules &due)
   {
+    if (n_ranks > 1) // not built on several ranks yet (setup() says so in the log)
+      return;
     CheckpointData d;
     d.texts["parameters"] = parameters_text;
     if (fluid)

@@ -56,6 +56,13 @@ namespace fsi::app
 
 
 
+  History::History(NoFiles)
+    : writes(false)
+  {
+  }
+
+
+
   History::Saved
   History::saved() const
   {
@@ -71,7 +78,7 @@ namespace fsi::app
     // synchronization): while unwinding, leave history.h5 as the last
     // write_hdf5() made it (Driver::write_last_state() writes it before a
     // solver failure is thrown).
-    if (std::uncaught_exceptions() > 0)
+    if (std::uncaught_exceptions() > 0 || !writes)
       return;
     try
       {
@@ -97,9 +104,12 @@ namespace fsi::app
             units.push_back(column.unit);
           }
         data.resize(names.size());
-        for (unsigned int i = 0; i < names.size(); ++i)
-          csv << (i ? "," : "") << names[i];
-        csv << '\n' << std::scientific << std::setprecision(10);
+        if (writes)
+          {
+            for (unsigned int i = 0; i < names.size(); ++i)
+              csv << (i ? "," : "") << names[i];
+            csv << '\n' << std::scientific << std::setprecision(10);
+          }
       }
     if (row.size() != names.size())
       throw std::logic_error("History::add_row: " + std::to_string(row.size()) + " values for " +
@@ -110,10 +120,11 @@ namespace fsi::app
                                row[i].name + "' [" + row[i].unit + "], the header says '" +
                                names[i] + "' [" + units[i] + "]");
     for (unsigned int i = 0; i < row.size(); ++i)
-      {
-        csv << (i ? "," : "") << row[i].value;
-        data[i].push_back(row[i].value);
-      }
+      data[i].push_back(row[i].value);
+    if (!writes)
+      return;
+    for (unsigned int i = 0; i < row.size(); ++i)
+      csv << (i ? "," : "") << row[i].value;
     csv << '\n';
     csv.flush();
     csv_bytes = static_cast<std::uintmax_t>(csv.tellp());
@@ -124,6 +135,8 @@ namespace fsi::app
   void
   History::write_hdf5() const
   {
+    if (!writes)
+      return;
     const std::string file = dir + "/history.h5";
     const std::string tmp  = file + ".tmp";
     // deal.II's wrappers check H5Fcreate only with Assert (an abort in a

@@ -44,6 +44,13 @@ namespace fsi::app
      * appended to (throws std::runtime_error if it is shorter). */
     explicit History(const std::string &directory, const Saved *resume = nullptr);
 
+    /** A history that keeps its rows and writes no file (an MPI rank other
+     * than 0: rank 0 writes the files). */
+    struct NoFiles
+    {
+    };
+    explicit History(NoFiles);
+
     /** Where the history stands (every row is flushed). */
     Saved
     saved() const;
@@ -85,7 +92,8 @@ namespace fsi::app
     std::vector<std::string>         units;
     std::vector<std::vector<double>> data; ///< data[column][row]
     std::ofstream                    csv;
-    std::uintmax_t                   csv_bytes = 0; ///< written to history.csv so far
+    std::uintmax_t                   csv_bytes = 0;    ///< written to history.csv so far
+    bool                             writes    = true; ///< false: no file (History(NoFiles))
   };
 } // namespace fsi::app
 

@@ -2,7 +2,8 @@
 /**
  * @file log_stream.h
  * @brief The run's log: buffered until the output directory exists, then
- *        written to log.txt and echoed to the terminal.
+ *        written to log.txt and echoed to the terminal (by rank 0 of an MPI
+ *        run; the other ranks' logs are discarded).
  */
 #ifndef FSI_APP_LOG_STREAM_H
 #define FSI_APP_LOG_STREAM_H
@@ -28,12 +29,22 @@ namespace fsi::app
       attached = true;
     }
 
+    /** From now on, drop what is written (and what was buffered). */
+    void
+    discard()
+    {
+      pending.clear();
+      discarding = true;
+    }
+
   protected:
     int_type
     overflow(int_type c) override
     {
       if (c == traits_type::eof())
         return traits_type::not_eof(c);
+      if (discarding)
+        return c;
       const char ch = traits_type::to_char_type(c);
       if (attached)
         {
@@ -50,7 +61,8 @@ namespace fsi::app
   private:
     std::ofstream out;
     std::string   pending;
-    bool          attached = false;
+    bool          attached   = false;
+    bool          discarding = false;
   };
 
 
@@ -66,6 +78,12 @@ namespace fsi::app
     attach(const std::string &file, const bool append = false)
     {
       buffer.attach(file, append);
+    }
+    /** Drop the log (an MPI rank other than 0). */
+    void
+    discard()
+    {
+      buffer.discard();
     }
 
   private:

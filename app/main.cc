@@ -7,6 +7,14 @@
  *
  * Input errors: one line "fsi: error: FILE:LINE: ..." on stderr, exit 2, and
  * the output directory is neither created nor touched. Runtime failures: exit 1.
+ *
+ * Under mpirun (a fluid case; doc/theory/parallel.md): every rank reads the
+ * case and runs the loop; only rank 0 prints and writes the run's files, so
+ * an input error is one line, printed once, and every rank exits 2. A
+ * failure that the ranks share (a particle that blew up or crossed a wall)
+ * stops them together, with the last state written (exit 3); any other
+ * failure on one rank stops the MPI job (MPI_Abort) with a line naming the
+ * rank.
  */
 #include "app/case_input.h"
 #include "app/checkpoint.h"
@@ -14,6 +22,7 @@
 #include "app/driver.h"
 #include "app/input_errors.h"
 #include "app/log_stream.h"
+#include "app/mpi_communicator.h"
 #include "app/run_parameters.h"
 #include "fluid/errors.h"
 
@@ -35,6 +44,90 @@ namespace
   on_signal(int signal)
   {
     app::interrupt_requested = signal;
+  }
+
+
+
+  /** The MPI ranks of the run. */
+  struct Ranks
+  {
+    unsigned int rank = 0, size = 1;
+    /** stderr of this rank (ranks > 0 have std::cerr silenced). */
+    std::streambuf *stderr_buffer = nullptr;
+
+    /** A failure that this rank alone may have: a line naming the rank, then
+     * the MPI job stops (the other ranks would wait in the next collective). */
+    [[noreturn]] void
+    abort_job(const std::string &what, const int status) const
+    {
+      std::ostream err(stderr_buffer);
+      err << "fsi: error: rank " << rank << " of " << size << ": " << what
+          << "; the MPI job is stopped\n";
+      err.flush();
+      MPI_Abort(MPI_COMM_WORLD, status);
+      std::abort();
+    }
+  };
+
+
+
+  /** std::cout and std::cerr write nothing while it lives (if @p silence). */
+  class Silenced
+  {
+  public:
+    explicit Silenced(const bool silence)
+    {
+      if (!silence)
+        return;
+      out = std::cout.rdbuf(&sink);
+      err = std::cerr.rdbuf(&sink);
+    }
+    ~Silenced()
+    {
+      if (out != nullptr)
+        {
+          std::cout.rdbuf(out);
+          std::cerr.rdbuf(err);
+        }
+    }
+    Silenced(const Silenced &) = delete;
+    Silenced &
+    operator=(const Silenced &) = delete;
+
+  private:
+    /** Takes every character and keeps none. */
+    struct Sink : std::streambuf
+    {
+      int_type
+      overflow(const int_type c) override
+      {
+        return traits_type::not_eof(c);
+      }
+    } sink;
+    std::streambuf *out = nullptr, *err = nullptr;
+  };
+
+
+
+  /** On several ranks: what the run cannot do there yet (issue 18), as input errors. */
+  void
+  check_runs_on_ranks(const app::RunParameters &parameters, const app::Arguments &args,
+                      const app::EntryLocations &where, const unsigned int n_ranks)
+  {
+    if (n_ranks == 1)
+      return;
+    const std::string on_ranks = " on " + std::to_string(n_ranks) +
+                                 " MPI ranks yet (issue 18): run one rank, with OpenMP threads "
+                                 "(OMP_NUM_THREADS)";
+    if (!parameters.simulation.has_fluid() || parameters.simulation.has_structure())
+      throw app::LocatedInputError(where.where("Simulation/Solvers") + "Simulation/Solvers: '" +
+                                   parameters.simulation.solvers +
+                                   "' cases do not run (only 'fluid' ones do)" + on_ranks);
+    if (!parameters.fluid.resolution_zones.empty())
+      throw app::LocatedInputError(where.where("Fluid/Resolution zones") +
+                                   "Fluid/Resolution zones: zones do not run" + on_ranks);
+    if (args.restart)
+      throw app::UsageError("--restart: checkpoints are not written" + on_ranks);
   }
 
 
@@ -91,7 +184,7 @@ namespace
 
 
   int
-  run(int argc, char **argv)
+  run(int argc, char **argv, const Ranks &ranks)
   {
     const app::Arguments args = app::parse_arguments(argc, argv);
 
@@ -113,20 +206,45 @@ namespace
     app::EntryLocations where;
     app::read_case(args, prm, where);
 
-    app::RunParameters           parameters;
-    std::unique_ptr<app::Driver> driver;
-    app::LogStream               log; // buffered until the output directory exists
+    app::RunParameters                    parameters;
+    std::unique_ptr<app::MpiCommunicator> communicator;
+    std::unique_ptr<app::Driver>          driver;
+    app::LogStream                        log; // buffered until the output directory exists
     try
       {
         const std::string input_dir = fs::path(args.case_file).parent_path().string();
         parameters.parse_parameters(prm, input_dir);
-        driver = std::make_unique<app::Driver>(parameters, log);
+        check_runs_on_ranks(parameters, args, where, ranks.size);
+        if (ranks.size > 1)
+          communicator = std::make_unique<app::MpiCommunicator>(MPI_COMM_WORLD);
+        driver = std::make_unique<app::Driver>(parameters, log, communicator.get());
       }
     catch (const fsi::InputError &e)
       {
         throw app::LocatedInputError(where.where(e.path()) + e.path() + ": " + e.what());
       }
-    app::check_output_directory(parameters.output.directory, where);
+    // Rank 0's verdict on the output directory holds for every rank.
+    std::string directory_error;
+    if (ranks.rank == 0)
+      {
+        try
+          {
+            app::check_output_directory(parameters.output.directory, where);
+          }
+        catch (const app::LocatedInputError &e)
+          {
+            directory_error = e.what();
+          }
+      }
+    if (ranks.size > 1)
+      {
+        int ok = directory_error.empty() ? 1 : 0;
+        MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        if (!ok && ranks.rank > 0)
+          return 2; // rank 0 says why
+      }
+    if (!directory_error.empty())
+      throw app::LocatedInputError(directory_error);
 
     if (args.check_only)
       {
@@ -140,17 +258,28 @@ namespace
     if (args.restart)
       resume = checkpoint_to_resume(parameters.output.directory, used.str(), where, log);
 
-    fs::create_directories(parameters.output.directory);
-    std::ofstream(parameters.output.directory + "/used_parameters.prm") << used.str();
-    log.attach(parameters.output.directory + "/log.txt", args.restart);
-    log << "case: " << args.case_file << "\n";
+    if (ranks.rank == 0)
+      {
+        fs::create_directories(parameters.output.directory);
+        std::ofstream(parameters.output.directory + "/used_parameters.prm") << used.str();
+        log.attach(parameters.output.directory + "/log.txt", args.restart);
+        log << "case: " << args.case_file << "\n";
+      }
+    else
+      log.discard();
+    if (ranks.size > 1)
+      MPI_Barrier(MPI_COMM_WORLD); // the directory exists for every rank's pieces
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     try
       {
         const int status = driver->run(used.str(), args.restart ? &resume : nullptr);
-        if (status != 0)
+        if (status != 0 && ranks.size > 1)
+          std::cerr << "fsi: interrupted by " << (status == 143 ? "SIGTERM" : "SIGINT")
+                    << "; the output so far is in '" << parameters.output.directory
+                    << "' (no checkpoint: not written on several MPI ranks yet)\n";
+        else if (status != 0)
           {
             std::cerr << "fsi: interrupted by " << (status == 143 ? "SIGTERM" : "SIGINT")
                       << "; a checkpoint and the output so far are in '"
@@ -172,9 +301,17 @@ namespace
       }
     catch (const app::RunFailure &e)
       {
+        if (ranks.size > 1)
+          ranks.abort_job(e.what(), 1);
         log << "error: " << e.what() << "\n";
         std::cerr << "fsi: error: " << e.what() << "\n";
         return 1;
+      }
+    catch (const std::exception &e)
+      {
+        if (ranks.size > 1)
+          ranks.abort_job(e.what(), 1);
+        throw;
       }
   }
 } // namespace
@@ -188,20 +325,16 @@ main(int argc, char **argv)
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       dealii::deal_II_exceptions::disable_abort_on_exception();
-      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-      if (n_ranks > 1)
-        {
-          // Every rank would run the whole case into the same files.
-          if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-            std::cerr << "fsi: error: started on " << n_ranks
-                      << " MPI ranks, but the driver does not run on several ranks yet (issue "
-                         "18; the SPH solver does: ctest -L mpi): run one rank, with OpenMP "
-                         "threads (OMP_NUM_THREADS)\n";
-          return 2;
-        }
+      Ranks ranks;
+      ranks.rank          = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+      ranks.size          = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      ranks.stderr_buffer = std::cerr.rdbuf();
+      // Rank 0 prints; the others' messages are the same or theirs alone
+      // (Ranks::abort_job).
+      const Silenced silenced(ranks.rank > 0);
       try
         {
-          return run(argc, argv);
+          return run(argc, argv, ranks);
         }
       catch (const app::UsageError &e)
         {

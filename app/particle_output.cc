@@ -16,7 +16,8 @@ namespace fsi::app
 {
   void
   write_particles(const sph::Solver &fluid, const std::string &directory, const unsigned int index,
-                  std::vector<std::pair<double, std::string>> &records)
+                  std::vector<std::pair<double, std::string>> &records, const unsigned int rank,
+                  const unsigned int n_ranks)
   {
     using namespace dealii;
     const auto                           &ps    = fluid.particles();
@@ -42,15 +43,44 @@ namespace fsi::app
                                  DataComponentInterpretation::DataComponentInterpretation>>
       vectors = {{0, 1, "velocity", DataComponentInterpretation::component_is_part_of_vector}};
     DataOutBase::VtkFlags flags;
-    flags.time = fluid.time();
+    flags.time      = fluid.time();
+    const auto open = [&directory](const std::string &name) {
+      std::ofstream out(directory + "/" + name);
+      if (!out)
+        throw std::runtime_error("cannot write '" + directory + "/" + name + "'");
+      return out;
+    };
     char name[64];
-    std::snprintf(name, sizeof(name), "particles_%05u.vtu", index);
-    std::ofstream out(directory + "/" + name);
-    if (!out)
-      throw std::runtime_error("cannot write '" + directory + "/" + name + "'");
-    DataOutBase::write_vtu(patches, names, vectors, flags, out);
+    if (n_ranks == 1)
+      std::snprintf(name, sizeof(name), "particles_%05u.vtu", index);
+    else
+      std::snprintf(name, sizeof(name), "particles_%05u.%04u.vtu", index, rank);
+    {
+      std::ofstream out = open(name);
+      DataOutBase::write_vtu(patches, names, vectors, flags, out);
+    }
+    if (n_ranks > 1)
+      {
+        // The pieces, in a .pvtu that the time series lists.
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          {
+            char piece[64];
+            std::snprintf(piece, sizeof(piece), "particles_%05u.%04u.vtu", index, r);
+            pieces.emplace_back(piece);
+          }
+        std::snprintf(name, sizeof(name), "particles_%05u.pvtu", index);
+        if (rank == 0)
+          {
+            std::ofstream out = open(name);
+            DataOutBase::write_pvtu_record(out, pieces, names, vectors, flags);
+          }
+      }
     records.emplace_back(fluid.time(), name);
-    std::ofstream pvd(directory + "/particles.pvd");
-    DataOutBase::write_pvd_record(pvd, records);
+    if (rank == 0)
+      {
+        std::ofstream pvd = open("particles.pvd");
+        DataOutBase::write_pvd_record(pvd, records);
+      }
   }
 } // namespace fsi::app

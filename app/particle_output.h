@@ -17,11 +17,17 @@ namespace fsi::app
 {
   /**
    * Writes DIR/particles_NNNNN.vtu (point data: velocity, pressure, density,
-   * volume, mass) and rewrites DIR/particles.pvd with @p records.
+   * volume, mass, id) and rewrites DIR/particles.pvd with @p records.
+   *
+   * On @p n_ranks > 1 MPI ranks, each rank writes its particles as the piece
+   * DIR/particles_NNNNN.RRRR.vtu (RRRR: @p rank), and rank 0 writes
+   * DIR/particles_NNNNN.pvtu, which lists the pieces, and the .pvd, which
+   * lists the .pvtu files.
    */
   void
   write_particles(const sph::Solver &fluid, const std::string &directory, const unsigned int index,
-                  std::vector<std::pair<double, std::string>> &records);
+                  std::vector<std::pair<double, std::string>> &records, const unsigned int rank = 0,
+                  const unsigned int n_ranks = 1);
 } // namespace fsi::app
 
 #endif

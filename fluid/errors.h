@@ -63,6 +63,16 @@ namespace fsi::sph
     }
   };
 
+  /** A RuntimeError that every rank throws at the same point of a step:
+   * the ranks agreed on it (Solver's failure checks on several ranks), so
+   * they can stop together and write the last good state. The message is
+   * that of the lowest rank that failed. */
+  class SharedRuntimeError : public RuntimeError
+  {
+  public:
+    using RuntimeError::RuntimeError;
+  };
+
   /** The points of a cell list span more cells than allowed (a particle
    * has left the domain); @c point is the index of the point farthest from
    * their median. */

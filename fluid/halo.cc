@@ -40,8 +40,10 @@ namespace fsi::sph
         std::ostringstream s;
         s << "the particles of all ranks span [" << lo.x << ", " << hi.x << "] x [" << lo.y << ", "
           << hi.y << "] m, which needs " << n_cells
-          << " cells; a particle has probably left the domain";
-        throw RuntimeError(s.str());
+          << " cells; a particle has probably left the domain (add walls around the fluid or "
+             "reduce the time step)";
+        // Every rank has the same box, hence the same failure.
+        throw SharedRuntimeError(s.str());
       }
 
     // The cells this rank's particles occupy, to every other rank.

@@ -41,7 +41,7 @@ namespace fsi::sph
     /**
      * Collective. The halo of the owned particles @p x [0, x.size()) with
      * global indices @p gid (ascending: owned particles are stored in gid
-     * order) on cells of @p cell_size. Throws RuntimeError if the grid
+     * order) on cells of @p cell_size. Throws SharedRuntimeError (on every rank) if the grid
      * would need more than @p max_cells cells (0: no limit).
      */
     void

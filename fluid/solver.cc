@@ -98,6 +98,41 @@ namespace fsi::sph
 
 
 
+  template <class Check>
+  void
+  Solver::on_every_rank(Check &&check) const
+  {
+    if (comm->size() == 1)
+      {
+        check();
+        return;
+      }
+    std::string what;
+    try
+      {
+        check();
+      }
+    catch (const RuntimeError &e)
+      {
+        what = e.what();
+      }
+    // The lowest rank that failed (-infinity if none) ...
+    const double none   = -std::numeric_limits<double>::infinity();
+    const double lowest = comm->max(what.empty() ? none : -static_cast<double>(comm->rank()));
+    if (lowest == none)
+      return;
+    // ... sends its message to every rank, and every rank throws it.
+    const auto          root = static_cast<unsigned int>(-lowest);
+    std::vector<double> text(what.begin(), what.end());
+    comm->broadcast(text, root);
+    std::string message;
+    for (const double c : text)
+      message.push_back(static_cast<char>(c));
+    throw SharedRuntimeError(message);
+  }
+
+
+
   Solver::Solver(const Parameters &parameters, Communicator *const communicator)
     : prm(validated(parameters))
     , eos(parameters.reference_density, parameters.speed_of_sound)
@@ -812,7 +847,7 @@ namespace fsi::sph
 
     const Real dt = step_dt;
     complete_rk_step(dt);
-    check_finite();
+    on_every_rank([this]() { check_finite(); });
     sum_step_rates();
     EnergyRates rates;
     rates.potential    = step_rates[0].value();
@@ -962,8 +997,10 @@ namespace fsi::sph
         check = comm->max(b.deeper_crossing ? 1. : 0.) > 0.;
       }
     if (check)
-      state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id,
-                                  n, state.time);
+      on_every_rank([&]() {
+        state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id,
+                                    n, state.time);
+      });
   }
 
 

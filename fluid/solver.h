@@ -399,6 +399,14 @@ namespace fsi::sph
     void
     check_finite() const;
 
+    /** Runs @p check, which may throw RuntimeError. On several ranks it is
+     * a collective: if @p check threw on any rank, every rank throws
+     * SharedRuntimeError with the message of the lowest such rank (section
+     * 5.4 of doc/theory/parallel.md). On one rank the error passes as it is. */
+    template <class Check>
+    void
+    on_every_rank(Check &&check) const;
+
     /** The panels' RK-mean force, power and work of the step. */
     void
     book_panel_loads(Real dt);

@@ -79,19 +79,32 @@ fsi_add_input_error_test(NAME input_error.app.set_without_equals PRM input_error
   REGEX "--set 'Simulation/End time': expected" ARGS -- --set "Simulation/End time")
 
 # Under mpirun (label mpi): one rank runs as without it, and a bad input is
-# the same one line, exit 2; two ranks are refused with one line, printed by
-# rank 0 only, until the driver runs on several ranks (issue 18; the SPH
-# solver does, tests/mpi), instead of each rank running the whole case into
-# the same files.
+# the same one line, exit 2, on one rank or on two (printed once, by rank 0).
+# On several ranks the driver runs fluid cases (tests/mpi); structure and
+# coupled cases, resolution zones and restarts are refused with one line
+# until they run there (issue 18).
 find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
 if(FSI_MPIEXEC)
   fsi_add_input_error_test(NAME input_error.mpi.bad_input_one_rank PRM input_errors/valid_base.prm
     REGEX "--set 'Structure/Material/Density=-1': the value '-1' does not match the allowed pattern"
     ARGS --launcher "${FSI_MPIEXEC} -q -np 1" -- --set "Structure/Material/Density=-1")
-  fsi_add_input_error_test(NAME input_error.mpi.two_ranks_refused PRM input_errors/valid_base.prm
-    REGEX "started on 2 MPI ranks, but the driver does not run on several ranks yet \\(issue 18; the SPH solver does: ctest -L mpi\\)"
-    ARGS --launcher "${FSI_MPIEXEC} -q --oversubscribe -np 2")
-  set_tests_properties(input_error.mpi.bad_input_one_rank input_error.mpi.two_ranks_refused
+  # On two ranks: an input error is one line, printed once (by rank 0); what
+  # does not run on several ranks yet is refused the same way.
+  set(two_ranks --launcher "${FSI_MPIEXEC} -q --oversubscribe -np 2")
+  fsi_add_input_error_test(NAME input_error.mpi.bad_input_two_ranks PRM input_errors/fluid_negative_spacing.prm
+    REGEX "fluid_negative_spacing\\.prm:12: Fluid/Particle spacing:" ARGS ${two_ranks})
+  fsi_add_input_error_test(NAME input_error.mpi.structure_on_two_ranks_refused PRM input_errors/valid_base.prm
+    REGEX "Simulation/Solvers: 'structure' cases do not run \\(only 'fluid' ones do\\) on 2 MPI ranks yet \\(issue 18\\)"
+    ARGS ${two_ranks})
+  fsi_add_input_error_test(NAME input_error.mpi.zones_on_two_ranks_refused PRM ../prm/fluid/rigid_wedge.prm
+    REGEX "rigid_wedge\\.prm:41: Fluid/Resolution zones: zones do not run on 2 MPI ranks yet \\(issue 18\\)"
+    ARGS ${two_ranks})
+  fsi_add_input_error_test(NAME input_error.mpi.restart_on_two_ranks_refused PRM ../prm/fluid/hydrostatic_tank.prm
+    REGEX "--restart: checkpoints are not written on 2 MPI ranks yet \\(issue 18\\)"
+    ARGS ${two_ranks} -- --restart)
+  set_tests_properties(input_error.mpi.bad_input_one_rank input_error.mpi.bad_input_two_ranks
+    input_error.mpi.structure_on_two_ranks_refused input_error.mpi.zones_on_two_ranks_refused
+    input_error.mpi.restart_on_two_ranks_refused
     PROPERTIES LABELS "input_error;app;mpi"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

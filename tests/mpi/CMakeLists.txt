@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # The SPH solver under mpirun (label mpi, in CI): the MPI communicator's
 # collectives and the solver on N = 1, 2, 3 ranks against one rank, bit for
-# bit (doc/theory/parallel.md). One OpenMP thread per rank: N = 3 runs
+# bit (doc/theory/parallel.md); then the fsi driver on N = 1, 2, 3 ranks:
+# the same history.csv and history.h5, the particles in pieces
+# (tests/tools/check_mpi_run.py). One OpenMP thread per rank: N = 3 runs
 # oversubscribed on two cores.
 find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
 if(FSI_MPIEXEC)
@@ -16,4 +18,37 @@ if(FSI_MPIEXEC)
     set_tests_properties(mpi.fluid.np${n} PROPERTIES LABELS "mpi;unit" PROCESSORS 2
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   endforeach()
+
+  # fsi_add_mpi_run_test(NAME mpi.driver.<case> PRM file [SET "A/B=v"...] [ARGS ...])
+  function(fsi_add_mpi_run_test)
+    cmake_parse_arguments(T "" "NAME;PRM" "SET;ARGS" ${ARGN})
+    set(args --fsi $<TARGET_FILE:fsi> --mpirun ${FSI_MPIEXEC} --prm ${CMAKE_SOURCE_DIR}/${T_PRM}
+             --workdir ${CMAKE_BINARY_DIR}/tests/output/${T_NAME})
+    foreach(s IN LISTS T_SET)
+      list(APPEND args --set "${s}")
+    endforeach()
+    add_test(NAME ${T_NAME}
+      COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_mpi_run.py ${args} ${T_ARGS})
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "mpi;app" PROCESSORS 2
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  endfunction()
+
+  # The issue's cases: the hydrostatic tank, the dam break to 0.1 s (both schemes).
+  fsi_add_mpi_run_test(NAME mpi.driver.hydrostatic_tank PRM prm/fluid/hydrostatic_tank.prm
+    SET "Simulation/End time=0.1")
+  fsi_add_mpi_run_test(NAME mpi.driver.dam_break PRM prm/fluid/dam_break.prm
+    SET "Simulation/End time=0.1")
+  fsi_add_mpi_run_test(NAME mpi.driver.dam_break_delta_sph PRM prm/fluid/dam_break_marrone.prm
+    SET "Simulation/End time=0.1" "Fluid/Scheme=delta-SPH")
+  # A moving wall (the rigid wedge entering at 30 m/s, one resolution:
+  # zones do not run on several ranks yet): its loads and pressures too.
+  fsi_add_mpi_run_test(NAME mpi.driver.moving_wall PRM prm/fluid/rigid_wedge.prm
+    SET "Fluid/Resolution zones=" "Fluid/Particle spacing=0.02" "Simulation/End time=2e-3"
+        "Output/Field output interval=5e-4")
+  # A failure that every rank shares (a particle thrown out of the tank by a
+  # time step at the limit of eq. (9)): one line, exit 3 on every rank, and
+  # the last good state written as on one rank.
+  fsi_add_mpi_run_test(NAME mpi.driver.shared_failure PRM prm/fluid/dam_break_marrone.prm
+    SET "Fluid/Fixed time step=0.00119" "Simulation/End time=0.3"
+    ARGS --status 3 --error "step 8, t = 0\\.00952 s: the particles .*span .*a particle has probably left the domain")
 endif()
