@@ -29,16 +29,16 @@ namespace fsi::app
   namespace
   {
     /** A failure of a solver during a step (the run stops with what it has).
-     * On several ranks only a failure that every rank has (SharedRuntimeError)
-     * is one: the ranks write the last state together; any other failure
-     * stops the MPI job (main.cc). */
+     * On several ranks only a failure that every rank has is one, so that
+     * the ranks write the last state together: the fluid's shared failures
+     * (SharedRuntimeError), and the solid's and the wet panels' (every rank
+     * runs the same solid). Any other failure stops the MPI job (main.cc). */
     bool
     is_solver_failure(const std::exception &e, const unsigned int n_ranks)
     {
-      if (n_ranks > 1)
-        return dynamic_cast<const sph::SharedRuntimeError *>(&e) != nullptr;
-      return dynamic_cast<const structure::NewtonFailure *>(&e) != nullptr ||
-             dynamic_cast<const sph::RuntimeError *>(&e) != nullptr ||
+      const bool fluid = n_ranks > 1 ? dynamic_cast<const sph::SharedRuntimeError *>(&e) != nullptr
+                                     : dynamic_cast<const sph::RuntimeError *>(&e) != nullptr;
+      return fluid || dynamic_cast<const structure::NewtonFailure *>(&e) != nullptr ||
              dynamic_cast<const coupling::PanelCrossing *>(&e) != nullptr;
     }
 
@@ -194,7 +194,7 @@ namespace fsi::app
     if (!prm.output.write_fields)
       return;
     last_field_time = time();
-    if (solid)
+    if (solid && rank == 0) // every rank has the same solid
       solid->write_output(prm.output.directory, n_field_outputs, solid_pvd);
     if (fluid)
       write_particles(*fluid, prm.output.directory, n_field_outputs, fluid_pvd, rank, n_ranks);
@@ -343,7 +343,8 @@ namespace fsi::app
         log << ", " << prm.coupling.panels_per_face << " panel(s) per face, load method '"
             << prm.coupling.load_method_name << "', " << cps->placement_description() << "\n";
       }
-    if (coupler && prm.output.interface_loads && !resume) // restore() opens it to append
+    if (coupler && prm.output.interface_loads && !resume &&
+        rank == 0) // restore() opens it to append
       {
         const std::string name = prm.output.directory + "/interface_loads.csv";
         interface_loads.open(name);

@@ -119,10 +119,11 @@ namespace
     const std::string on_ranks = " on " + std::to_string(n_ranks) +
                                  " MPI ranks yet (issue 18): run one rank, with OpenMP threads "
                                  "(OMP_NUM_THREADS)";
-    if (!parameters.simulation.has_fluid() || parameters.simulation.has_structure())
+    if (!parameters.simulation.has_fluid())
       throw app::LocatedInputError(where.where("Simulation/Solvers") + "Simulation/Solvers: '" +
                                    parameters.simulation.solvers +
-                                   "' cases do not run (only 'fluid' ones do)" + on_ranks);
+                                   "' cases do not run (only 'fluid' and 'coupled' ones do)" +
+                                   on_ranks);
     if (!parameters.fluid.resolution_zones.empty())
       throw app::LocatedInputError(where.where("Fluid/Resolution zones") +
                                    "Fluid/Resolution zones: zones do not run" + on_ranks);

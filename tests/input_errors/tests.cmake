@@ -80,8 +80,8 @@ fsi_add_input_error_test(NAME input_error.app.set_without_equals PRM input_error
 
 # Under mpirun (label mpi): one rank runs as without it, and a bad input is
 # the same one line, exit 2, on one rank or on two (printed once, by rank 0).
-# On several ranks the driver runs fluid cases (tests/mpi); structure and
-# coupled cases, resolution zones and restarts are refused with one line
+# On several ranks the driver runs fluid and coupled cases (tests/mpi);
+# structure cases, resolution zones and restarts are refused with one line
 # until they run there (issue 18).
 find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
 if(FSI_MPIEXEC)
@@ -94,7 +94,7 @@ if(FSI_MPIEXEC)
   fsi_add_input_error_test(NAME input_error.mpi.bad_input_two_ranks PRM input_errors/fluid_negative_spacing.prm
     REGEX "fluid_negative_spacing\\.prm:12: Fluid/Particle spacing:" ARGS ${two_ranks})
   fsi_add_input_error_test(NAME input_error.mpi.structure_on_two_ranks_refused PRM input_errors/valid_base.prm
-    REGEX "Simulation/Solvers: 'structure' cases do not run \\(only 'fluid' ones do\\) on 2 MPI ranks yet \\(issue 18\\)"
+    REGEX "Simulation/Solvers: 'structure' cases do not run \\(only 'fluid' and 'coupled' ones do\\) on 2 MPI ranks yet \\(issue 18\\)"
     ARGS ${two_ranks})
   fsi_add_input_error_test(NAME input_error.mpi.zones_on_two_ranks_refused PRM ../prm/fluid/rigid_wedge.prm
     REGEX "rigid_wedge\\.prm:41: Fluid/Resolution zones: zones do not run on 2 MPI ranks yet \\(issue 18\\)"

@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # The SPH solver under mpirun (label mpi, in CI): the MPI communicator's
 # collectives and the solver on N = 1, 2, 3 ranks against one rank, bit for
-# bit (doc/theory/parallel.md); then the fsi driver on N = 1, 2, 3 ranks:
+# bit (doc/theory/parallel.md); then the fsi driver on N = 1, 2, 3 (and 4) ranks:
 # the same history.csv and history.h5, the particles in pieces
-# (tests/tools/check_mpi_run.py). One OpenMP thread per rank: N = 3 runs
-# oversubscribed on two cores.
+# (tests/tools/check_mpi_run.py). One OpenMP thread per rank: N = 3 and 4
+# run oversubscribed on two cores.
 find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
 if(FSI_MPIEXEC)
   add_executable(test_mpi_fluid test_mpi_fluid.cc)
@@ -35,7 +35,7 @@ if(FSI_MPIEXEC)
 
   # The issue's cases: the hydrostatic tank, the dam break to 0.1 s (both schemes).
   fsi_add_mpi_run_test(NAME mpi.driver.hydrostatic_tank PRM prm/fluid/hydrostatic_tank.prm
-    SET "Simulation/End time=0.1")
+    SET "Simulation/End time=0.1" ARGS --ranks 1 2 3 4)
   fsi_add_mpi_run_test(NAME mpi.driver.dam_break PRM prm/fluid/dam_break.prm
     SET "Simulation/End time=0.1")
   fsi_add_mpi_run_test(NAME mpi.driver.dam_break_delta_sph PRM prm/fluid/dam_break_marrone.prm
@@ -45,6 +45,17 @@ if(FSI_MPIEXEC)
   fsi_add_mpi_run_test(NAME mpi.driver.moving_wall PRM prm/fluid/rigid_wedge.prm
     SET "Fluid/Resolution zones=" "Fluid/Particle spacing=0.02" "Simulation/End time=2e-3"
         "Output/Field output interval=5e-4")
+  # The Antoci gate at 2 mm to 0.05 s (the issue's coupled case): every rank
+  # runs the same solid on the loads that the ranks reduce.
+  fsi_add_mpi_run_test(NAME mpi.driver.antoci_gate PRM prm/coupled/antoci_dam_break.prm
+    SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.05" "Output/Interface loads=true"
+    ARGS --ranks 1 2 3 4)
+  # The energy-conservative loads (eqs. 45-49) with HHT-alpha, to 0.02 s.
+  fsi_add_mpi_run_test(NAME mpi.driver.antoci_energy_conservative_hht
+    PRM prm/coupled/antoci_dam_break.prm
+    SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.02"
+        "Coupling/Load method=energy conservative" "Structure/Time integration/Scheme=HHT"
+        "Structure/Time integration/Alpha s=-0.1" "Output/Interface loads=true")
   # A failure that every rank shares (a particle thrown out of the tank by a
   # time step at the limit of eq. (9)): one line, exit 3 on every rank, and
   # the last good state written as on one rank.

@@ -16,7 +16,10 @@ reference, normally 1) and checks, for every other N:
   reference's (but the output directory), log.txt says how many ranks ran;
 - the particles: particles.pvd lists one .pvtu per output time, each .pvtu
   lists N pieces, and the pieces of the last output hold, by particle id, the
-  same points and point data as the reference's .vtu.
+  same points and point data as the reference's .vtu;
+- a coupled case: interface_loads.csv (if written) is byte-identical, and the
+  solid's series (written by rank 0: every rank runs the same solid) is the
+  reference's, file by file, but deal.II's time stamp line.
 """
 import argparse
 import os
@@ -52,9 +55,15 @@ def used_parameters(directory):
         return [line for line in f if not re.match(r"\s*set Directory\s*=", line)]
 
 
-def series(directory):
+def without_stamp(path):
+    """A file's lines but deal.II's 'generated ... on TIME' line."""
+    with open(path, "rb") as f:
+        return [line for line in f if not line.startswith(b"#This file was generated")]
+
+
+def series(directory, pvd="particles.pvd"):
     """The files that particles.pvd lists, in order."""
-    root = ET.parse(os.path.join(directory, "particles.pvd")).getroot()
+    root = ET.parse(os.path.join(directory, pvd)).getroot()
     return [d.get("file") for d in root.iter("DataSet")]
 
 
@@ -141,6 +150,19 @@ def main():
         with open(os.path.join(out, "log.txt")) as f:
             if f" on {n} MPI ranks " not in f.read():
                 fail(f"np {n}: log.txt does not say that {n} ranks ran")
+        loads = os.path.join(ref, "interface_loads.csv")
+        if os.path.exists(loads):
+            with open(loads, "rb") as f, open(os.path.join(out, "interface_loads.csv"), "rb") as g:
+                if f.read() != g.read():
+                    fail(f"np {n}: interface_loads.csv differs from np {ref_n}'s")
+        if os.path.exists(os.path.join(ref, "solid.pvd")):
+            solid = series(ref, "solid.pvd")
+            if series(out, "solid.pvd") != solid:
+                fail(f"np {n}: solid.pvd differs from np {ref_n}'s")
+            for name in solid:
+                if without_stamp(os.path.join(out, name)) != without_stamp(os.path.join(ref, name)):
+                    fail(f"np {n}: {name} differs from np {ref_n}'s")
+            print(f"np {n}: the solid's {len(solid)} files identical")
         names = series(out)
         if len(names) != len(ref_series) or not all(s.endswith(".pvtu") for s in names):
             fail(f"np {n}: particles.pvd lists {names[:3]}..., expected "
