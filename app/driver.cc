@@ -332,8 +332,6 @@ namespace fsi::app
             log << "\n";
           }
       }
-    if (n_ranks > 1)
-      log << "Checkpoints: not written on several MPI ranks yet (issue 18)\n";
     if (coupler)
       {
         coupler->initialize();

@@ -97,6 +97,9 @@ namespace fsi::app
                                                 (last && due.checkpoint_wall < wall));
     if (on_time || on_wall)
       due.checkpoint_wall = wall;
+    // The wall clocks of the ranks differ: any rank's due checkpoint is every rank's.
+    if (n_ranks > 1)
+      return comm->max(on_time || on_wall ? 1. : 0.) > 0.;
     return on_time || on_wall;
   }
 
@@ -105,8 +108,6 @@ namespace fsi::app
   void
   Driver::write_checkpoint_now(const History &history, const LoopState &loop, const Schedules &due)
   {
-    if (n_ranks > 1) // not built on several ranks yet (setup() says so in the log)
-      return;
     CheckpointData d;
     d.texts["parameters"] = parameters_text;
     if (fluid)
@@ -144,9 +145,15 @@ namespace fsi::app
 
     try
       {
+        // Several ranks: every rank has the same record (the fluid's is
+        // gathered in gid order); rank 0 writes it.
         history.write_hdf5();
-        const std::string file = write_checkpoint(prm.output.directory, loop.step, d);
-        log << "checkpoint: step " << loop.step << ", t = " << loop.time << " s: " << file << "\n";
+        if (rank == 0)
+          {
+            const std::string file = write_checkpoint(prm.output.directory, loop.step, d);
+            log << "checkpoint: step " << loop.step << ", t = " << loop.time << " s: " << file
+                << "\n";
+          }
       }
     catch (const std::exception &e)
       {
@@ -195,10 +202,11 @@ namespace fsi::app
         name << "history/" << std::setw(5) << std::setfill('0') << k;
         h.data.push_back(c.array(name.str()));
       }
-    history = std::make_unique<History>(prm.output.directory, &h);
+    history = rank == 0 ? std::make_unique<History>(prm.output.directory, &h)
+                        : std::make_unique<History>(History::NoFiles{});
 
     const auto bytes = static_cast<std::uintmax_t>(s[interface_loads_bytes]);
-    if (coupler && !prm.output.interface_loads && bytes > 0)
+    if (coupler && !prm.output.interface_loads && bytes > 0 && rank == 0)
       {
         // Turned off on restart: what the run wrote after the checkpoint goes.
         const std::string name = prm.output.directory + "/interface_loads.csv";
@@ -206,7 +214,7 @@ namespace fsi::app
         if (std::filesystem::file_size(name, ec) > bytes && !ec)
           std::filesystem::resize_file(name, bytes, ec);
       }
-    if (coupler && prm.output.interface_loads)
+    if (coupler && prm.output.interface_loads && rank == 0)
       {
         // Cut to where it stood, then appended to.
         const std::string name = prm.output.directory + "/interface_loads.csv";

@@ -111,8 +111,8 @@ namespace
 
   /** On several ranks: what the run cannot do there yet (issue 18), as input errors. */
   void
-  check_runs_on_ranks(const app::RunParameters &parameters, const app::Arguments &args,
-                      const app::EntryLocations &where, const unsigned int n_ranks)
+  check_runs_on_ranks(const app::RunParameters &parameters, const app::EntryLocations &where,
+                      const unsigned int n_ranks)
   {
     if (n_ranks == 1)
       return;
@@ -127,8 +127,6 @@ namespace
     if (!parameters.fluid.resolution_zones.empty())
       throw app::LocatedInputError(where.where("Fluid/Resolution zones") +
                                    "Fluid/Resolution zones: zones do not run" + on_ranks);
-    if (args.restart)
-      throw app::UsageError("--restart: checkpoints are not written" + on_ranks);
   }
 
 
@@ -215,7 +213,7 @@ namespace
       {
         const std::string input_dir = fs::path(args.case_file).parent_path().string();
         parameters.parse_parameters(prm, input_dir);
-        check_runs_on_ranks(parameters, args, where, ranks.size);
+        check_runs_on_ranks(parameters, where, ranks.size);
         if (ranks.size > 1)
           communicator = std::make_unique<app::MpiCommunicator>(MPI_COMM_WORLD);
         driver = std::make_unique<app::Driver>(parameters, log, communicator.get());
@@ -276,11 +274,7 @@ namespace
     try
       {
         const int status = driver->run(used.str(), args.restart ? &resume : nullptr);
-        if (status != 0 && ranks.size > 1)
-          std::cerr << "fsi: interrupted by " << (status == 143 ? "SIGTERM" : "SIGINT")
-                    << "; the output so far is in '" << parameters.output.directory
-                    << "' (no checkpoint: not written on several MPI ranks yet)\n";
-        else if (status != 0)
+        if (status != 0)
           {
             std::cerr << "fsi: interrupted by " << (status == 143 ? "SIGTERM" : "SIGINT")
                       << "; a checkpoint and the output so far are in '"

@@ -545,17 +545,34 @@ namespace fsi::sph
   void
   Solver::gather_particles()
   {
+    state.particles = gathered_particles(nullptr);
+    owned_gid.clear();
+    distributed = false;
+  }
+
+
+
+  ParticleSet
+  Solver::gathered_particles(std::vector<Vec2> *x_build) const
+  {
     // Every rank's particles to every rank: x, v, rho, P, omega, m, R, id,
-    // gid; merged in gid order, the storage order of one rank.
-    constexpr std::size_t m  = 11;
-    const auto           &ps = state.particles;
-    const std::size_t     n  = ps.n_owned();
-    std::vector<double>   out;
+    // flags, gid (and the build's positions); merged in gid order, the
+    // storage order of one rank.
+    const std::size_t   m  = x_build ? 13 : 11;
+    const auto         &ps = state.particles;
+    const std::size_t   n  = ps.n_owned();
+    std::vector<double> out;
     out.reserve(n * m);
     for (std::size_t i = 0; i < n; ++i)
-      out.insert(out.end(), {ps.position[i].x, ps.position[i].y, ps.velocity[i].x, ps.velocity[i].y,
-                             ps.density[i], ps.pressure[i], ps.volume[i], ps.mass[i], ps.radius[i],
-                             double(ps.id[i]), double(owned_gid[i])});
+      {
+        out.insert(out.end(), {ps.position[i].x, ps.position[i].y, ps.velocity[i].x,
+                               ps.velocity[i].y, ps.density[i], ps.pressure[i], ps.volume[i],
+                               ps.mass[i], ps.radius[i], double(ps.id[i]), double(ps.flags[i])});
+        if (x_build)
+          out.insert(out.end(), {x_verlet[i].x, x_verlet[i].y});
+        out.push_back(double(owned_gid[i]));
+      }
+    const std::size_t                      width = m + 1;
     std::vector<std::vector<std::uint8_t>> to_send(comm->size(), to_bytes(out)), received;
     comm->exchange(to_send, received);
     std::vector<double> all;
@@ -564,21 +581,24 @@ namespace fsi::sph
         const std::vector<double> part = from_bytes<double>(b);
         all.insert(all.end(), part.begin(), part.end());
       }
-    const std::size_t          n_all = all.size() / m;
+    const std::size_t          n_all = all.size() / width;
     std::vector<std::uint32_t> by_gid(n_all, 0);
     for (std::size_t k = 0; k < n_all; ++k)
-      by_gid[static_cast<std::size_t>(all[k * m + 10])] = static_cast<std::uint32_t>(k);
+      by_gid[static_cast<std::size_t>(all[k * width + m])] = static_cast<std::uint32_t>(k);
     ParticleSet every;
+    if (x_build)
+      x_build->clear();
     for (const std::uint32_t k : by_gid)
       {
-        const double *r = all.data() + k * m;
+        const double *r = all.data() + k * width;
         every.add_owned(Vec2(r[0], r[1]), Vec2(r[2], r[3]), r[4], r[5], r[7], r[8]);
         every.volume.back() = r[6];
         every.id.back()     = static_cast<std::uint32_t>(r[9]);
+        every.flags.back()  = static_cast<std::uint8_t>(r[10]);
+        if (x_build)
+          x_build->emplace_back(r[11], r[12]);
       }
-    state.particles = std::move(every);
-    owned_gid.clear();
-    distributed = false;
+    return every;
   }
 
 

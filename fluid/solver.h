@@ -290,13 +290,19 @@ namespace fsi::sph
 
     /** Everything the next step reads, between steps: the State and the
      * positions and skins of the last Verlet build, so that a solver
-     * restored from it takes the same steps, bit for bit, as this one. */
+     * restored from it takes the same steps, bit for bit, as this one.
+     * On several ranks a collective: every rank gets the record of every
+     * particle in gid order, the record of one rank (so a checkpoint does
+     * not depend on the number of ranks). */
     Record
     checkpoint() const;
 
     /** Back to a checkpoint() of a solver of the same parameters, after
-     * initialize() and the same add_panel_group() calls. Throws RuntimeError
-     * (naming the array) if the record does not fit this solver. */
+     * initialize() and the same add_panel_group() calls, on any number of
+     * ranks (a collective on several: each keeps its box, and the Verlet
+     * lists and halo are built again at the positions of their build).
+     * Throws RuntimeError (naming the array) if the record does not fit
+     * this solver. */
     void
     restore_checkpoint(const Record &record);
 
@@ -495,6 +501,12 @@ namespace fsi::sph
      * (for the replicated reorder). */
     void
     gather_particles();
+
+    /** Several ranks: every rank's particles and the positions of the last
+     * Verlet build (@p x_build, if @p with_build), in gid order, on every
+     * rank: the particles of one rank. A collective. */
+    ParticleSet
+    gathered_particles(std::vector<Vec2> *x_build) const;
 
     /** Several ranks: the halo's fields from their owners (M1), appended
      * to the stage arrays of the owned particles. */

@@ -113,13 +113,20 @@ namespace fsi::sph
   {
     if (step_open)
       throw RuntimeError("checkpoint: a step is open");
+    // Several ranks: the particles of every rank, in gid order (one rank's
+    // storage order), with the positions of the last Verlet build; whether
+    // the lists are valid is the same on every rank (they are built together).
+    const bool valid_here = candidates_valid && x_verlet.size() == state.particles.n_owned();
+    const bool valid      = comm->size() == 1 ? valid_here : comm->max(valid_here ? 0. : 1.) == 0.;
+    std::vector<Vec2> x_build;
+    ParticleSet       every;
     if (distributed)
-      throw RuntimeError(
-        "checkpoints cannot be written on several ranks yet (issue 18, plan step 5)");
-    Record            r;
-    const auto       &p       = state.particles;
-    const std::size_t n       = p.n_owned();
-    const auto        first_n = [n](const auto &v) {
+      every = gathered_particles(valid ? &x_build : nullptr);
+    const ParticleSet       &p       = distributed ? every : state.particles;
+    const std::vector<Vec2> &x_lists = distributed ? x_build : x_verlet;
+    Record                   r;
+    const std::size_t        n       = p.n_owned();
+    const auto               first_n = [n](const auto &v) {
       return std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin(), v.begin() + n);
     };
     r["particles/position"] = flatten(first_n(p.position));
@@ -159,11 +166,10 @@ namespace fsi::sph
 
     // The Verlet candidates are rebuilt from the positions (and skins) of
     // their build: the same list, in the same order, as this solver's.
-    const bool valid  = candidates_valid && x_verlet.size() == n;
     r["verlet/valid"] = {valid ? 1. : 0.};
     if (valid)
       {
-        r["verlet/positions"] = flatten(x_verlet);
+        r["verlet/positions"] = flatten(x_lists);
         if (radius_min != radius_max)
           r["verlet/skins"] = verlet_skin_i;
       }
@@ -175,9 +181,6 @@ namespace fsi::sph
   void
   Solver::restore_checkpoint(const Record &record)
   {
-    if (distributed)
-      throw RuntimeError(
-        "checkpoints cannot be restored on several ranks yet (issue 18, plan step 5)");
     const Reader      in(record);
     const std::size_t n   = in.size("particles/density");
     const auto        x   = in.vectors("particles/position", n);
@@ -262,6 +265,35 @@ namespace fsi::sph
 
     candidates_valid = false;
     x_verlet.clear();
+    distributed = false;
+    owned_gid.clear();
+    if (comm->size() > 1)
+      {
+        // Every rank read every particle, in gid order: each keeps its box.
+        // The lists and the halo are built again (a collective) at the
+        // positions of their build: the same lists as those of the run
+        // that wrote the checkpoint, on any number of ranks.
+        distribute();
+        if (!valid)
+          return;
+        const std::size_t n_mine = state.particles.n_owned();
+        all_x.resize(n_mine);
+        for (std::size_t i = 0; i < n_mine; ++i)
+          all_x[i] = x_build[owned_gid[i]];
+        const auto &q    = state.particles;
+        const auto  mine = [n_mine](const auto &v, auto &to) {
+          to.assign(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n_mine));
+        };
+        mine(q.velocity, all_v);
+        mine(q.density, all_rho);
+        mine(q.pressure, all_p);
+        mine(q.volume, all_omega);
+        mine(q.radius, all_R);
+        const unsigned long long builds = times.neighbor_list_builds;
+        update_candidates();
+        times.neighbor_list_builds = builds;
+        return;
+      }
     if (valid)
       {
         // The build's inputs: positions, radii and (mixed radii) skins.

@@ -56,6 +56,26 @@ if(FSI_MPIEXEC)
     SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.02"
         "Coupling/Load method=energy conservative" "Structure/Time integration/Scheme=HHT"
         "Structure/Time integration/Alpha s=-0.1" "Output/Interface loads=true")
+  # Checkpoints on N ranks (doc/theory/parallel.md 6.3): written on 3 ranks
+  # (the same datasets as one rank's), restarted on 2: one rank's history;
+  # the dam break and the coupled gate (the solid's and the coupling's
+  # datasets too).
+  add_test(NAME mpi.driver.restart_on_other_ranks
+    COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_mpi_restart.py
+      --fsi $<TARGET_FILE:fsi> --mpirun ${FSI_MPIEXEC}
+      --prm ${CMAKE_SOURCE_DIR}/prm/fluid/dam_break_marrone.prm
+      --workdir ${CMAKE_BINARY_DIR}/tests/output/mpi.driver.restart_on_other_ranks
+      --end1 0.05 --end2 0.1 --first 3 --second 2)
+  add_test(NAME mpi.driver.coupled_restart_on_other_ranks
+    COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_mpi_restart.py
+      --fsi $<TARGET_FILE:fsi> --mpirun ${FSI_MPIEXEC}
+      --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+      --workdir ${CMAKE_BINARY_DIR}/tests/output/mpi.driver.coupled_restart_on_other_ranks
+      --end1 0.02 --end2 0.04 --first 3 --second 2 --set "Fluid/Particle spacing=0.002")
+  set_tests_properties(mpi.driver.restart_on_other_ranks mpi.driver.coupled_restart_on_other_ranks
+    PROPERTIES LABELS "mpi;app;restart"
+    PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   # A failure that every rank shares (a particle thrown out of the tank by a
   # time step at the limit of eq. (9)): one line, exit 3 on every rank, and
   # the last good state written as on one rank.

@@ -178,6 +178,94 @@ TEST(Distributed, ReordersAndNewBoxesEveryTenStepsKeepTheBitsOfOneRank)
   compare_ranks(p, 150, 0.3);
 }
 
+namespace
+{
+  /** @p n_steps steps from the state of @p from (initialize() if null),
+   * the diagnostics after each; every particle's final state by id. */
+  void
+  steps_from(Solver &s, const Solver::Record *from, const int n_steps, RunResult &run,
+             std::mutex &m, const bool record)
+  {
+    s.initialize();
+    if (from)
+      s.restore_checkpoint(*from);
+    for (int k = 0; k < n_steps; ++k)
+      {
+        s.step(s.stable_time_step());
+        const Diagnostics d = s.diagnostics();
+        if (record)
+          run.history.push_back(d);
+      }
+    const ParticleSet          &p = s.particles();
+    std::lock_guard<std::mutex> lock(m);
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      run.particles[p.id[i]] = {p.position[i], p.velocity[i], p.density[i]};
+  }
+} // namespace
+
+TEST(Distributed, CheckpointsOfThreeRanksRestoreOnAnyNumberOfRanksBitForBit)
+{
+  // Section 6.3: a checkpoint holds every particle in gid order (one
+  // rank's), so it does not depend on the number of ranks that wrote it,
+  // and a run restored from it on K ranks takes one rank's steps. 65 steps
+  // (reorders every 10 steps: the lists of step 65 were built between two
+  // reorders), then 60 more.
+  Parameters p       = test::dam_break("Riemann", 0.146, 24);
+  p.reorder_interval = 10;
+  const int  before = 65, after = 60;
+  std::mutex m;
+
+  RunResult      one;
+  Solver::Record one_record;
+  {
+    Solver s(p);
+    s.initialize();
+    for (int k = 0; k < before; ++k)
+      s.step(s.stable_time_step());
+    one_record = s.checkpoint();
+    for (int k = 0; k < after; ++k)
+      {
+        s.step(s.stable_time_step());
+        one.history.push_back(s.diagnostics());
+      }
+    for (std::size_t i = 0; i < s.particles().n_owned(); ++i)
+      one.particles[s.particles().id[i]] = {s.particles().position[i], s.particles().velocity[i],
+                                            s.particles().density[i]};
+  }
+  EXPECT_GT(one.history.back().v_max, 0.3);
+
+  // Written on three ranks: every rank's record is one rank's.
+  std::vector<Solver::Record> records(3);
+  ThreadCommunicator::run(3, [&](Communicator &comm) {
+    Solver    s(p, &comm);
+    RunResult ignored;
+    steps_from(s, nullptr, before, ignored, m, false);
+    Solver::Record              r = s.checkpoint();
+    std::lock_guard<std::mutex> lock(m);
+    records[comm.rank()] = std::move(r);
+  });
+  for (unsigned int r = 0; r < 3; ++r)
+    {
+      SCOPED_TRACE("rank " + std::to_string(r));
+      ASSERT_EQ(records[r].size(), one_record.size());
+      for (const auto &[name, values] : one_record)
+        EXPECT_TRUE(records[r].at(name) == values) << "array " << name;
+    }
+  EXPECT_EQ(one_record.at("verlet/valid")[0], 1.); // the lists travel in it
+
+  // Restored on 1, 2, 3 and 4 ranks.
+  for (unsigned int K = 1; K <= 4; ++K)
+    {
+      SCOPED_TRACE("restored on K = " + std::to_string(K));
+      RunResult many;
+      ThreadCommunicator::run(K, [&](Communicator &comm) {
+        Solver s(p, &comm);
+        steps_from(s, &records[0], after, many, m, comm.rank() == 0);
+      });
+      expect_same_bits(one, many);
+    }
+}
+
 TEST(Distributed, WhatIsNotBuiltYetStopsWithAMessage)
 {
   ThreadCommunicator::run(2, [&](Communicator &comm) {
