@@ -13,6 +13,7 @@
 
 #include <deal.II/base/discrete_time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -321,14 +322,30 @@ namespace fsi::app
         log << ", scheme " << prm.fluid.scheme << ", dt = " << fluid->stable_time_step() << " s\n";
         if (!prm.fluid.resolution_zones.empty())
           {
-            // Particles per resolution level (the spacing is R / (R/dx)).
-            std::map<double, std::size_t> per_level;
-            const auto                   &R = fluid->particles().radius;
+            // Particles per resolution level (the spacing is R / (R/dx); the
+            // levels of the parameters, so that every rank counts the same).
+            std::vector<double> levels = {prm.fluid.particle_spacing};
+            for (const auto &zone : prm.fluid.resolution_zones)
+              levels.push_back(zone.spacing);
+            std::sort(levels.begin(), levels.end());
+            levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+            std::vector<std::uint64_t> per_level(levels.size(), 0);
+            const auto                &R = fluid->particles().radius;
             for (std::size_t i = 0; i < fluid->particles().n_owned(); ++i)
-              ++per_level[R[i] / prm.fluid.kernel_radius_ratio];
+              {
+                const double dx = R[i] / prm.fluid.kernel_radius_ratio;
+                std::size_t  k  = 0;
+                for (std::size_t l = 1; l < levels.size(); ++l)
+                  if (std::abs(levels[l] - dx) < std::abs(levels[k] - dx))
+                    k = l;
+                ++per_level[k];
+              }
+            if (n_ranks > 1)
+              comm->sum(per_level.data(), per_level.size());
             log << "Fluid: particles per level:";
-            for (const auto &[dx, count] : per_level)
-              log << " dx = " << dx << " m: " << count << ";";
+            for (std::size_t k = 0; k < levels.size(); ++k)
+              if (per_level[k] > 0)
+                log << " dx = " << levels[k] << " m: " << per_level[k] << ";";
             log << "\n";
           }
       }

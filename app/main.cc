@@ -8,7 +8,7 @@
  * Input errors: one line "fsi: error: FILE:LINE: ..." on stderr, exit 2, and
  * the output directory is neither created nor touched. Runtime failures: exit 1.
  *
- * Under mpirun (a fluid case; doc/theory/parallel.md): every rank reads the
+ * Under mpirun (a fluid or coupled case; doc/theory/parallel.md): every rank reads the
  * case and runs the loop; only rank 0 prints and writes the run's files, so
  * an input error is one line, printed once, and every rank exits 2. A
  * failure that the ranks share (a particle that blew up or crossed a wall)
@@ -124,9 +124,6 @@ namespace
                                    parameters.simulation.solvers +
                                    "' cases do not run (only 'fluid' and 'coupled' ones do)" +
                                    on_ranks);
-    if (!parameters.fluid.resolution_zones.empty())
-      throw app::LocatedInputError(where.where("Fluid/Resolution zones") +
-                                   "Fluid/Resolution zones: zones do not run" + on_ranks);
   }
 
 

@@ -131,6 +131,25 @@ namespace fsi::sph
                          const std::uint32_t *const gid)
   {
     build(points, n, cell_size, max_cells, 1, gid);
+    set_cell_radii(radii);
+  }
+
+
+
+  void
+  CellList::build_graded_on(const Grid &grid, const std::vector<Vec2> &points,
+                            const std::vector<Real> &radii, const std::size_t n,
+                            const std::uint32_t *const gid)
+  {
+    build_on(grid, points, n, 1, gid);
+    set_cell_radii(radii);
+  }
+
+
+
+  void
+  CellList::set_cell_radii(const std::vector<Real> &radii)
+  {
     cell_max_radius.assign(cell_start.size() - 1, 0.);
     max_radius = 0.;
     for (std::size_t c = 0; c + 1 < cell_start.size(); ++c)

@@ -80,6 +80,12 @@ namespace fsi::sph
     build_graded(const std::vector<Vec2> &points, const std::vector<Real> &radii, std::size_t n,
                  Real cell_size, std::size_t max_cells = 0, const std::uint32_t *gid = nullptr);
 
+    /** build_graded() on a given @p grid (the global grid of several ranks,
+     * as build_on()). */
+    void
+    build_graded_on(const Grid &grid, const std::vector<Vec2> &points,
+                    const std::vector<Real> &radii, std::size_t n, const std::uint32_t *gid);
+
     /** Built by build_graded(). */
     bool
     graded() const
@@ -156,6 +162,11 @@ namespace fsi::sph
     std::vector<ParticleIndex> sorted;          ///< point indices sorted by cell
     std::vector<Real>          cell_max_radius; ///< graded lists: largest radius per cell
     Real                       max_radius = 0.; ///< graded lists: largest radius
+
+  private:
+    /** cell_max_radius and max_radius of the sorted points. */
+    void
+    set_cell_radii(const std::vector<Real> &radii);
   };
 
 

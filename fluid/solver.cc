@@ -303,9 +303,20 @@ namespace fsi::sph
     if (distributed)
       {
         // The halo of this build (the cells of the candidate grid), then
-        // its fields (M1); the candidates over owned + halo.
-        const std::size_t n = state.particles.n_owned();
-        halo.build(*comm, all_x, owned_gid, radius_max + verlet_skin, 64 * n + 1000000);
+        // its fields (M1); the candidates over owned + halo. The cells hold
+        // the largest candidate reach of any pair: R + skin for one radius,
+        // with zones the largest R_i + 2 s_i of any rank's particles.
+        const std::size_t n     = state.particles.n_owned();
+        Real              reach = radius_max + verlet_skin;
+        if (radius_min != radius_max)
+          {
+            set_verlet_skins(n);
+            reach = 0.;
+            for (std::size_t i = 0; i < n; ++i)
+              reach = std::max(reach, all_R[i] + 2. * verlet_skin_i[i]);
+            reach = comm->max(reach);
+          }
+        halo.build(*comm, all_x, owned_gid, reach, 64 * n + 1000000);
         point_gid = owned_gid;
         point_gid.insert(point_gid.end(), halo.gids().begin(), halo.gids().end());
         receive_halo();
@@ -371,7 +382,26 @@ namespace fsi::sph
     // not scan cells sized for the coarsest. Skins s_i = max(verlet_skin_ratio
     // R_i / 2, verlet_skin_steps dt |v_i|), at most R_i; the candidates are
     // the pairs with r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
+    // Several ranks: the halo's skins too, from their fields (M1), the
+    // bits of their owners'.
+    set_verlet_skins(distributed ? n_fluid : n);
+    build_candidates_with_skins();
+  }
+
+
+
+  void
+  Solver::set_verlet_skins(const std::size_t n)
+  {
     verlet_skin_i.resize(n);
+    if (!restored_skins.empty())
+      {
+        // A restore on several ranks: the skins of the build, by gid.
+        const std::size_t n_owned = state.particles.n_owned();
+        for (std::size_t i = 0; i < n; ++i)
+          verlet_skin_i[i] = restored_skins[i < n_owned ? owned_gid[i] : point_gid[i]];
+        return;
+      }
 #pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -379,7 +409,6 @@ namespace fsi::sph
                                                        verlet_skin_steps * step_dt * norm(all_v[i])));
         verlet_skin_i[i] = s;
       }
-    build_candidates_with_skins();
   }
 
 
@@ -388,13 +417,31 @@ namespace fsi::sph
   Solver::build_candidates_with_skins()
   {
     const std::size_t n = state.particles.n_owned();
-    if (distributed)
+    if (distributed && radius_min == radius_max)
       {
         // Owned and halo particles on the global grid, each cell in gid
         // order, lower and upper by gid: the lists of one rank (section 2 of
         // doc/theory/parallel.md). The halo's lists serve the held blocks.
         cells.build_on(halo.grid(), all_x, n_fluid, 1, point_gid.data());
         candidates.build(cells, all_x, all_R, n_fluid, verlet_skin, 0.,
+                         PointLayout{point_gid.data(), n_fluid});
+        return;
+      }
+    if (distributed)
+      {
+        // Zones: graded cells of R_min on the grid one rank would lay over
+        // every rank's particles (a max reduction of the boxes).
+        verlet_reach.resize(n_fluid);
+        for (std::size_t i = 0; i < n_fluid; ++i)
+          verlet_reach[i] = all_R[i] + 2. * verlet_skin_i[i];
+        Vec2 lo, hi;
+        CellList::bounding_box(all_x, n, lo, hi);
+        double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
+        comm->max(box, 4);
+        const CellList::Grid grid =
+          CellList::grid_over(Vec2(-box[0], -box[1]), Vec2(box[2], box[3]), radius_min);
+        cells.build_graded_on(grid, all_x, verlet_reach, n_fluid, point_gid.data());
+        candidates.build(cells, all_x, verlet_reach, n_fluid, 0., 0.,
                          PointLayout{point_gid.data(), n_fluid});
         return;
       }
@@ -522,9 +569,6 @@ namespace fsi::sph
   void
   Solver::distribute()
   {
-    if (radius_min != radius_max)
-      throw RuntimeError(
-        "resolution zones cannot run on several ranks yet (issue 18, plan step 4)");
     // Every rank has generated and sorted every particle, so the gids and
     // the boxes are the same on all; each keeps its box's particles.
     const std::size_t   n = state.particles.n_owned();
@@ -545,7 +589,7 @@ namespace fsi::sph
   void
   Solver::gather_particles()
   {
-    state.particles = gathered_particles(nullptr);
+    state.particles = gathered_particles(nullptr, nullptr);
     owned_gid.clear();
     distributed = false;
   }
@@ -553,12 +597,12 @@ namespace fsi::sph
 
 
   ParticleSet
-  Solver::gathered_particles(std::vector<Vec2> *x_build) const
+  Solver::gathered_particles(std::vector<Vec2> *x_build, std::vector<Real> *skins) const
   {
     // Every rank's particles to every rank: x, v, rho, P, omega, m, R, id,
-    // flags, gid (and the build's positions); merged in gid order, the
-    // storage order of one rank.
-    const std::size_t   m  = x_build ? 13 : 11;
+    // flags (and the build's positions and skins), gid; merged in gid
+    // order, the storage order of one rank.
+    const std::size_t   m  = 11 + (x_build ? 2 : 0) + (skins ? 1 : 0);
     const auto         &ps = state.particles;
     const std::size_t   n  = ps.n_owned();
     std::vector<double> out;
@@ -570,6 +614,8 @@ namespace fsi::sph
                                ps.mass[i], ps.radius[i], double(ps.id[i]), double(ps.flags[i])});
         if (x_build)
           out.insert(out.end(), {x_verlet[i].x, x_verlet[i].y});
+        if (skins)
+          out.push_back(verlet_skin_i[i]);
         out.push_back(double(owned_gid[i]));
       }
     const std::size_t                      width = m + 1;
@@ -588,6 +634,8 @@ namespace fsi::sph
     ParticleSet every;
     if (x_build)
       x_build->clear();
+    if (skins)
+      skins->clear();
     for (const std::uint32_t k : by_gid)
       {
         const double *r = all.data() + k * width;
@@ -597,6 +645,8 @@ namespace fsi::sph
         every.flags.back()  = static_cast<std::uint8_t>(r[10]);
         if (x_build)
           x_build->emplace_back(r[11], r[12]);
+        if (skins)
+          skins->push_back(r[m - 1]);
       }
     return every;
   }
@@ -617,7 +667,8 @@ namespace fsi::sph
     hi = Vec2(box[2], box[3]);
     if (!(lo.x <= hi.x)) // no ghost anywhere
       lo = hi = Vec2();
-    ghost_grid = CellList::grid_over(lo, hi, radius_max);
+    // (cells of R_max, or graded cells of R_min with zones, as on one rank)
+    ghost_grid = CellList::grid_over(lo, hi, radius_min == radius_max ? radius_max : radius_min);
 
     // Ghost records (section 4.5) to the ranks near them: x, v, P, rho,
     // omega, R, the panels, the wall parts of v, the mother's gid.
@@ -1138,8 +1189,10 @@ namespace fsi::sph
 
     // The ghosts in cells of size max R_i (mixed radii).
     const std::size_t ng = ghost.size();
-    if (distributed)
+    if (distributed && radius_min == radius_max)
       ghost_cells.build_on(ghost_grid, ghost.position, ng, 1);
+    else if (distributed)
+      ghost_cells.build_graded_on(ghost_grid, ghost.position, ghost.radius, ng, nullptr);
     else if (radius_min == radius_max)
       ghost_cells.build(ghost.position, ng, radius_max, 64 * (n + ng) + 1000000, 1);
     else

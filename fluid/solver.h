@@ -487,6 +487,11 @@ namespace fsi::sph
     void
     store_first_stage_loads();
 
+    /** The Verlet skins s_i of the points [0, @p n) of the stage arrays
+     * (resolution zones). */
+    void
+    set_verlet_skins(std::size_t n);
+
     /** Cell-sort the particles. */
     void
     reorder_particles();
@@ -502,11 +507,11 @@ namespace fsi::sph
     void
     gather_particles();
 
-    /** Several ranks: every rank's particles and the positions of the last
-     * Verlet build (@p x_build, if @p with_build), in gid order, on every
-     * rank: the particles of one rank. A collective. */
+    /** Several ranks: every rank's particles, and the positions and skins
+     * of the last Verlet build (into @p x_build, @p skins if not null), in
+     * gid order, on every rank: the particles of one rank. A collective. */
     ParticleSet
-    gathered_particles(std::vector<Vec2> *x_build) const;
+    gathered_particles(std::vector<Vec2> *x_build, std::vector<Real> *skins) const;
 
     /** Several ranks: the halo's fields from their owners (M1), appended
      * to the stage arrays of the owned particles. */
@@ -581,7 +586,10 @@ namespace fsi::sph
     // points (owned [0, n_owned), then the halo [n_owned, n_fluid), in gid
     // order each), the halo. One rank: no gids (the storage index is the
     // gid), n_fluid = n_owned.
-    bool                       distributed = false;
+    bool distributed = false;
+    /** A restore on several ranks with zones: the skins of the Verlet
+     * build by gid, for its rebuild (empty otherwise). */
+    std::vector<Real>          restored_skins;
     std::vector<std::uint32_t> owned_gid, point_gid;
     Halo                       halo;
     std::size_t                n_fluid = 0;

@@ -118,10 +118,12 @@ namespace fsi::sph
     // the lists are valid is the same on every rank (they are built together).
     const bool valid_here = candidates_valid && x_verlet.size() == state.particles.n_owned();
     const bool valid      = comm->size() == 1 ? valid_here : comm->max(valid_here ? 0. : 1.) == 0.;
+    const bool zones      = radius_min != radius_max;
     std::vector<Vec2> x_build;
+    std::vector<Real> skins;
     ParticleSet       every;
     if (distributed)
-      every = gathered_particles(valid ? &x_build : nullptr);
+      every = gathered_particles(valid ? &x_build : nullptr, valid && zones ? &skins : nullptr);
     const ParticleSet       &p       = distributed ? every : state.particles;
     const std::vector<Vec2> &x_lists = distributed ? x_build : x_verlet;
     Record                   r;
@@ -171,7 +173,7 @@ namespace fsi::sph
       {
         r["verlet/positions"] = flatten(x_lists);
         if (radius_min != radius_max)
-          r["verlet/skins"] = verlet_skin_i;
+          r["verlet/skins"] = distributed ? skins : verlet_skin_i;
       }
     return r;
   }
@@ -290,7 +292,9 @@ namespace fsi::sph
         mine(q.volume, all_omega);
         mine(q.radius, all_R);
         const unsigned long long builds = times.neighbor_list_builds;
+        restored_skins                  = skins; // zones: the build's skins, by gid
         update_candidates();
+        restored_skins.clear();
         times.neighbor_list_builds = builds;
         return;
       }

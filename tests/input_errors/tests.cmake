@@ -81,7 +81,7 @@ fsi_add_input_error_test(NAME input_error.app.set_without_equals PRM input_error
 # Under mpirun (label mpi): one rank runs as without it, and a bad input is
 # the same one line, exit 2, on one rank or on two (printed once, by rank 0).
 # On several ranks the driver runs fluid and coupled cases (tests/mpi);
-# structure cases and resolution zones are refused with one line
+# structure cases are refused with one line
 # until they run there (issue 18).
 find_program(FSI_MPIEXEC NAMES mpirun mpiexec)
 if(FSI_MPIEXEC)
@@ -96,11 +96,8 @@ if(FSI_MPIEXEC)
   fsi_add_input_error_test(NAME input_error.mpi.structure_on_two_ranks_refused PRM input_errors/valid_base.prm
     REGEX "Simulation/Solvers: 'structure' cases do not run \\(only 'fluid' and 'coupled' ones do\\) on 2 MPI ranks yet \\(issue 18\\)"
     ARGS ${two_ranks})
-  fsi_add_input_error_test(NAME input_error.mpi.zones_on_two_ranks_refused PRM ../prm/fluid/rigid_wedge.prm
-    REGEX "rigid_wedge\\.prm:41: Fluid/Resolution zones: zones do not run on 2 MPI ranks yet \\(issue 18\\)"
-    ARGS ${two_ranks})
   set_tests_properties(input_error.mpi.bad_input_one_rank input_error.mpi.bad_input_two_ranks
-    input_error.mpi.structure_on_two_ranks_refused input_error.mpi.zones_on_two_ranks_refused
+    input_error.mpi.structure_on_two_ranks_refused
     PROPERTIES LABELS "input_error;app;mpi"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

@@ -40,8 +40,12 @@ if(FSI_MPIEXEC)
     SET "Simulation/End time=0.1")
   fsi_add_mpi_run_test(NAME mpi.driver.dam_break_delta_sph PRM prm/fluid/dam_break_marrone.prm
     SET "Simulation/End time=0.1" "Fluid/Scheme=delta-SPH")
-  # A moving wall (the rigid wedge entering at 30 m/s, one resolution:
-  # zones do not run on several ranks yet): its loads and pressures too.
+  # A resolution zone (half the spacing at the foot of the column).
+  fsi_add_mpi_run_test(NAME mpi.driver.dam_break_zone PRM prm/fluid/dam_break.prm
+    SET "Fluid/Resolution zones=0, 0, 0.3, 0.15: 0.001" "Simulation/End time=0.01"
+        "Output/Field output interval=0.005")
+  # A moving wall (the rigid wedge entering at 30 m/s, at one coarse
+  # resolution to stay short): its loads and pressures too.
   fsi_add_mpi_run_test(NAME mpi.driver.moving_wall PRM prm/fluid/rigid_wedge.prm
     SET "Fluid/Resolution zones=" "Fluid/Particle spacing=0.02" "Simulation/End time=2e-3"
         "Output/Field output interval=5e-4")

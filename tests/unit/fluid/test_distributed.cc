@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
-// The SPH solver on K virtual ranks (doc/theory/parallel.md, plan step 4:
-// fixed RCB boxes, halos, held blocks): every particle and every diagnostic
-// bit for bit as on one rank.
+// The SPH solver on K virtual ranks (doc/theory/parallel.md, plan steps 4-6:
+// RCB boxes, halos, held blocks, reorders, checkpoints, resolution zones):
+// every particle and every diagnostic bit for bit as on one rank.
 #include "fluid/errors.h"
 #include "fluid/solver.h"
 
@@ -203,6 +203,66 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  void
+  checkpoint_on_three_restore_on_k(const Parameters &p)
+  {
+    const int  before = 65, after = 60;
+    std::mutex m;
+
+    RunResult      one;
+    Solver::Record one_record;
+    {
+      Solver s(p);
+      s.initialize();
+      for (int k = 0; k < before; ++k)
+        s.step(s.stable_time_step());
+      one_record = s.checkpoint();
+      for (int k = 0; k < after; ++k)
+        {
+          s.step(s.stable_time_step());
+          one.history.push_back(s.diagnostics());
+        }
+      for (std::size_t i = 0; i < s.particles().n_owned(); ++i)
+        one.particles[s.particles().id[i]] = {s.particles().position[i], s.particles().velocity[i],
+                                              s.particles().density[i]};
+    }
+    EXPECT_GT(one.history.back().v_max, 0.3);
+
+    // Written on three ranks: every rank's record is one rank's.
+    std::vector<Solver::Record> records(3);
+    ThreadCommunicator::run(3, [&](Communicator &comm) {
+      Solver    s(p, &comm);
+      RunResult ignored;
+      steps_from(s, nullptr, before, ignored, m, false);
+      Solver::Record              r = s.checkpoint();
+      std::lock_guard<std::mutex> lock(m);
+      records[comm.rank()] = std::move(r);
+    });
+    for (unsigned int r = 0; r < 3; ++r)
+      {
+        SCOPED_TRACE("rank " + std::to_string(r));
+        ASSERT_EQ(records[r].size(), one_record.size());
+        for (const auto &[name, values] : one_record)
+          EXPECT_TRUE(records[r].at(name) == values) << "array " << name;
+      }
+    EXPECT_EQ(one_record.at("verlet/valid")[0], 1.); // the lists travel in it
+
+    // Restored on 1, 2, 3 and 4 ranks.
+    for (unsigned int K = 1; K <= 4; ++K)
+      {
+        SCOPED_TRACE("restored on K = " + std::to_string(K));
+        RunResult many;
+        ThreadCommunicator::run(K, [&](Communicator &comm) {
+          Solver s(p, &comm);
+          steps_from(s, &records[0], after, many, m, comm.rank() == 0);
+        });
+        expect_same_bits(one, many);
+      }
+  }
+} // namespace
+
 TEST(Distributed, CheckpointsOfThreeRanksRestoreOnAnyNumberOfRanksBitForBit)
 {
   // Section 6.3: a checkpoint holds every particle in gid order (one
@@ -210,68 +270,29 @@ TEST(Distributed, CheckpointsOfThreeRanksRestoreOnAnyNumberOfRanksBitForBit)
   // and a run restored from it on K ranks takes one rank's steps. 65 steps
   // (reorders every 10 steps: the lists of step 65 were built between two
   // reorders), then 60 more.
-  Parameters p       = test::dam_break("Riemann", 0.146, 24);
-  p.reorder_interval = 10;
-  const int  before = 65, after = 60;
-  std::mutex m;
-
-  RunResult      one;
-  Solver::Record one_record;
-  {
-    Solver s(p);
-    s.initialize();
-    for (int k = 0; k < before; ++k)
-      s.step(s.stable_time_step());
-    one_record = s.checkpoint();
-    for (int k = 0; k < after; ++k)
-      {
-        s.step(s.stable_time_step());
-        one.history.push_back(s.diagnostics());
-      }
-    for (std::size_t i = 0; i < s.particles().n_owned(); ++i)
-      one.particles[s.particles().id[i]] = {s.particles().position[i], s.particles().velocity[i],
-                                            s.particles().density[i]};
-  }
-  EXPECT_GT(one.history.back().v_max, 0.3);
-
-  // Written on three ranks: every rank's record is one rank's.
-  std::vector<Solver::Record> records(3);
-  ThreadCommunicator::run(3, [&](Communicator &comm) {
-    Solver    s(p, &comm);
-    RunResult ignored;
-    steps_from(s, nullptr, before, ignored, m, false);
-    Solver::Record              r = s.checkpoint();
-    std::lock_guard<std::mutex> lock(m);
-    records[comm.rank()] = std::move(r);
-  });
-  for (unsigned int r = 0; r < 3; ++r)
+  Parameters uniform       = test::dam_break("Riemann", 0.146, 24);
+  uniform.reorder_interval = 10;
+  // And with a zone of half the spacing (the skins of the build travel in
+  // the checkpoint and serve its rebuild on K ranks).
+  Parameters zones       = test::dam_break("Riemann", 0.146, 20);
+  zones.resolution_zones = {{{{0., 0.}, {0.3, 0.15}}, zones.particle_spacing / 2.}};
+  zones.reorder_interval = 10;
+  for (const Parameters &p : {uniform, zones})
     {
-      SCOPED_TRACE("rank " + std::to_string(r));
-      ASSERT_EQ(records[r].size(), one_record.size());
-      for (const auto &[name, values] : one_record)
-        EXPECT_TRUE(records[r].at(name) == values) << "array " << name;
-    }
-  EXPECT_EQ(one_record.at("verlet/valid")[0], 1.); // the lists travel in it
-
-  // Restored on 1, 2, 3 and 4 ranks.
-  for (unsigned int K = 1; K <= 4; ++K)
-    {
-      SCOPED_TRACE("restored on K = " + std::to_string(K));
-      RunResult many;
-      ThreadCommunicator::run(K, [&](Communicator &comm) {
-        Solver s(p, &comm);
-        steps_from(s, &records[0], after, many, m, comm.rank() == 0);
-      });
-      expect_same_bits(one, many);
+      SCOPED_TRACE(p.resolution_zones.empty() ? "one resolution" : "a resolution zone");
+      checkpoint_on_three_restore_on_k(p);
     }
 }
 
-TEST(Distributed, WhatIsNotBuiltYetStopsWithAMessage)
+TEST(Distributed, ResolutionZonesOnTwoThreeAndFourRanksGiveTheStepsOfOneRank)
 {
-  ThreadCommunicator::run(2, [&](Communicator &comm) {
-    Parameters p       = test::dam_break("Riemann", 0.146, 20);
-    p.resolution_zones = {{{{0., 0.}, {0.3, 0.15}}, p.particle_spacing / 2.}};
-    Solver s(p, &comm); // resolution zones: the graded halo is to come
-    EXPECT_THROW(s.initialize(), RuntimeError);
-  });
+  // Section 4.2 in its simplest form: the halo's cells hold the largest
+  // candidate reach of any particle (R_i + 2 s_i, a max reduction), the
+  // halo's skins come from their fields, and the graded cells of R_min lie
+  // on the grid of one rank. A zone of half the spacing at the foot of the
+  // column, where the boxes' edges cross it; reorders every 10 steps.
+  Parameters p       = test::dam_break("Riemann", 0.146, 20);
+  p.resolution_zones = {{{{0., 0.}, {0.3, 0.15}}, p.particle_spacing / 2.}};
+  p.reorder_interval = 10;
+  compare_ranks(p, 100, 0.25); // the column has begun to fall (0.29 m/s)
 }
