@@ -50,33 +50,34 @@ namespace fsi::app
         throw std::runtime_error("cannot write '" + directory + "/" + name + "'");
       return out;
     };
-    char name[64];
-    if (n_ranks == 1)
-      std::snprintf(name, sizeof(name), "particles_%05u.vtu", index);
-    else
-      std::snprintf(name, sizeof(name), "particles_%05u.%04u.vtu", index, rank);
+    // One rank: particles_NNNNN.vtu; several: the pieces of every rank, in
+    // a .pvtu that the time series lists.
+    char                     name[64];
+    std::vector<std::string> pieces;
+    for (unsigned int r = 0; r < n_ranks; ++r)
+      {
+        if (n_ranks == 1)
+          std::snprintf(name, sizeof(name), "particles_%05u.vtu", index);
+        else
+          std::snprintf(name, sizeof(name), "particles_%05u.%04u.vtu", index, r);
+        pieces.emplace_back(name);
+      }
     {
-      std::ofstream out = open(name);
+      std::ofstream out = open(pieces[rank]);
       DataOutBase::write_vtu(patches, names, vectors, flags, out);
     }
+    std::string series_entry = pieces[0];
     if (n_ranks > 1)
       {
-        // The pieces, in a .pvtu that the time series lists.
-        std::vector<std::string> pieces;
-        for (unsigned int r = 0; r < n_ranks; ++r)
-          {
-            char piece[64];
-            std::snprintf(piece, sizeof(piece), "particles_%05u.%04u.vtu", index, r);
-            pieces.emplace_back(piece);
-          }
         std::snprintf(name, sizeof(name), "particles_%05u.pvtu", index);
+        series_entry = name;
         if (rank == 0)
           {
-            std::ofstream out = open(name);
+            std::ofstream out = open(series_entry);
             DataOutBase::write_pvtu_record(out, pieces, names, vectors, flags);
           }
       }
-    records.emplace_back(fluid.time(), name);
+    records.emplace_back(fluid.time(), series_entry);
     if (rank == 0)
       {
         std::ofstream pvd = open("particles.pvd");

@@ -16,6 +16,21 @@
 namespace fsi::sph
 {
   void
+  global_bounding_box(Communicator &comm, const std::vector<Vec2> &points, const std::size_t n,
+                      Vec2 &lo, Vec2 &hi)
+  {
+    CellList::bounding_box(points, n, lo, hi);
+    double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
+    comm.max(box, 4);
+    lo = Vec2(-box[0], -box[1]);
+    hi = Vec2(box[2], box[3]);
+    if (!(lo.x <= hi.x)) // no point anywhere
+      lo = hi = Vec2();
+  }
+
+
+
+  void
   Halo::build(Communicator &comm, const std::vector<Vec2> &x, const std::vector<std::uint32_t> &gid,
               const Real cell_size, const std::size_t max_cells)
   {
@@ -25,14 +40,8 @@ namespace fsi::sph
     const std::size_t  n = x.size();
 
     // The global grid: the bounding box of every rank's particles.
-    Vec2 lo, hi;
-    CellList::bounding_box(x, n, lo, hi);
-    double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
-    comm.max(box, 4);
-    lo = Vec2(-box[0], -box[1]);
-    hi = Vec2(box[2], box[3]);
-    if (!(lo.x <= hi.x)) // no particle anywhere
-      lo = hi = Vec2();
+    global_bounding_box(comm, x, n, box_lo, box_hi);
+    const Vec2 lo = box_lo, hi = box_hi;
     global_grid               = CellList::grid_over(lo, hi, cell_size);
     const std::size_t n_cells = static_cast<std::size_t>(global_grid.n_x) * global_grid.n_y;
     if (max_cells > 0 && n_cells > max_cells)

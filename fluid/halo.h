@@ -35,6 +35,15 @@ namespace fsi::sph
    * every particle would lay: CellList::build_on() with it gives the lists
    * of one rank (section 2, condition 2).
    */
+  /** Collective: the bounding box of every rank's points [0, @p n) of
+   * @p points (a max reduction of four numbers); lo = hi = 0 if no rank has
+   * a point. */
+  void
+  global_bounding_box(Communicator &comm, const std::vector<Vec2> &points, std::size_t n, Vec2 &lo,
+                      Vec2 &hi);
+
+
+
   class Halo
   {
   public:
@@ -53,6 +62,18 @@ namespace fsi::sph
     grid() const
     {
       return global_grid;
+    }
+
+    /** The bounding box of every rank's particles at the last build. */
+    const Vec2 &
+    box_lower() const
+    {
+      return box_lo;
+    }
+    const Vec2 &
+    box_upper() const
+    {
+      return box_hi;
     }
 
     /** The number of halo particles this rank receives. */
@@ -97,9 +118,10 @@ namespace fsi::sph
 
   private:
     CellList::Grid                          global_grid;
-    std::vector<std::vector<std::uint8_t>>  near;       ///< per rank: cells next to its cells
-    std::vector<std::vector<std::uint32_t>> send_index; ///< per rank: owned indices, ascending
-    std::vector<std::vector<std::uint32_t>> place;      ///< per rank: halo entry of each received
+    Vec2                                    box_lo, box_hi; ///< every rank's particles at the build
+    std::vector<std::vector<std::uint8_t>>  near;           ///< per rank: cells next to its cells
+    std::vector<std::vector<std::uint32_t>> send_index;     ///< per rank: owned indices, ascending
+    std::vector<std::vector<std::uint32_t>> place; ///< per rank: halo entry of each received
     std::vector<std::uint32_t>              halo_gid;
   };
 } // namespace fsi::sph

@@ -310,7 +310,7 @@ namespace fsi::sph
         Real              reach = radius_max + verlet_skin;
         if (radius_min != radius_max)
           {
-            set_verlet_skins(n);
+            set_verlet_skins(0, n);
             reach = 0.;
             for (std::size_t i = 0; i < n; ++i)
               reach = std::max(reach, all_R[i] + 2. * verlet_skin_i[i]);
@@ -383,27 +383,27 @@ namespace fsi::sph
     // R_i / 2, verlet_skin_steps dt |v_i|), at most R_i; the candidates are
     // the pairs with r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
     // Several ranks: the halo's skins too, from their fields (M1), the
-    // bits of their owners'.
-    set_verlet_skins(distributed ? n_fluid : n);
+    // bits of their owners' (the owned ones were set for the halo's cells).
+    set_verlet_skins(distributed ? n : 0, distributed ? n_fluid : n);
     build_candidates_with_skins();
   }
 
 
 
   void
-  Solver::set_verlet_skins(const std::size_t n)
+  Solver::set_verlet_skins(const std::size_t first, const std::size_t last)
   {
-    verlet_skin_i.resize(n);
+    verlet_skin_i.resize(last);
     if (!restored_skins.empty())
       {
         // A restore on several ranks: the skins of the build, by gid.
         const std::size_t n_owned = state.particles.n_owned();
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = first; i < last; ++i)
           verlet_skin_i[i] = restored_skins[i < n_owned ? owned_gid[i] : point_gid[i]];
         return;
       }
 #pragma omp parallel for schedule(dynamic, 1024)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = first; i < last; ++i)
       {
         const Real s     = std::min(all_R[i], std::max(0.5 * verlet_skin_ratio * all_R[i],
                                                        verlet_skin_steps * step_dt * norm(all_v[i])));
@@ -430,16 +430,12 @@ namespace fsi::sph
     if (distributed)
       {
         // Zones: graded cells of R_min on the grid one rank would lay over
-        // every rank's particles (a max reduction of the boxes).
+        // every rank's particles (the halo's box of this build).
         verlet_reach.resize(n_fluid);
         for (std::size_t i = 0; i < n_fluid; ++i)
           verlet_reach[i] = all_R[i] + 2. * verlet_skin_i[i];
-        Vec2 lo, hi;
-        CellList::bounding_box(all_x, n, lo, hi);
-        double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
-        comm->max(box, 4);
         const CellList::Grid grid =
-          CellList::grid_over(Vec2(-box[0], -box[1]), Vec2(box[2], box[3]), radius_min);
+          CellList::grid_over(halo.box_lower(), halo.box_upper(), radius_min);
         cells.build_graded_on(grid, all_x, verlet_reach, n_fluid, point_gid.data());
         candidates.build(cells, all_x, verlet_reach, n_fluid, 0., 0.,
                          PointLayout{point_gid.data(), n_fluid});
@@ -660,13 +656,7 @@ namespace fsi::sph
     const unsigned int n_ranks = comm->size(), me = comm->rank();
     const std::size_t  ng = ghost.size();
     Vec2               lo, hi;
-    CellList::bounding_box(ghost.position, ng, lo, hi);
-    double box[4] = {-lo.x, -lo.y, hi.x, hi.y};
-    comm->max(box, 4);
-    lo = Vec2(-box[0], -box[1]);
-    hi = Vec2(box[2], box[3]);
-    if (!(lo.x <= hi.x)) // no ghost anywhere
-      lo = hi = Vec2();
+    global_bounding_box(*comm, ghost.position, ng, lo, hi);
     // (cells of R_max, or graded cells of R_min with zones, as on one rank)
     ghost_grid = CellList::grid_over(lo, hi, radius_min == radius_max ? radius_max : radius_min);
 

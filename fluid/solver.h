@@ -487,10 +487,10 @@ namespace fsi::sph
     void
     store_first_stage_loads();
 
-    /** The Verlet skins s_i of the points [0, @p n) of the stage arrays
-     * (resolution zones). */
+    /** The Verlet skins s_i of the points [@p first, @p last) of the stage
+     * arrays (resolution zones; verlet_skin_i gets @p last entries). */
     void
-    set_verlet_skins(std::size_t n);
+    set_verlet_skins(std::size_t first, std::size_t last);
 
     /** Cell-sort the particles. */
     void

@@ -14,7 +14,6 @@
 import argparse
 import glob
 import os
-import shlex
 import shutil
 import subprocess
 import sys
@@ -22,12 +21,11 @@ import sys
 import h5py
 import numpy as np
 
+from check_mpi_run import fsi_command
+
 
 def fsi(a, n, out, end, restart=False):
-    cmd = shlex.split(a.mpirun) + ["-q", "--oversubscribe", "-np", str(n), a.fsi, a.prm,
-                                   "--output", out, "--set", f"Simulation/End time={end}"]
-    for s in a.set:
-        cmd += ["--set", s]
+    cmd = fsi_command(a, n, out, [f"Simulation/End time={end}"])
     if restart:
         cmd.append("--restart")
     r = subprocess.run(cmd, capture_output=True, text=True)

@@ -37,13 +37,18 @@ import numpy as np
 PROGRESS = re.compile(r"^(step \d+ |done: )")
 
 
-def run(a, n):
-    out = os.path.join(a.workdir, f"np{n}")
+def fsi_command(a, n, out, sets=()):
+    """MPIRUN -np N FSI CASE --output OUT, with a.set and then @p sets as --set."""
     cmd = shlex.split(a.mpirun) + ["-q", "--oversubscribe", "-np", str(n), a.fsi, a.prm,
                                    "--output", out]
-    for s in a.set:
+    for s in list(a.set) + list(sets):
         cmd += ["--set", s]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    return cmd
+
+
+def run(a, n):
+    out = os.path.join(a.workdir, f"np{n}")
+    r = subprocess.run(fsi_command(a, n, out), capture_output=True, text=True)
     lines = [line for line in r.stderr.replace("\r", "\n").splitlines()
              if line.strip() and not PROGRESS.match(line)]
     return out, r.returncode, lines
