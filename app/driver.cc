@@ -83,7 +83,13 @@ namespace fsi::app
       {
         try
           {
-            solid = std::make_unique<structure::Solid>(parameters.structure, log);
+            // Distributed (Structure/Linear solver): over every rank;
+            // otherwise each rank runs the whole solid, the same bits.
+            solid =
+              std::make_unique<structure::Solid>(parameters.structure, log,
+                                                 parameters.structure.linear_solver.distributed()
+                                                   ? MPI_COMM_WORLD
+                                                   : MPI_COMM_SELF);
             solid->setup(0.);
           }
         catch (const InputError &e)
@@ -195,7 +201,7 @@ namespace fsi::app
     if (!prm.output.write_fields)
       return;
     last_field_time = time();
-    if (solid && rank == 0) // every rank has the same solid
+    if (solid && (rank == 0 || solid->is_distributed())) // else every rank has the same solid
       solid->write_output(prm.output.directory, n_field_outputs, solid_pvd);
     if (fluid)
       write_particles(*fluid, prm.output.directory, n_field_outputs, fluid_pvd, rank, n_ranks);

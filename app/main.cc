@@ -109,21 +109,19 @@ namespace
 
 
 
-  /** On several ranks: what the run cannot do there yet (issue 18), as input errors. */
+  /** On several ranks: what the run cannot do there, as input errors. */
   void
   check_runs_on_ranks(const app::RunParameters &parameters, const app::EntryLocations &where,
                       const unsigned int n_ranks)
   {
-    if (n_ranks == 1)
+    if (n_ranks == 1 || parameters.simulation.has_fluid() ||
+        parameters.structure.linear_solver.distributed())
       return;
-    const std::string on_ranks = " on " + std::to_string(n_ranks) +
-                                 " MPI ranks yet (issue 18): run one rank, with OpenMP threads "
-                                 "(OMP_NUM_THREADS)";
-    if (!parameters.simulation.has_fluid())
-      throw app::LocatedInputError(where.where("Simulation/Solvers") + "Simulation/Solvers: '" +
-                                   parameters.simulation.solvers +
-                                   "' cases do not run (only 'fluid' and 'coupled' ones do)" +
-                                   on_ranks);
+    throw app::LocatedInputError(
+      where.where("Structure/Linear solver/Type") +
+      "Structure/Linear solver/Type: a structure-only case runs on " + std::to_string(n_ranks) +
+      " MPI ranks with a distributed solid (Amesos or CG-AMG), not with 'band Cholesky' (the "
+      "whole solid on each rank)");
   }
 
 

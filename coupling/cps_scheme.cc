@@ -43,7 +43,10 @@ namespace fsi::coupling
   CpsScheme::placement() const
   {
     const unsigned int fluid_threads = fluid.n_threads();
-    if (!coupler.parameters().concurrent_solid)
+    // A distributed solid's collectives would run beside the fluid's on the
+    // same ranks, from another thread: MPI is initialized for one thread at
+    // a time (MPI_THREAD_SERIALIZED), and the two would not match.
+    if (!coupler.parameters().concurrent_solid || solid.is_distributed())
       return Placement::after_fluid;
     if (cores > fluid_threads)
       return Placement::own_thread;

@@ -42,7 +42,8 @@ namespace fsi::coupling
                       "Advance the solid while the fluid does RK stages 2-4 (the parallel CPS "
                       "procedure of section 2.3): on a core of its own if the fluid's threads "
                       "leave one free, else on one of the fluid's threads during stage 2. "
-                      "Results are the same either way.");
+                      "Results are the same either way. A distributed solid (Structure/Linear "
+                      "solver) always steps after the fluid.");
     prm.declare_entry("Probes", "", *Tools::Convert<NamedPoints>::to_pattern(),
                       "Pressure probes attached to the wet faces (history columns NAME_p): "
                       "'NAME: x, y' items separated by ';', (x, y) a point of a wet face in the "

@@ -9,6 +9,7 @@ add_library(fsi_structure
   solid_assembly.cc
   solid_solve.cc
   solid_output.cc
+  distributed_algebra.cc
   time_integrator.cc
   newton_solver.cc
   static_condensation.cc)

@@ -423,6 +423,43 @@ namespace fsi::structure
   }
 
 
+  void
+  LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    {
+      prm.declare_entry(
+        "Type", "band Cholesky", Patterns::Selection("band Cholesky|Amesos|CG-AMG"),
+        "band Cholesky: the whole solid on each MPI rank (serial deal.II, the dofs numbered "
+        "along the body's long axis for a narrow band). Amesos and CG-AMG: the solid "
+        "distributed over the ranks (parallel::distributed::Triangulation, Trilinos matrices "
+        "assembled cell by cell on the rank that owns the cell), each Newton correction solved "
+        "by Trilinos: Amesos' direct KLU, or conjugate gradients preconditioned by ML's "
+        "algebraic multigrid (for large meshes). Needed to run a structure-only case under "
+        "mpirun.");
+      prm.declare_entry("Relative tolerance", "1e-12", Patterns::Double(0.),
+                        "CG-AMG: stop when the residual is below this times the right-hand "
+                        "side's norm.");
+      prm.declare_entry("Maximum iterations", "5000", Patterns::Integer(1),
+                        "CG-AMG: iterations of one solve before the step fails.");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    const std::string t = prm.get("Type");
+    type = t == "band Cholesky" ? Type::band_cholesky : t == "Amesos" ? Type::amesos : Type::cg_amg;
+    relative_tolerance = prm.get_double("Relative tolerance");
+    max_iterations     = prm.get_integer("Maximum iterations");
+    prm.leave_subsection();
+  }
+
+
 
   void
   Parameters::declare_parameters(ParameterHandler &prm)
@@ -435,6 +472,7 @@ namespace fsi::structure
     MaterialParameters::declare_parameters(prm);
     TimeIntegrationParameters::declare_parameters(prm);
     NonlinearSolverParameters::declare_parameters(prm);
+    LinearSolverParameters::declare_parameters(prm);
     BoundaryParameters::declare_parameters(prm);
     prm.enter_subsection("Monitor points");
     prm.declare_entry("Points", "", *Tools::Convert<NamedPoints>::to_pattern(),
@@ -460,6 +498,7 @@ namespace fsi::structure
     material.parse_parameters(prm, input_dir);
     time_integration.parse_parameters(prm);
     nonlinear_solver.parse_parameters(prm);
+    linear_solver.parse_parameters(prm);
     boundary.parse_parameters(prm);
 
     prm.enter_subsection("Monitor points");

@@ -140,6 +140,34 @@ namespace fsi::structure
 
 
 
+  /** The linear solver of the Newton steps, prm path "Structure/Linear solver". */
+  struct LinearSolverParameters
+  {
+    enum class Type
+    {
+      band_cholesky, ///< the whole solid on every process (serial deal.II)
+      amesos,        ///< distributed: Trilinos' Amesos direct solver (KLU)
+      cg_amg         ///< distributed: conjugate gradients with Trilinos' ML AMG
+    };
+    Type         type;
+    double       relative_tolerance; ///< CG-AMG: on the residual, relative to the right-hand side
+    unsigned int max_iterations;     ///< CG-AMG
+
+    /** The solid's mesh and matrices are split over the MPI ranks. */
+    bool
+    distributed() const
+    {
+      return type != Type::band_cholesky;
+    }
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+
+
   /** Boundary conditions and loads, prm path "Structure/Boundary conditions". */
   struct BoundaryParameters
   {
@@ -189,6 +217,7 @@ namespace fsi::structure
     MaterialParameters             material;
     TimeIntegrationParameters      time_integration;
     NonlinearSolverParameters      nonlinear_solver;
+    LinearSolverParameters         linear_solver;
     BoundaryParameters             boundary;
     std::vector<MonitorPoint>      monitor_points;
     std::vector<MonitorDeflection> monitor_deflections;

@@ -30,7 +30,10 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <mpi.h>
+
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <ostream>
@@ -42,6 +45,8 @@ namespace fsi::structure
 {
   using dealii::Point;
   using Vec = dealii::Tensor<1, 2>;
+
+  class DistributedAlgebra;
 
   /** Thrown by the assembly when a deformation gradient has J <= 0. */
   class InvertedElement : public std::runtime_error
@@ -100,8 +105,15 @@ namespace fsi::structure
   class Solid
   {
   public:
-    /** Builds the mesh and checks the boundary names; throws InputError. */
-    Solid(const Parameters &parameters, std::ostream &log);
+    /**
+     * Builds the mesh and checks the boundary names; throws InputError.
+     * With a distributed Linear solver (Amesos, CG-AMG) the mesh, the dofs
+     * and the matrices are split over the ranks of @p comm, and every
+     * member function is collective over them; the vectors (u, v, a) and
+     * everything the public functions return are whole, and the same, on
+     * every rank.
+     */
+    Solid(const Parameters &parameters, std::ostream &log, MPI_Comm comm = MPI_COMM_SELF);
     ~Solid();
 
     /** DoFs, matrices, initial velocity and acceleration at t = @p t0. */
@@ -122,6 +134,12 @@ namespace fsi::structure
     }
     unsigned int
     n_dofs() const;
+    /** Split over the ranks of its communicator (Structure/Linear solver). */
+    bool
+    is_distributed() const
+    {
+      return prm.linear_solver.distributed();
+    }
     unsigned int
     n_cells() const;
 
@@ -242,7 +260,9 @@ namespace fsi::structure
     void
     restore_checkpoint(const Record &record);
 
-    /** Writes solid_NNNNN.vtu into @p directory and appends to @p pvd_records. */
+    /** Writes solid_NNNNN.vtu into @p directory and appends to @p pvd_records;
+     * distributed, each rank its piece solid_NNNNN.RRRR.vtu and rank 0
+     * solid_NNNNN.pvtu. */
     void
     write_output(const std::string &directory, const unsigned int index,
                  std::vector<std::pair<double, std::string>> &pvd_records) const;
@@ -319,6 +339,38 @@ namespace fsi::structure
       std::vector<double>               Jq, JxW, pt, d2U; ///< J, weight, pressure, U''(J~)
       std::vector<double>               u_local;
     };
+    /** The cells' loop of compute_internal_force (the cells this rank owns);
+     * @p add_tangent, if set, receives each cell's tangent (s.dofs, s.K). */
+    void
+    internal_force_of_cells(const dealii::Vector<double> &u_eval, dealii::Vector<double> &f_int,
+                            const std::function<void(const CellScratch &)> &add_tangent,
+                            double                                         *strain_energy) const;
+    /** compute_internal_force with the tangent, if @p with_tangent, into this
+     * solid's stiffness (serial or distributed). */
+    void
+    assemble_internal_force(const dealii::Vector<double> &u_eval, dealii::Vector<double> &f_int,
+                            bool with_tangent, double *strain_energy);
+    /** @p out = M @p in, @p out = K @p in. */
+    void
+    mass_vmult(dealii::Vector<double> &out, const dealii::Vector<double> &in) const;
+    void
+    stiffness_vmult(dealii::Vector<double> &out, const dealii::Vector<double> &in) const;
+    /** Factorizes @p mass_weight M + @p stiffness_weight K (a zero weight
+     * leaves its matrix out; a weight of 1 multiplies nothing) with the
+     * Dirichlet rows. */
+    void
+    factorize_system(double mass_weight, double stiffness_weight);
+    /** Distributed: sums @p values over the ranks (the same bits on every
+     * rank); serial: nothing. */
+    void
+    sum_over_ranks(dealii::Vector<double> &values) const;
+    double
+    sum_over_ranks(double value) const;
+    /** Distributed: the union over the ranks of the owned elements of
+     * @p local; serial: @p local. */
+    dealii::IndexSet
+    on_every_rank(const dealii::IndexSet &local) const;
+
     /** s.dofs, s.F, s.Jq and s.JxW of cell @p c at @p u_eval; throws
      * InvertedElement if J <= 0 at a point. */
     void
@@ -423,7 +475,12 @@ namespace fsi::structure
     std::ostream             &log;
     std::unique_ptr<Material> material;
 
-    dealii::Triangulation<2>                          triangulation;
+    MPI_Comm                 comm;
+    dealii::Triangulation<2> triangulation; ///< the whole mesh
+    /** Distributed: a parallel::distributed::Triangulation of the mesh. */
+    std::unique_ptr<dealii::Triangulation<2>> distributed_mesh;
+    std::unique_ptr<DistributedAlgebra>       algebra; ///< distributed: the matrices
+    std::vector<char> cell_is_owned; ///< by active cell index: assembled on this rank
     std::map<std::string, dealii::types::boundary_id> names;
     std::unique_ptr<dealii::FESystem<2>>              fe;
     dealii::DoFHandler<2>                             dof_handler;

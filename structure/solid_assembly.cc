@@ -4,6 +4,7 @@
  * @brief Solid: internal force and tangent (with the condensed three-field
  *        form for nearly incompressible laws), external and interface loads.
  */
+#include "structure/distributed_algebra.h"
 #include "structure/solid.h"
 #include "structure/static_condensation.h"
 
@@ -134,43 +135,108 @@ namespace fsi::structure
   Solid::compute_internal_force(const Vector<double> &u_eval, Vector<double> &f_out,
                                 SparseMatrix<double> *tangent, double *strain_energy) const
   {
-    CellScratch s(*fe, quadrature, prm.fe_degree, material->is_mixed());
-    f_out.reinit(dof_handler.n_dofs());
     if (tangent)
       *tangent = 0.;
-    double     energy_sum   = 0.;
-    const bool need_tangent = tangent != nullptr;
+    const auto add = [tangent](const CellScratch &s) { tangent->add(s.dofs, s.K); };
+    internal_force_of_cells(u_eval, f_out,
+                            tangent ? add : std::function<void(const CellScratch &)>(),
+                            strain_energy);
+  }
 
+
+
+  void
+  Solid::assemble_internal_force(const Vector<double> &u_eval, Vector<double> &f_out,
+                                 const bool with_tangent, double *strain_energy)
+  {
+    if (!is_distributed())
+      {
+        compute_internal_force(u_eval, f_out, with_tangent ? &stiffness : nullptr, strain_energy);
+        return;
+      }
+    auto &K = algebra->stiffness;
+    if (with_tangent)
+      K = 0.;
+    const auto add = [&K](const CellScratch &s) { K.add(s.dofs, s.K); };
+    try
+      {
+        internal_force_of_cells(u_eval, f_out,
+                                with_tangent ? add : std::function<void(const CellScratch &)>(),
+                                strain_energy);
+      }
+    catch (const InvertedElement &)
+      {
+        if (with_tangent)
+          K.compress(VectorOperation::add); // (collective: every rank throws here)
+        throw;
+      }
+    if (with_tangent)
+      K.compress(VectorOperation::add);
+  }
+
+
+
+  void
+  Solid::internal_force_of_cells(const Vector<double> &u_eval, Vector<double> &f_out,
+                                 const std::function<void(const CellScratch &)> &add_tangent,
+                                 double *strain_energy) const
+  {
+    CellScratch s(*fe, quadrature, prm.fe_degree, material->is_mixed());
+    f_out.reinit(dof_handler.n_dofs());
+    double     energy_sum   = 0.;
+    const bool need_tangent = static_cast<bool>(add_tangent);
+
+    // An element that inverts on one rank stops every rank: the ranks agree
+    // on it before the sums over the ranks.
+    std::string        inverted;
     const unsigned int n_cells = triangulation.n_active_cells();
     for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        deformation_at_points(c, u_eval, s);
-        // Three-field form: J and U'(J~) projected onto P_{k-1}.
-        if (s.mixed)
-          project_dilatation(c, s.Nl, s.Jq, s.JxW, s.three_field, s.pt, s.d2U, energy_sum);
+      try
+        {
+          if (!cell_is_owned[c])
+            continue;
+          deformation_at_points(c, u_eval, s);
+          // Three-field form: J and U'(J~) projected onto P_{k-1}.
+          if (s.mixed)
+            project_dilatation(c, s.Nl, s.Jq, s.JxW, s.three_field, s.pt, s.d2U, energy_sum);
 
-        s.r = 0.;
-        if (need_tangent)
-          {
-            std::fill(s.Kl.begin(), s.Kl.end(), 0.);
-            s.K   = 0.;
-            s.Kup = 0.;
-            s.KJJ = 0.;
-          }
-        for (unsigned int q = 0; q < s.nq; ++q)
-          add_point_to_cell(c, q, need_tangent, s, energy_sum);
+          s.r = 0.;
+          if (need_tangent)
+            {
+              std::fill(s.Kl.begin(), s.Kl.end(), 0.);
+              s.K   = 0.;
+              s.Kup = 0.;
+              s.KJJ = 0.;
+            }
+          for (unsigned int q = 0; q < s.nq; ++q)
+            add_point_to_cell(c, q, need_tangent, s, energy_sum);
 
-        if (need_tangent)
+          if (need_tangent)
+            for (unsigned int i = 0; i < s.dpc; ++i)
+              for (unsigned int j = 0; j < s.dpc; ++j)
+                s.K(i, j) = j >= i ? s.Kl[i * s.dpc + j] : s.Kl[j * s.dpc + i];
+          if (need_tangent && s.mixed) // doc/theory/solid.md eq. (13)
+            condense_pressure(s.Kup, s.three_field.Minv, s.KJJ, s.MKM, s.K);
+
           for (unsigned int i = 0; i < s.dpc; ++i)
-            for (unsigned int j = 0; j < s.dpc; ++j)
-              s.K(i, j) = j >= i ? s.Kl[i * s.dpc + j] : s.Kl[j * s.dpc + i];
-        if (need_tangent && s.mixed) // doc/theory/solid.md eq. (13)
-          condense_pressure(s.Kup, s.three_field.Minv, s.KJJ, s.MKM, s.K);
-
-        for (unsigned int i = 0; i < s.dpc; ++i)
-          f_out(s.dofs[i]) += s.r(i);
-        if (need_tangent)
-          tangent->add(s.dofs, s.K);
+            f_out(s.dofs[i]) += s.r(i);
+          if (need_tangent)
+            add_tangent(s);
+        }
+      catch (const InvertedElement &e)
+        {
+          if (!is_distributed())
+            throw;
+          inverted = e.what();
+          break;
+        }
+    if (is_distributed())
+      {
+        if (max_over_ranks(comm, inverted.empty() ? 0. : 1.) > 0.)
+          throw InvertedElement(
+            inverted.empty() ? std::string("an element inverted on another rank") : inverted);
+        sum_over_ranks(f_out);
+        energy_sum = sum_over_ranks(energy_sum);
       }
     if (strain_energy)
       *strain_energy = energy_sum;
@@ -291,8 +357,10 @@ namespace fsi::structure
         const auto add_part = [&](const std::string &name, const bool is_pressure) {
           for (const auto &fr : faces_of.at(name))
             {
-              const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
-                                                                      &dof_handler);
+              if (!cell_is_owned[fr.cell])
+                continue;
+              const typename DoFHandler<2>::active_cell_iterator cell(
+                &dof_handler.get_triangulation(), 0, fr.cell, &dof_handler);
               fv.reinit(cell, fr.face);
               cell->get_dof_indices(dofs);
               for (const unsigned int q : fv.quadrature_point_indices())
@@ -317,6 +385,9 @@ namespace fsi::structure
       }
     traction_function->set_time(t);
     pressure_function->set_time(t);
+    // Distributed: this rank's faces, then the sum over the ranks.
+    Vector<double>  partial(is_distributed() ? f.size() : 0);
+    Vector<double> &to = is_distributed() ? partial : f;
     for (const auto &lp : load_points)
       {
         Tensor<1, 2> tr;
@@ -326,7 +397,12 @@ namespace fsi::structure
           for (unsigned int d = 0; d < 2; ++d)
             tr[d] = traction_function->value(lp.x, d);
         for (const auto &w : lp.weights)
-          f(w.dof) += tr[w.component] * w.weight;
+          to(w.dof) += tr[w.component] * w.weight;
+      }
+    if (is_distributed())
+      {
+        sum_over_ranks(partial);
+        f += partial;
       }
   }
 
@@ -345,8 +421,8 @@ namespace fsi::structure
   Solid::make_interface_face(const unsigned int cell_index, const unsigned int face_no,
                              bool &swapped) const
   {
-    const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, cell_index,
-                                                            &dof_handler);
+    const typename DoFHandler<2>::active_cell_iterator cell(&dof_handler.get_triangulation(), 0,
+                                                            cell_index, &dof_handler);
     const auto                                         face = cell->face(face_no);
     InterfaceFace                                      f;
     Point<2>                                           centre;
@@ -390,8 +466,46 @@ namespace fsi::structure
     std::vector<InterfaceFace> out;
     out.reserve(it->second.size());
     bool swapped;
-    for (const auto &fr : it->second)
-      out.push_back(make_interface_face(fr.cell, fr.face, swapped));
+    if (!is_distributed())
+      {
+        for (const auto &fr : it->second)
+          out.push_back(make_interface_face(fr.cell, fr.face, swapped));
+        return out;
+      }
+    // Each face from the rank that owns its cell, summed over the ranks
+    // (one writer per entry: the same bits as on one rank).
+    constexpr unsigned int per_face = 11;
+    Vector<double>         packed(per_face * it->second.size());
+    for (unsigned int k = 0; k < it->second.size(); ++k)
+      if (cell_is_owned[it->second[k].cell])
+        {
+          const InterfaceFace f =
+            make_interface_face(it->second[k].cell, it->second[k].face, swapped);
+          double *const p = &packed[per_face * k];
+          for (unsigned int e = 0; e < 2; ++e)
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                p[2 * e + d]     = f.x[e][d];
+                p[4 + 2 * e + d] = f.v[e][d];
+              }
+          p[8]  = f.normal[0];
+          p[9]  = f.normal[1];
+          p[10] = f.length;
+        }
+    sum_over_ranks(packed);
+    for (unsigned int k = 0; k < it->second.size(); ++k)
+      {
+        const double *const p = &packed[per_face * k];
+        InterfaceFace       f;
+        for (unsigned int e = 0; e < 2; ++e)
+          {
+            f.x[e] = Point<2>(p[2 * e], p[2 * e + 1]);
+            f.v[e] = Vec({p[4 + 2 * e], p[4 + 2 * e + 1]});
+          }
+        f.normal = Vec({p[8], p[9]});
+        f.length = p[10];
+        out.push_back(f);
+      }
     return out;
   }
 
@@ -420,10 +534,12 @@ namespace fsi::structure
     for (unsigned int k = 0; k < it->second.size(); ++k)
       {
         const auto &fr = it->second[k];
-        bool        swapped;
+        if (!cell_is_owned[fr.cell])
+          continue;
+        bool swapped;
         make_interface_face(fr.cell, fr.face, swapped);
-        const typename DoFHandler<2>::active_cell_iterator cell(&triangulation, 0, fr.cell,
-                                                                &dof_handler);
+        const typename DoFHandler<2>::active_cell_iterator cell(&dof_handler.get_triangulation(), 0,
+                                                                fr.cell, &dof_handler);
         const auto                                         face = cell->face(fr.face);
         fv.reinit(cell, fr.face);
         cell->get_dof_indices(dofs);
@@ -447,6 +563,7 @@ namespace fsi::structure
               }
           }
       }
+    sum_over_ranks(stored);
     f_interface += stored;
   }
 
@@ -463,6 +580,8 @@ namespace fsi::structure
     const bool                           mixed  = material->is_mixed();
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
+        if (!cell->is_locally_owned())
+          continue;
         fe_values.reinit(cell);
         cell->get_dof_indices(dofs);
         for (const unsigned int q : fe_values.quadrature_point_indices())
@@ -485,6 +604,6 @@ namespace fsi::structure
             vm_max = std::max(vm_max, von_mises(F, resp.P, resp.P33, material->is_linear()));
           }
       }
-    return vm_max;
+    return is_distributed() ? max_over_ranks(comm, vm_max) : vm_max;
   }
 } // namespace fsi::structure

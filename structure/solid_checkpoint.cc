@@ -6,6 +6,8 @@
  */
 #include "structure/solid.h"
 
+#include <deal.II/base/mpi.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -81,7 +83,13 @@ namespace fsi::structure
     // A nonlinear law's stiffness is the last tangent, which modified
     // Newton keeps (factorized) across steps. The linear law's K is
     // assembled again, the same bits.
-    if (!material->is_linear())
+    if (is_distributed())
+      {
+        // The dofs' numbering depends on the number of ranks; the tangent
+        // (rows on every rank) is assembled again at the next step.
+        r["distributed_ranks"] = {double(dealii::Utilities::MPI::n_mpi_processes(comm))};
+      }
+    else if (!material->is_linear())
       {
         std::vector<double> k;
         k.reserve(stiffness.n_nonzero_elements());
@@ -98,6 +106,19 @@ namespace fsi::structure
   Solid::restore_checkpoint(const Record &record)
   {
     const unsigned int n = dof_handler.n_dofs();
+    const auto         d = record.find("distributed_ranks");
+    const double       ranks =
+      is_distributed() ? double(dealii::Utilities::MPI::n_mpi_processes(comm)) : 0.;
+    if ((d == record.end() ? 0. : d->second.at(0)) != ranks)
+      throw std::runtime_error(
+        d == record.end() ? "the solid checkpoint is of a solid on every rank (band Cholesky): "
+                            "restart with Structure/Linear solver/Type = band Cholesky"
+        : ranks == 0.
+          ? "the solid checkpoint is of a distributed solid: restart with its Structure/Linear "
+            "solver/Type"
+          : "the solid checkpoint is of a solid distributed over " +
+              std::to_string(int(d->second.at(0))) +
+              " MPI ranks, whose dofs are numbered for them: restart on as many ranks");
     for (const auto &[name, values] : record)
       if (name.rfind("interface_loads/", 0) == 0 &&
           interface_loads_of.count(name.substr(std::string("interface_loads/").size())) == 0)
@@ -144,7 +165,9 @@ namespace fsi::structure
     // The linear law assembles K and factorizes at its next step.
     cache.linear_stiffness_ready = false;
     cache.factorized_dt          = -1.;
-    if (!material->is_linear())
+    if (is_distributed())
+      cache.tangent_at_u = false; // assembled again at the next step
+    else if (!material->is_linear())
       {
         const auto &k  = array_of(record, "stiffness", stiffness.n_nonzero_elements());
         std::size_t at = 0;

@@ -28,6 +28,17 @@ namespace fsi::structure
           d[1] += w * u[i];
         out.emplace_back(m.name, d);
       }
+    if (is_distributed())
+      {
+        // Each point evaluated by one rank (locate_monitor_points), the others add 0.
+        Vector<double> values(2 * out.size());
+        for (std::size_t k = 0; k < out.size(); ++k)
+          for (unsigned int d = 0; d < 2; ++d)
+            values[2 * k + d] = out[k].second[d];
+        sum_over_ranks(values);
+        for (std::size_t k = 0; k < out.size(); ++k)
+          out[k].second = Vec({values[2 * k], values[2 * k + 1]});
+      }
     return out;
   }
 
@@ -70,6 +81,8 @@ namespace fsi::structure
     MaterialResponse                     resp;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
+        if (!cell->is_locally_owned())
+          continue;
         fe_values.reinit(cell);
         cell->get_dof_indices(dofs);
         double vol = 0., vm_sum = 0., p_sum = 0.;
@@ -117,10 +130,35 @@ namespace fsi::structure
 
     char name[64];
     std::snprintf(name, sizeof(name), "solid_%05u.vtu", index);
-    std::ofstream out(directory + "/" + name);
-    AssertThrow(out, ExcMessage("cannot write '" + directory + "/" + name + "'"));
-    data_out.write_vtu(out);
-    pvd_records.emplace_back(current_time, name);
+    if (is_distributed())
+      {
+        // Each rank its cells, solid_NNNNN.RRRR.vtu; rank 0 the .pvtu that lists them.
+        const unsigned int       rank = Utilities::MPI::this_mpi_process(comm);
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < Utilities::MPI::n_mpi_processes(comm); ++r)
+          {
+            char piece[64];
+            std::snprintf(piece, sizeof(piece), "solid_%05u.%04u.vtu", index, r);
+            pieces.emplace_back(piece);
+          }
+        std::ofstream out(directory + "/" + pieces[rank]);
+        AssertThrow(out, ExcMessage("cannot write '" + directory + "/" + pieces[rank] + "'"));
+        data_out.write_vtu(out);
+        std::snprintf(name, sizeof(name), "solid_%05u.pvtu", index);
+        pvd_records.emplace_back(current_time, name);
+        if (rank != 0)
+          return;
+        std::ofstream record(directory + "/" + name);
+        AssertThrow(record, ExcMessage("cannot write '" + directory + "/" + name + "'"));
+        data_out.write_pvtu_record(record, pieces);
+      }
+    else
+      {
+        std::ofstream out(directory + "/" + name);
+        AssertThrow(out, ExcMessage("cannot write '" + directory + "/" + name + "'"));
+        data_out.write_vtu(out);
+        pvd_records.emplace_back(current_time, name);
+      }
     std::ofstream pvd(directory + "/solid.pvd");
     DataOutBase::write_pvd_record(pvd, pvd_records);
   }

@@ -3,9 +3,10 @@
  * @file solid_setup.cc
  * @brief Solid: mesh, boundary names, DoFs, mass matrix, constraints, initial state.
  */
+#include "structure/distributed_algebra.h"
 #include "structure/solid.h"
 
-
+#include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -25,17 +26,26 @@ namespace fsi::structure
 {
   using namespace dealii;
 
-  Solid::Solid(const Parameters &parameters, std::ostream &log)
+  Solid::Solid(const Parameters &parameters, std::ostream &log, MPI_Comm comm)
     : prm(parameters)
     , integrator(prm.time_integration)
     , newton(prm.nonlinear_solver)
     , log(log)
     , material(create_material(parameters.material))
+    , comm(comm)
     , quadrature(parameters.fe_degree + 1)
     , face_quadrature(parameters.fe_degree + 1)
   {
     make_mesh();
     check_boundary_names();
+    if (is_distributed())
+      {
+        // The coarse mesh on every rank, its cells owned by one rank each
+        // (p4est's space-filling curve); the cells keep their indices.
+        auto mesh = std::make_unique<parallel::distributed::Triangulation<2>>(comm);
+        mesh->copy_triangulation(triangulation);
+        distributed_mesh = std::move(mesh);
+      }
   }
 
 
@@ -192,32 +202,72 @@ namespace fsi::structure
   Solid::setup(const double t0)
   {
     fe = std::make_unique<FESystem<2>>(FE_Q<2>(prm.fe_degree), 2);
-    dof_handler.reinit(triangulation);
+    dof_handler.reinit(distributed_mesh ? *distributed_mesh : triangulation);
     dof_handler.distribute_dofs(*fe);
-    number_dofs_along_long_axis();
-    support_points.resize(dof_handler.n_dofs());
-    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
-    component_of.assign(dof_handler.n_dofs(), 0);
+    cell_is_owned.assign(triangulation.n_active_cells(), 0);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      cell_is_owned[cell->active_cell_index()] = cell->is_locally_owned();
+    const unsigned int n = dof_handler.n_dofs();
+    if (!is_distributed())
+      {
+        number_dofs_along_long_axis();
+        support_points.resize(n);
+        DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
+      }
+    component_of.assign(n, 0);
     {
+      // Distributed: each rank the dofs it owns, then summed over the ranks
+      // (one writer per entry, exact).
+      const IndexSet                       owned = dof_handler.locally_owned_dofs();
       std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      Vector<double>                       points(is_distributed() ? 3 * n : 0);
+      FEValues<2> fe_values(*fe, Quadrature<2>(fe->get_unit_support_points()),
+                            update_quadrature_points);
       for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(dofs);
+            if (!is_distributed())
+              {
+                for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
+                  component_of[dofs[i]] = fe->system_to_component_index(i).first;
+                continue;
+              }
+            fe_values.reinit(cell);
+            for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
+              if (owned.is_element(dofs[i]))
+                {
+                  points[3 * dofs[i]]     = fe_values.quadrature_point(i)[0];
+                  points[3 * dofs[i] + 1] = fe_values.quadrature_point(i)[1];
+                  points[3 * dofs[i] + 2] = fe->system_to_component_index(i).first;
+                }
+          }
+      if (is_distributed())
         {
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
-            component_of[dofs[i]] = fe->system_to_component_index(i).first;
+          sum_over_ranks(points);
+          support_points.resize(n);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              support_points[i] = Point<2>(points[3 * i], points[3 * i + 1]);
+              component_of[i]   = static_cast<unsigned int>(points[3 * i + 2]);
+            }
         }
     }
 
     store_cell_geometry();
 
-    DynamicSparsityPattern dsp(dof_handler.n_dofs());
-    DoFTools::make_sparsity_pattern(dof_handler, dsp);
-    sparsity.copy_from(dsp);
-    mass.reinit(sparsity);
-    stiffness.reinit(sparsity);
-    system.reinit(sparsity);
+    if (is_distributed())
+      algebra = std::make_unique<DistributedAlgebra>(prm.linear_solver, dof_handler, comm);
+    else
+      {
+        DynamicSparsityPattern dsp(n);
+        DoFTools::make_sparsity_pattern(dof_handler, dsp);
+        sparsity.copy_from(dsp);
+        mass.reinit(sparsity);
+        stiffness.reinit(sparsity);
+        system.reinit(sparsity);
+      }
 
-    const unsigned int n = dof_handler.n_dofs();
     for (auto *vec : {&u, &v, &a, &Ma, &f_int, &f_ext, &reaction, &f_interface,
                       &f_interface_in_f_ext, &f_dead_unit})
       vec->reinit(n);
@@ -229,7 +279,13 @@ namespace fsi::structure
             : mp.model == MaterialParameters::Model::st_venant_kirchhoff ? "St Venant-Kirchhoff"
             : mp.model == MaterialParameters::Model::neo_hookean         ? "neo-Hookean"
                                                                          : "Mooney-Rivlin")
-        << "'\n";
+        << "'";
+    if (is_distributed())
+      log << ", distributed over " << Utilities::MPI::n_mpi_processes(comm) << " MPI ranks ("
+          << (prm.linear_solver.type == LinearSolverParameters::Type::amesos ? "Amesos KLU"
+                                                                             : "CG-AMG")
+          << ")";
+    log << "\n";
     material->describe(log);
 
     setup_constraints();
@@ -280,6 +336,8 @@ namespace fsi::structure
     std::vector<types::global_dof_index> dofs(dpc);
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
+        if (!cell->is_locally_owned())
+          continue;
         const unsigned int c = cell->active_cell_index();
         fe_values.reinit(cell);
         cell->get_dof_indices(dofs);
@@ -330,14 +388,42 @@ namespace fsi::structure
     monitors.clear();
     for (const auto &mpnt : prm.monitor_points)
       {
-        const auto found =
-          GridTools::find_active_cell_around_point(MappingQ1<2>(), dof_handler, mpnt.position);
+        std::pair<DoFHandler<2>::active_cell_iterator, Point<2>> found;
+        MonitorEvaluation                                        me;
+        me.name = mpnt.name;
+        if (is_distributed())
+          {
+            // The first cell this rank owns that holds the point; of the
+            // ranks that have one, the lowest evaluates it.
+            const MappingQ1<2> mapping;
+            bool               here = false;
+            for (const auto &cell : dof_handler.active_cell_iterators())
+              if (cell->is_locally_owned())
+                {
+                  const Point<2> ref = mapping.transform_real_to_unit_cell(cell, mpnt.position);
+                  if (GeometryInfo<2>::is_inside_unit_cell(ref, 1e-10))
+                    {
+                      found = {cell, ref};
+                      here  = true;
+                      break;
+                    }
+                }
+            const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+            const unsigned int first =
+              Utilities::MPI::min(here ? rank : Utilities::MPI::n_mpi_processes(comm), comm);
+            if (first != rank)
+              {
+                monitors.push_back(me); // evaluated elsewhere
+                continue;
+              }
+          }
+        else
+          found =
+            GridTools::find_active_cell_around_point(MappingQ1<2>(), dof_handler, mpnt.position);
         const auto                          &cell = found.first;
         const auto                          &ref  = found.second;
         std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
         cell->get_dof_indices(dofs);
-        MonitorEvaluation me;
-        me.name = mpnt.name;
         for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
           {
             const unsigned int c = fe->system_to_component_index(i).first;
@@ -358,13 +444,8 @@ namespace fsi::structure
     {
       FunctionParser<2> v0(2);
       v0.initialize("x,y", prm.initial_velocity, {});
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
-            v[dofs[i]] = v0.value(support_points[dofs[i]], fe->system_to_component_index(i).first);
-        }
+      for (unsigned int i = 0; i < dof_handler.n_dofs(); ++i)
+        v[i] = v0.value(support_points[i], component_of[i]);
     }
     std::vector<double> vd;
     imposed_velocity(t0, vd);
@@ -380,7 +461,7 @@ namespace fsi::structure
     else
       solve_initial_acceleration();
     Vector<double> Mv(dof_handler.n_dofs());
-    mass.vmult(Mv, v);
+    mass_vmult(Mv, v);
     energy.kinetic  = 0.5 * (v * Mv);
     kinetic_current = true;
     energy_at_start = energy.total();
@@ -400,8 +481,8 @@ namespace fsi::structure
         ids.insert(boundary_id(name));
       return DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), ids);
     };
-    const IndexSet clamped      = dofs_on(prm.boundary.clamped);
-    IndexSet       dirichlet    = dofs_on(prm.boundary.imposed_velocity_parts);
+    const IndexSet clamped      = on_every_rank(dofs_on(prm.boundary.clamped));
+    IndexSet       dirichlet    = on_every_rank(dofs_on(prm.boundary.imposed_velocity_parts));
     IndexSet       free_imposed = dirichlet; // a dof both clamped and imposed is clamped
     free_imposed.subtract_set(clamped);
     dirichlet.add_indices(clamped);
@@ -445,10 +526,13 @@ namespace fsi::structure
     Vector<double>     cell_gravity(dpc);
     std::vector<types::global_dof_index> dofs(dpc);
     const double                         rho = prm.material.density;
-    mass                                     = 0.;
-    f_dead_unit                              = 0.;
+    if (!is_distributed())
+      mass = 0.;
+    f_dead_unit = 0.;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
+        if (!cell->is_locally_owned())
+          continue;
         fe_values.reinit(cell);
         cell_mass    = 0.;
         cell_gravity = 0.;
@@ -464,11 +548,57 @@ namespace fsi::structure
             }
         cell->get_dof_indices(dofs);
         for (unsigned int i = 0; i < dpc; ++i)
-          {
-            f_dead_unit(dofs[i]) += cell_gravity(i);
+          f_dead_unit(dofs[i]) += cell_gravity(i);
+        if (is_distributed())
+          algebra->mass.add(dofs, cell_mass);
+        else
+          for (unsigned int i = 0; i < dpc; ++i)
             for (unsigned int j = 0; j < dpc; ++j)
               mass.add(dofs[i], dofs[j], cell_mass(i, j));
-          }
       }
+    if (is_distributed())
+      {
+        algebra->mass.compress(VectorOperation::add);
+        sum_over_ranks(f_dead_unit);
+      }
+  }
+
+
+
+  void
+  Solid::sum_over_ranks(Vector<double> &values) const
+  {
+    if (is_distributed())
+      structure::sum_over_ranks(comm, values.data(), values.size());
+  }
+
+
+
+  double
+  Solid::sum_over_ranks(double value) const
+  {
+    if (is_distributed())
+      structure::sum_over_ranks(comm, &value, 1);
+    return value;
+  }
+
+
+
+  IndexSet
+  Solid::on_every_rank(const IndexSet &local) const
+  {
+    if (!is_distributed())
+      return local;
+    const IndexSet owned = dof_handler.locally_owned_dofs();
+    Vector<double> flags(dof_handler.n_dofs());
+    for (const auto i : local)
+      if (owned.is_element(i))
+        flags[i] = 1.;
+    sum_over_ranks(flags);
+    IndexSet all(dof_handler.n_dofs());
+    for (unsigned int i = 0; i < flags.size(); ++i)
+      if (flags[i] > 0.5)
+        all.add_index(i);
+    return all;
   }
 } // namespace fsi::structure

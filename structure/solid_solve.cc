@@ -11,6 +11,7 @@
  * with the Newmark relations a(u), v(u) of eq. (2). The linear law converges
  * in one Newton iteration with an effective matrix factorized once per dt.
  */
+#include "structure/distributed_algebra.h"
 #include "structure/solid.h"
 
 #include <deal.II/base/timer.h>
@@ -31,7 +32,7 @@ namespace fsi::structure
       {
         try
           {
-            compute_internal_force(u, f_int, with_tangent ? &stiffness : nullptr, &strain_energy);
+            assemble_internal_force(u, f_int, with_tangent, &strain_energy);
             return halvings;
           }
         catch (const InvertedElement &e)
@@ -79,6 +80,64 @@ namespace fsi::structure
 
 
   void
+  Solid::factorize_system(const double mass_weight, const double stiffness_weight)
+  {
+    if (is_distributed())
+      {
+        std::vector<bool> held(dof_handler.n_dofs(), false);
+        for (const unsigned int i : constrained)
+          held[i] = true;
+        algebra->factorize(mass_weight, stiffness_weight, held);
+        cache.factorized_dt = -1.;
+        return;
+      }
+    if (stiffness_weight == 0.)
+      {
+        system.copy_from(mass);
+        if (mass_weight != 1.)
+          system *= mass_weight;
+      }
+    else if (mass_weight == 0.)
+      {
+        system.copy_from(stiffness);
+        if (stiffness_weight != 1.)
+          system *= stiffness_weight;
+      }
+    else
+      {
+        system.copy_from(mass);
+        system *= mass_weight;
+        system.add(stiffness_weight, stiffness);
+      }
+    increment_constraints.condense(system);
+    factorize(system);
+  }
+
+
+
+  void
+  Solid::mass_vmult(Vector<double> &out, const Vector<double> &in) const
+  {
+    if (is_distributed())
+      algebra->vmult(algebra->mass, out, in);
+    else
+      mass.vmult(out, in);
+  }
+
+
+
+  void
+  Solid::stiffness_vmult(Vector<double> &out, const Vector<double> &in) const
+  {
+    if (is_distributed())
+      algebra->vmult(algebra->stiffness, out, in);
+    else
+      stiffness.vmult(out, in);
+  }
+
+
+
+  void
   Solid::solve_initial_acceleration()
   {
     // M a0 = f_ext(t0) - f_int(u0), with a0 on imposed dofs from dV/dt (finite difference).
@@ -93,17 +152,15 @@ namespace fsi::structure
     for (unsigned int k = 0; k < imposed.size(); ++k)
       a_d[imposed[k]] = (v1[k] - v0[k]) / h;
     Vector<double> Mad(n);
-    mass.vmult(Mad, a_d);
+    mass_vmult(Mad, a_d);
     rhs -= Mad;
     increment_constraints.set_zero(rhs);
-    system.copy_from(mass);
-    increment_constraints.condense(system);
-    factorize(system); // M, not an effective matrix
+    factorize_system(1., 0.); // M, not an effective matrix
     a = rhs;
-    solver.solve(a);
+    solve_constrained(a);
     a += a_d;
     // reaction at t0
-    mass.vmult(Ma, a);
+    mass_vmult(Ma, a);
     reaction = 0.;
     for (const unsigned int i : constrained)
       reaction[i] = Ma[i] + f_int[i] - f_ext[i];
@@ -117,13 +174,13 @@ namespace fsi::structure
     if (!strain_energy_current)
       {
         Vector<double> tmp(dof_handler.n_dofs());
-        compute_internal_force(u, tmp, nullptr, &energy.elastic);
+        internal_force_of_cells(u, tmp, {}, &energy.elastic);
         strain_energy_current = true;
       }
     if (!kinetic_current)
       {
         Vector<double> Mv(dof_handler.n_dofs());
-        mass.vmult(Mv, v);
+        mass_vmult(Mv, v);
         energy.kinetic  = 0.5 * (v * Mv);
         kinetic_current = true;
       }
@@ -183,9 +240,9 @@ namespace fsi::structure
     NewtonSolver::Problem step;
     step.residual = [&](const unsigned int it, Vector<double> &r) {
       ti.acceleration(u, u_hat, dt, acc);
-      mass.vmult(Macc, acc);
+      mass_vmult(Macc, acc);
       if (linear)
-        stiffness.vmult(f_int, u);
+        stiffness_vmult(f_int, u);
       else if (it == 0 && imposed.empty() && cache.force_at_u)
         {
           // The predictor is u^n on every dof: f_int (and the tangent, if it
@@ -209,7 +266,7 @@ namespace fsi::structure
     };
     step.setup_jacobian = [&]() {
       if (!stiffness_at_u)
-        compute_internal_force(u, f_int, &stiffness, nullptr);
+        assemble_internal_force(u, f_int, true, nullptr);
       stiffness_at_u = true;
       factorize_effective_matrix(dt);
       if (modified)
@@ -278,7 +335,7 @@ namespace fsi::structure
     if (!cache.linear_stiffness_ready)
       {
         Vector<double> tmp(dof_handler.n_dofs());
-        compute_internal_force(u_any, tmp, &stiffness, nullptr);
+        assemble_internal_force(u_any, tmp, true, nullptr);
         cache.linear_stiffness_ready = true;
       }
     factorize_effective_matrix(dt);
@@ -292,11 +349,8 @@ namespace fsi::structure
   Solid::factorize_effective_matrix(const double dt)
   {
     // (1 - alpha_m) / (beta dt^2) M + (1 - alpha_f) K, with the Dirichlet rows.
-    system.copy_from(mass);
-    system *= integrator.inertia_weight() * integrator.acceleration_factor(dt);
-    system.add(integrator.force_weight(), stiffness);
-    increment_constraints.condense(system);
-    factorize(system);
+    factorize_system(integrator.inertia_weight() * integrator.acceleration_factor(dt),
+                     integrator.force_weight());
   }
 
 
@@ -304,7 +358,10 @@ namespace fsi::structure
   void
   Solid::solve_constrained(Vector<double> &x)
   {
-    solver.solve(x);
+    if (is_distributed())
+      algebra->solve(x);
+    else
+      solver.solve(x);
     increment_constraints.set_zero(x);
   }
 
@@ -364,12 +421,8 @@ namespace fsi::structure
       increment_constraints.set_zero(r);
       return force_scale(f_int, f_ext_new);
     };
-    step.jacobian_is_stale = [](unsigned int, double, double) { return true; };
-    step.setup_jacobian    = [&]() {
-      system.copy_from(stiffness);
-      increment_constraints.condense(system);
-      factorize(system);
-    };
+    step.jacobian_is_stale   = [](unsigned int, double, double) { return true; };
+    step.setup_jacobian      = [&]() { factorize_system(0., 1.); };
     step.solve_with_jacobian = [&](Vector<double> &x) { solve_constrained(x); };
     step.restore             = [&]() {
       u     = u_old;

@@ -94,7 +94,7 @@ if(FSI_MPIEXEC)
   fsi_add_input_error_test(NAME input_error.mpi.bad_input_two_ranks PRM input_errors/fluid_negative_spacing.prm
     REGEX "fluid_negative_spacing\\.prm:12: Fluid/Particle spacing:" ARGS ${two_ranks})
   fsi_add_input_error_test(NAME input_error.mpi.structure_on_two_ranks_refused PRM input_errors/valid_base.prm
-    REGEX "Simulation/Solvers: 'structure' cases do not run \\(only 'fluid' and 'coupled' ones do\\) on 2 MPI ranks yet \\(issue 18\\)"
+    REGEX "Structure/Linear solver/Type: a structure-only case runs on 2 MPI ranks with a distributed solid \\(Amesos or CG-AMG\\), not with 'band Cholesky'"
     ARGS ${two_ranks})
   set_tests_properties(input_error.mpi.bad_input_one_rank input_error.mpi.bad_input_two_ranks
     input_error.mpi.structure_on_two_ranks_refused

@@ -86,4 +86,56 @@ if(FSI_MPIEXEC)
   fsi_add_mpi_run_test(NAME mpi.driver.shared_failure PRM prm/fluid/dam_break_marrone.prm
     SET "Fluid/Fixed time step=0.00119" "Simulation/End time=0.3"
     ARGS --status 3 --error "step 8, t = 0\\.00952 s: the particles .*span .*a particle has probably left the domain")
+
+  # The distributed solid (Structure/Linear solver = Amesos or CG-AMG;
+  # tests/tools/check_distributed_solid.py): the same displacements and
+  # energies on 1, 2 (and 3) ranks, and as the whole solid on one rank (band
+  # Cholesky), to 1e-8 of each column's largest magnitude: the Newton
+  # iterations' relative residual tolerance (Structure/Nonlinear solver).
+  # fsi_add_distributed_solid_test(NAME n PRM file SOLVER s [REFERENCE s] [RANKS n...]
+  #                                [SET "A/B=v"...] [COLUMNS c...])
+  function(fsi_add_distributed_solid_test)
+    cmake_parse_arguments(T "" "NAME;PRM;SOLVER;REFERENCE" "RANKS;SET;COLUMNS" ${ARGN})
+    set(args --fsi $<TARGET_FILE:fsi> --mpirun ${FSI_MPIEXEC} --prm ${CMAKE_SOURCE_DIR}/${T_PRM}
+             --workdir ${CMAKE_BINARY_DIR}/tests/output/${T_NAME} --solver ${T_SOLVER} --rtol 1e-8)
+    if(T_REFERENCE)
+      list(APPEND args --reference ${T_REFERENCE})
+    endif()
+    if(T_RANKS)
+      list(APPEND args --ranks ${T_RANKS})
+    endif()
+    if(T_COLUMNS)
+      list(APPEND args --columns ${T_COLUMNS})
+    endif()
+    foreach(s IN LISTS T_SET)
+      list(APPEND args --set "${s}")
+    endforeach()
+    add_test(NAME ${T_NAME}
+      COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_distributed_solid.py ${args})
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "mpi;app" PROCESSORS 2
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  endfunction()
+
+  # The issue's structure test: Cook's membrane at 64 x 64 Q2 (33,282 dofs;
+  # nearly incompressible neo-Hookean, three-field), Amesos on 1 and 2 ranks.
+  # (The band Cholesky of 64 x 64 takes over ten minutes: no reference here;
+  # at 16 x 16 the three agree to 1e-15.)
+  fsi_add_distributed_solid_test(NAME mpi.structure.cook_membrane_64_amesos
+    PRM prm/structure/cook_membrane.prm SOLVER Amesos RANKS 1 2
+    SET "Structure/Mesh/Subdivisions along length=64"
+        "Structure/Mesh/Subdivisions across thickness=64"
+    COLUMNS tip_ux tip_uy E_S_el W_ext von_mises_max)
+  # CG with ML's AMG on a compressible law: the vibrating cantilever at 16 x 160
+  # Q2 (21,186 dofs), 200 Newmark steps, against the band Cholesky.
+  fsi_add_distributed_solid_test(NAME mpi.structure.cantilever_cg_amg
+    PRM prm/structure/cantilever_vibration.prm SOLVER CG-AMG REFERENCE "band Cholesky" RANKS 1 2
+    SET "Simulation/End time=2e-3" "Structure/Mesh/Subdivisions along length=160"
+        "Structure/Mesh/Subdivisions across thickness=16"
+    COLUMNS tip_uy E_S E_S_kin E_S_el von_mises_max)
+  # The coupled gate (2 mm, to 0.05 s) with a distributed solid, on 1, 2 and
+  # 3 ranks, against the whole solid on one rank.
+  fsi_add_distributed_solid_test(NAME mpi.coupled.antoci_distributed_solid
+    PRM prm/coupled/antoci_dam_break.prm SOLVER Amesos REFERENCE "band Cholesky" RANKS 1 2 3
+    SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.05"
+    COLUMNS tip_ux tip_uy E_S E_S_kin E_S_el W_ext von_mises_max)
 endif()
