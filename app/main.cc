@@ -132,7 +132,8 @@ namespace
    * warning on @p log. */
   app::CheckpointData
   checkpoint_to_resume(const std::string &dir, const std::string &used,
-                       const app::EntryLocations &where, std::ostream &log)
+                       const app::EntryLocations &where, const unsigned int n_ranks,
+                       std::ostream &log)
   {
     const auto files = app::list_checkpoints(dir);
     if (files.empty())
@@ -168,6 +169,15 @@ namespace
                 "' of the checkpoint '" + file +
                 "'; a restart may change only the end time and the Output entries");
           }
+        // A distributed solid's vectors are in the dof numbering of its ranks.
+        const auto solid_ranks = data.arrays.find("solid/distributed_ranks");
+        if (solid_ranks != data.arrays.end() && solid_ranks->second.at(0) != double(n_ranks))
+          throw app::LocatedInputError(
+            "--restart: the checkpoint '" + file + "' holds a solid distributed over " +
+            std::to_string(int(solid_ranks->second.at(0))) + " MPI ranks (Structure/Linear " +
+            "solver), numbered for them: restart on " +
+            std::to_string(int(solid_ranks->second.at(0))) + " ranks, not " +
+            std::to_string(n_ranks));
         log << "restart: checkpoint '" << file << "'\n";
         return data;
       }
@@ -250,7 +260,8 @@ namespace
     prm.print_parameters(used, dealii::ParameterHandler::PRM);
     app::CheckpointData resume;
     if (args.restart)
-      resume = checkpoint_to_resume(parameters.output.directory, used.str(), where, log);
+      resume =
+        checkpoint_to_resume(parameters.output.directory, used.str(), where, ranks.size, log);
 
     if (ranks.rank == 0)
       {

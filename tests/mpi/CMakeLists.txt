@@ -93,9 +93,9 @@ if(FSI_MPIEXEC)
   # Cholesky), to 1e-8 of each column's largest magnitude: the Newton
   # iterations' relative residual tolerance (Structure/Nonlinear solver).
   # fsi_add_distributed_solid_test(NAME n PRM file SOLVER s [REFERENCE s] [RANKS n...]
-  #                                [SET "A/B=v"...] [COLUMNS c...])
+  #                                [SET "A/B=v"...] [COLUMNS c...] [RESTART_AT t])
   function(fsi_add_distributed_solid_test)
-    cmake_parse_arguments(T "" "NAME;PRM;SOLVER;REFERENCE" "RANKS;SET;COLUMNS" ${ARGN})
+    cmake_parse_arguments(T "" "NAME;PRM;SOLVER;REFERENCE;RESTART_AT" "RANKS;SET;COLUMNS" ${ARGN})
     set(args --fsi $<TARGET_FILE:fsi> --mpirun ${FSI_MPIEXEC} --prm ${CMAKE_SOURCE_DIR}/${T_PRM}
              --workdir ${CMAKE_BINARY_DIR}/tests/output/${T_NAME} --solver ${T_SOLVER} --rtol 1e-8)
     if(T_REFERENCE)
@@ -106,6 +106,9 @@ if(FSI_MPIEXEC)
     endif()
     if(T_COLUMNS)
       list(APPEND args --columns ${T_COLUMNS})
+    endif()
+    if(T_RESTART_AT)
+      list(APPEND args --restart-at ${T_RESTART_AT})
     endif()
     foreach(s IN LISTS T_SET)
       list(APPEND args --set "${s}")
@@ -138,4 +141,13 @@ if(FSI_MPIEXEC)
     PRM prm/coupled/antoci_dam_break.prm SOLVER Amesos REFERENCE "band Cholesky" RANKS 1 2 3
     SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.05"
     COLUMNS tip_ux tip_uy E_S E_S_kin E_S_el W_ext von_mises_max)
+  # Its restart: on the checkpoint's 2 ranks, the run without a restart to
+  # 1e-8 (the tangent modified Newton kept is assembled again); on 3 ranks,
+  # refused with one line, exit 2.
+  fsi_add_distributed_solid_test(NAME mpi.coupled.antoci_distributed_solid_restart
+    PRM prm/coupled/antoci_dam_break.prm SOLVER Amesos RANKS 2 RESTART_AT 0.02
+    SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.04"
+    COLUMNS tip_ux tip_uy E_S E_S_kin E_S_el W_ext von_mises_max)
+  set_tests_properties(mpi.coupled.antoci_distributed_solid_restart PROPERTIES
+    LABELS "mpi;app;restart")
 endif()

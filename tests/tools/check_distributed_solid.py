@@ -20,6 +20,11 @@ reference; else the first of --ranks is). For every other run it checks:
   N pieces that exist.
 It also checks that the reference moved: the largest magnitude of each
 compared displacement column is above 1e-6 m.
+
+With --restart-at T1 (and the last of --ranks, N): a run on N ranks to T1,
+then `--restart` on N + 1 ranks is refused with one line and exit 2 (the
+checkpoint's vectors are numbered for N ranks), and `--restart` on N ranks to
+the end time gives the uninterrupted N-rank run's columns to RTOL.
 """
 import argparse
 import os
@@ -38,13 +43,14 @@ from check_mpi_run import PROGRESS  # noqa: E402
 SOLID_COLUMNS = ["E_S_kin", "E_S_el", "E_S", "W_ext", "W_imposed", "von_mises_max"]
 
 
-def run(a, n, solver, name):
+def run(a, n, solver, name, extra=()):
     out = os.path.join(a.workdir, name)
     cmd = shlex.split(a.mpirun) + ["-q", "--oversubscribe", "-np", str(n), a.fsi, a.prm,
                                    "--output", out,
                                    "--set", "Structure/Linear solver/Type=" + solver]
     for s in a.set:
         cmd += ["--set", s]
+    cmd += list(extra)
     r = subprocess.run(cmd, capture_output=True, text=True)
     lines = [line for line in r.stderr.replace("\r", "\n").splitlines()
              if line.strip() and not PROGRESS.match(line)]
@@ -88,6 +94,7 @@ def main():
     p.add_argument("--columns", nargs="+")
     p.add_argument("--rtol", type=float, default=1e-9)
     p.add_argument("--set", action="append", default=[])
+    p.add_argument("--restart-at", type=float)
     a = p.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
 
@@ -134,6 +141,30 @@ def main():
             if not diff <= a.rtol:
                 errors.append(f"{name}: {c} differs by {diff:.3e} of its largest magnitude "
                               f"(> {a.rtol:g})")
+    if a.restart_at is not None:
+        n, name = a.ranks[-1], "restarted"
+        stop = ["--set", f"Simulation/End time={a.restart_at:g}"]
+        _, status, lines = run(a, n, a.solver, name, stop)
+        if status != 0 or lines:
+            errors.append(f"{name} to {a.restart_at:g} s: exit {status}, " + " | ".join(lines[:3]))
+        _, status, lines = run(a, n + 1, a.solver, name, ["--restart"])
+        if status != 2 or len(lines) != 1 or f"distributed over {n} MPI ranks" not in lines[0]:
+            errors.append(f"{name} on {n + 1} ranks: exit {status} (want 2), stderr: "
+                          + " | ".join(lines[:3]))
+        out, status, lines = run(a, n, a.solver, name, ["--restart"])
+        if status != 0 or lines:
+            errors.append(f"{name} on {n} ranks: exit {status}, " + " | ".join(lines[:3]))
+        else:
+            h = history(out)
+            ref = next(r[4] for r in results if r[0] == n and r[1] == a.solver)
+            print(f"restarted at {a.restart_at:g} s on {n} ranks against the run without:")
+            for c in columns:
+                scale = max(np.max(np.abs(ref[c])), 1e-300)
+                diff = (np.max(np.abs(h[c] - ref[c])) / scale if h[c].shape == ref[c].shape
+                        else np.inf)
+                print(f"  {c:<20} max |difference| / max |reference| = {diff:.2e}")
+                if not diff <= a.rtol:
+                    errors.append(f"{name}: {c} differs by {diff:.3e} (> {a.rtol:g})")
     if errors:
         print("\n".join(errors))
         return 1
