@@ -298,7 +298,11 @@ namespace fsi::app
         line << "fluid " << total << " s (interactions " << pct(ph.interactions)
              << " %, gradients and lists " << pct(ph.gradients) << " %, ghosts " << pct(ph.ghosts)
              << " %, cells " << pct(ph.cells) << " %, stage setup " << pct(ph.stage_setup)
-             << " %, update " << pct(ph.update) << " %), ";
+             << " %, update " << pct(ph.update) << " %";
+        if (n_ranks > 1)
+          line << "; on rank 0 halo and ghost messages " << pct(ph.halo_messages)
+               << " %, rebalances " << ph.rebalances;
+        line << "), ";
       }
     if (solid)
       {

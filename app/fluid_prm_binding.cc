@@ -139,6 +139,12 @@ namespace fsi::app
                       "the wall).");
     prm.declare_entry("Reorder interval", std::to_string(d.reorder_interval), Patterns::Integer(),
                       "Particles are cell-sorted every this many steps.");
+    prm.declare_entry("Imbalance tolerance", to_string(d.imbalance_tolerance), Patterns::Double(0.),
+                      "On several MPI ranks: at a reorder, the ranks' boxes are bisected again "
+                      "(weighted by each particle's candidate pairs) when the largest rank's "
+                      "weight exceeds the mean by more than this fraction; else they are kept "
+                      "and only the particles that left their box move. The results do not "
+                      "depend on it.");
     prm.declare_entry("Walls", "", *Tools::Convert<Walls>::to_pattern(),
                       "Rigid walls: polylines 'x0, y0; x1, y1; ...' separated by '|', the fluid "
                       "on the left of each segment (a tank counter-clockwise) [m].");
@@ -188,6 +194,7 @@ namespace fsi::app
     p.wall_approach_factor       = prm.get_double("Wall approach factor");
     p.free_wall_ends             = prm.get("Free wall ends");
     const long reorder           = prm.get_integer("Reorder interval");
+    p.imbalance_tolerance        = prm.get_double("Imbalance tolerance");
     p.moving_wall_panel_length   = prm.get_double("Moving wall panel length");
     const auto walls             = Tools::Convert<Walls>::to_value(prm.get("Walls"));
     const auto velocities =

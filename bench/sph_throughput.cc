@@ -94,11 +94,13 @@ namespace
     // Where the time goes (rank 0): fraction of the run spent in each phase.
     const PhaseTimes &ph = s.phase_times();
     std::printf("  phases: setup=%.3f ghosts=%.3f cells=%.3f gradients=%.3f "
-                "interactions=%.3f update=%.3f list_builds=%llu\n",
+                "interactions=%.3f update=%.3f list_builds=%llu\n"
+                "  of which halo and ghost messages=%.3f, rebalances=%llu\n",
                 (ph.stage_setup - ph0.stage_setup) / secs, (ph.ghosts - ph0.ghosts) / secs,
                 (ph.cells - ph0.cells) / secs, (ph.gradients - ph0.gradients) / secs,
                 (ph.interactions - ph0.interactions) / secs, (ph.update - ph0.update) / secs,
-                ph.neighbor_list_builds - ph0.neighbor_list_builds);
+                ph.neighbor_list_builds - ph0.neighbor_list_builds,
+                (ph.halo_messages - ph0.halo_messages) / secs, ph.rebalances - ph0.rebalances);
     std::fflush(stdout);
   }
 } // namespace

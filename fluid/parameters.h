@@ -146,6 +146,11 @@ namespace fsi::sph
      * steps (>= 1). */
     unsigned int reorder_interval = 10;
 
+    /** `Imbalance tolerance`: several MPI ranks: at a reorder, the ranks'
+     * boxes are bisected again when the largest rank's weight exceeds the
+     * mean by more than this (doc/theory/parallel.md section 3.3). */
+    Real imbalance_tolerance = 0.05;
+
     /** `Walls`: rigid polylines; `Wall velocities`: their velocities. */
     std::vector<WallPolyline> walls;
     /** `Moving wall panel length`: the segments of a moving wall are split

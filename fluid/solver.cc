@@ -273,8 +273,12 @@ namespace fsi::sph
     // Several ranks: every rank gathers every particle in gid order, sorts
     // them as one rank does and keeps its box's (a replicated reorder, plan
     // step 5 of doc/theory/parallel.md: O(N) per rank at each reorder).
+    std::vector<Real> weights;
     if (distributed)
-      gather_particles();
+      {
+        weights = gathered_weights();
+        gather_particles();
+      }
     CellList          sort_cells;
     const std::size_t n = state.particles.n_owned();
     naming_the_escapee(state.particles.id, state.particles.position, n, [&]() {
@@ -283,7 +287,13 @@ namespace fsi::sph
     state.particles.reorder(sort_cells.sorted);
     candidates_valid = false; // indices changed
     if (comm->size() > 1)
-      distribute();
+      {
+        std::vector<Real> sorted_weights(n, 1.);
+        if (weights.size() == n)
+          for (std::size_t k = 0; k < n; ++k)
+            sorted_weights[k] = weights[sort_cells.sorted[k]];
+        distribute(sorted_weights);
+      }
   }
 
 
@@ -562,14 +572,53 @@ namespace fsi::sph
 
 
 
-  void
-  Solver::distribute()
+  std::vector<Real>
+  Solver::gathered_weights() const
   {
-    // Every rank has generated and sorted every particle, so the gids and
-    // the boxes are the same on all; each keeps its box's particles.
+    // (gid, weight) of each owned particle to every rank.
     const std::size_t   n = state.particles.n_owned();
-    const Decomposition d =
-      Decomposition::bisect(state.particles.position, std::vector<Real>(n, 1.), comm->size());
+    std::vector<double> out;
+    out.reserve(2 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      out.insert(out.end(),
+                 {double(owned_gid[i]),
+                  candidates_valid ? 1. + double(candidates.end(i) - candidates.begin(i)) : 1.});
+    std::vector<std::vector<std::uint8_t>> to_send(comm->size(), to_bytes(out)), received;
+    comm->exchange(to_send, received);
+    std::vector<Real> w;
+    for (const auto &b : received)
+      {
+        const std::vector<double> part = from_bytes<double>(b);
+        for (std::size_t k = 0; k + 1 < part.size(); k += 2)
+          {
+            const auto gid = static_cast<std::size_t>(part[k]);
+            if (w.size() <= gid)
+              w.resize(gid + 1, 1.);
+            w[gid] = part[k + 1];
+          }
+      }
+    return w;
+  }
+
+
+
+  void
+  Solver::distribute(const std::vector<Real> &weights)
+  {
+    // Every rank has generated and sorted every particle, so the gids, the
+    // weights and the boxes are the same on all; each keeps its box's
+    // particles. The boxes are kept while they stay balanced (P4); the
+    // results do not depend on them.
+    const std::size_t n = state.particles.n_owned();
+    if (!boxes ||
+        boxes->imbalance(state.particles.position, weights) > 1. + prm.imbalance_tolerance)
+      {
+        if (boxes)
+          ++times.rebalances;
+        boxes = std::make_unique<Decomposition>(
+          Decomposition::bisect(state.particles.position, weights, comm->size()));
+      }
+    const Decomposition       &d = *boxes;
     std::vector<ParticleIndex> mine;
     for (std::size_t i = 0; i < n; ++i)
       if (d.owner(state.particles.position[i]) == comm->rank())
@@ -679,7 +728,9 @@ namespace fsi::sph
                       double(owned_gid[ghost.mother[g]])});
         to_send[p] = to_bytes(rec);
       }
+    const double t_send = omp_get_wtime();
     comm->exchange(to_send, received);
+    times.halo_messages += omp_get_wtime() - t_send;
 
     // Merged by mother gid; a mother's ghosts all come from its owner, in
     // the order it pushed them: one rank's ghost order.
@@ -766,7 +817,9 @@ namespace fsi::sph
         o[6]      = all_omega[i];
         o[7]      = all_R[i];
       }
+    const double t_send = omp_get_wtime();
     halo.exchange(*comm, out.data(), m, in);
+    times.halo_messages += omp_get_wtime() - t_send;
     n_fluid = n + halo.size();
     all_x.resize(n_fluid);
     all_v.resize(n_fluid);

@@ -8,6 +8,7 @@
 
 #include "fluid/cell_list.h"
 #include "fluid/communicator.h"
+#include "fluid/decomposition.h"
 #include "fluid/energy_ledger.h"
 #include "fluid/equation_of_state.h"
 #include "fluid/halo.h"
@@ -21,6 +22,7 @@
 #include <exception>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -97,6 +99,11 @@ namespace fsi::sph
     double update       = 0.; ///< RK4 updates, panels, crossing check, reorder
     double alongside    = 0.; ///< the caller's team task (finish_step()), not in the
                               ///< phases above
+    /** Several ranks: of the phases above, the halo's and the ghosts' messages
+     * at every stage (M1, M2 and the ghost records of doc/theory/parallel.md
+     * 4.3 and 4.5), waits for the other ranks included. */
+    double             halo_messages        = 0.;
+    unsigned long long rebalances           = 0; ///< several ranks: new bisections after the first
     unsigned long long neighbor_list_builds = 0; ///< Verlet candidate list rebuilds
   };
 
@@ -500,7 +507,13 @@ namespace fsi::sph
      * plan step 4, doc/theory/parallel.md), their gids the indices of one
      * rank's order. Throws RuntimeError for what is not built yet. */
     void
-    distribute();
+    distribute(const std::vector<Real> &weights);
+
+    /** Several ranks: each owned particle's weight for the bisection (1 +
+     * its Verlet candidates; 1 without a valid list), on every rank in gid
+     * order (doc/theory/parallel.md P3). A collective. */
+    std::vector<Real>
+    gathered_weights() const;
 
     /** Several ranks: every rank's particles on every rank, in gid order
      * (for the replicated reorder). */
@@ -567,7 +580,10 @@ namespace fsi::sph
     NeighborList      candidates;
     std::vector<Vec2> x_verlet;
     bool              candidates_valid = false;
-    Real              verlet_skin      = 0.;
+    /** Several ranks: the boxes of the ranks, kept while the imbalance
+     * (parallel.md P4) stays within Imbalance tolerance. */
+    std::unique_ptr<Decomposition> boxes;
+    Real                           verlet_skin = 0.;
     /** Mixed radii: each particle's skin at the last build [m] and its
      * reach R_i + 2 s_i. */
     std::vector<Real> verlet_skin_i;

@@ -275,7 +275,8 @@ namespace fsi::sph
         // The lists and the halo are built again (a collective) at the
         // positions of their build: the same lists as those of the run
         // that wrote the checkpoint, on any number of ranks.
-        distribute();
+        boxes.reset(); // the boxes of the particles read, unit weights
+        distribute(std::vector<Real>(state.particles.n_owned(), 1.));
         if (!valid)
           return;
         const std::size_t n_mine = state.particles.n_owned();

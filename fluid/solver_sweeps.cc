@@ -161,7 +161,9 @@ namespace fsi::sph
             o[5] = grad_v[i].yy;
           }
       }
+    const double t_send = omp_get_wtime();
     halo.exchange(*comm, out.data(), m, in);
+    times.halo_messages += omp_get_wtime() - t_send;
     for (std::size_t k = 0; k < halo.size(); ++k)
       {
         const double *r = in.data() + k * m;
@@ -381,7 +383,9 @@ namespace fsi::sph
           }
         to_send[p] = to_bytes(out);
       }
+    const double t_send = omp_get_wtime();
     comm->exchange(to_send, received);
+    times.halo_messages += omp_get_wtime() - t_send;
     for (unsigned int s = 0; s < n_ranks; ++s)
       for (std::size_t k = 0; k < ghost_received_at[s].size(); ++k)
         {

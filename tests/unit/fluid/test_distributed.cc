@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <string>
@@ -295,4 +296,94 @@ TEST(Distributed, ResolutionZonesOnTwoThreeAndFourRanksGiveTheStepsOfOneRank)
   p.resolution_zones = {{{{0., 0.}, {0.3, 0.15}}, p.particle_spacing / 2.}};
   p.reorder_interval = 10;
   compare_ranks(p, 100, 0.25); // the column has begun to fall (0.29 m/s)
+}
+
+
+
+namespace
+{
+  /** Each rank's pairs r_ij < R_ij over its owned particles, by brute force
+   * over every particle (@p owner: each particle's rank), max over mean. */
+  Real
+  pair_imbalance(const std::vector<Vec2> &x, const std::vector<Real> &R,
+                 const std::vector<unsigned int> &owner, const unsigned int n_ranks)
+  {
+    std::vector<Real> pairs(n_ranks, 0.);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (j != i && norm(x[i] - x[j]) < 0.5 * (R[i] + R[j]))
+          pairs[owner[i]] += 1.;
+    Real sum = 0., most = 0.;
+    for (const Real w : pairs)
+      {
+        sum += w;
+        most = std::max(most, w);
+      }
+    return most / (sum / n_ranks);
+  }
+} // namespace
+
+
+
+TEST(Distributed, BoxesWeightedByPairsBalanceAFilmAndAreKeptWhileBalanced)
+{
+  // Section 3.3: at a reorder the boxes are bisected again, weighted by each
+  // particle's candidate pairs, only when the imbalance (P4) exceeds
+  // `Imbalance tolerance`. A column (20 x 40 particles) and, beside it, a
+  // film two particles thick (400 x 2) falling freely: a film particle has
+  // about half the neighbours of one in the column, so boxes of equal
+  // particle counts (the column, the film) do not split the pairs. Reorders
+  // at steps 10, 20, 30, 40.
+  Parameters p = test::dam_break("Riemann", 0.146, 20);
+  const Real L = 0.146, dx = p.particle_spacing;
+  p.walls                    = {};
+  p.fluid_blocks             = {{{{0., 0.}, {L, 2. * L}}, {0., 0.}},
+                                {{{1.5 * L, 0.}, {1.5 * L + 400. * dx, 2. * dx}}, {0., 0.}}};
+  p.reorder_interval         = 10;
+  const int          n_steps = 41;
+  const unsigned int K       = 2;
+  for (const Real tolerance : {0., 0.05, 1e9})
+    {
+      SCOPED_TRACE("tolerance " + std::to_string(tolerance));
+      p.imbalance_tolerance = tolerance;
+      std::vector<Vec2>         x;
+      std::vector<Real>         R;
+      std::vector<unsigned int> owner;
+      unsigned long long        rebalances = 0;
+      std::mutex                m;
+      ThreadCommunicator::run(K, [&](Communicator &comm) {
+        Solver s(p, &comm);
+        s.initialize();
+        for (int k = 0; k < n_steps; ++k)
+          s.step(s.stable_time_step());
+        const ParticleSet          &ps = s.particles();
+        std::lock_guard<std::mutex> lock(m);
+        for (std::size_t i = 0; i < ps.n_owned(); ++i)
+          {
+            x.push_back(ps.position[i]);
+            R.push_back(ps.radius[i]);
+            owner.push_back(comm.rank());
+          }
+        if (comm.rank() == 0)
+          rebalances = s.phase_times().rebalances;
+      });
+      if (tolerance == 0.)
+        EXPECT_EQ(rebalances, 4u); // every reorder: an imbalance is never exactly 1
+      else if (tolerance > 1.)
+        EXPECT_EQ(rebalances, 0u); // the first boxes (unit weights) kept
+      else
+        {
+          // The last boxes, of pairs, split the pairs within a few percent
+          // (the particles moved for one step since); boxes of unit
+          // weights of the same particles do not.
+          const Real weighted = pair_imbalance(x, R, owner, K);
+          const auto unit     = Decomposition::bisect(x, std::vector<Real>(x.size(), 1.), K);
+          const Real by_count = pair_imbalance(x, R, unit.owners(x), K);
+          std::printf("pairs max/mean: boxes of pairs %.4f, of particles %.4f; %llu rebalances\n",
+                      weighted, by_count, rebalances);
+          EXPECT_LT(weighted, 1.05) << "unit weights: " << by_count;
+          EXPECT_GT(by_count, 1.2) << "weighted: " << weighted;
+          EXPECT_GT(rebalances, 0u); // the unit weights of the start did not hold
+        }
+    }
 }
