@@ -270,12 +270,15 @@ namespace fsi::structure
     /**
      * Internal force vector, optional tangent and strain energy at the
      * displacement @p u_eval (all dofs, no constraints). Exposed for the
-     * finite-difference tangent test.
+     * finite-difference tangent test. Distributed: f_int and the energy
+     * summed over the ranks, the tangent of this rank's cells only.
      */
     void
     compute_internal_force(const dealii::Vector<double> &u_eval, dealii::Vector<double> &f_int,
                            dealii::SparseMatrix<double> *tangent, double *strain_energy) const;
 
+    /** The serial solid's (band Cholesky) sparsity and mass matrix; empty
+     * for a distributed solid, whose matrices are Trilinos'. */
     const dealii::SparsityPattern &
     sparsity_pattern() const
     {
