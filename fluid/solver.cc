@@ -275,10 +275,7 @@ namespace fsi::sph
     // step 5 of doc/theory/parallel.md: O(N) per rank at each reorder).
     std::vector<Real> weights;
     if (distributed)
-      {
-        weights = gathered_weights();
-        gather_particles();
-      }
+      gather_particles(&weights);
     CellList          sort_cells;
     const std::size_t n = state.particles.n_owned();
     naming_the_escapee(state.particles.id, state.particles.position, n, [&]() {
@@ -572,36 +569,6 @@ namespace fsi::sph
 
 
 
-  std::vector<Real>
-  Solver::gathered_weights() const
-  {
-    // (gid, weight) of each owned particle to every rank.
-    const std::size_t   n = state.particles.n_owned();
-    std::vector<double> out;
-    out.reserve(2 * n);
-    for (std::size_t i = 0; i < n; ++i)
-      out.insert(out.end(),
-                 {double(owned_gid[i]),
-                  candidates_valid ? 1. + double(candidates.end(i) - candidates.begin(i)) : 1.});
-    std::vector<std::vector<std::uint8_t>> to_send(comm->size(), to_bytes(out)), received;
-    comm->exchange(to_send, received);
-    std::vector<Real> w;
-    for (const auto &b : received)
-      {
-        const std::vector<double> part = from_bytes<double>(b);
-        for (std::size_t k = 0; k + 1 < part.size(); k += 2)
-          {
-            const auto gid = static_cast<std::size_t>(part[k]);
-            if (w.size() <= gid)
-              w.resize(gid + 1, 1.);
-            w[gid] = part[k + 1];
-          }
-      }
-    return w;
-  }
-
-
-
   void
   Solver::distribute(const std::vector<Real> &weights)
   {
@@ -632,9 +599,9 @@ namespace fsi::sph
 
 
   void
-  Solver::gather_particles()
+  Solver::gather_particles(std::vector<Real> *weights)
   {
-    state.particles = gathered_particles(nullptr, nullptr);
+    state.particles = gathered_particles(nullptr, nullptr, weights);
     owned_gid.clear();
     distributed = false;
   }
@@ -642,12 +609,13 @@ namespace fsi::sph
 
 
   ParticleSet
-  Solver::gathered_particles(std::vector<Vec2> *x_build, std::vector<Real> *skins) const
+  Solver::gathered_particles(std::vector<Vec2> *x_build, std::vector<Real> *skins,
+                             std::vector<Real> *weights) const
   {
     // Every rank's particles to every rank: x, v, rho, P, omega, m, R, id,
-    // flags (and the build's positions and skins), gid; merged in gid
+    // flags (and the build's positions, skins, weights), gid; merged in gid
     // order, the storage order of one rank.
-    const std::size_t   m  = 11 + (x_build ? 2 : 0) + (skins ? 1 : 0);
+    const std::size_t   m  = 11 + (x_build ? 2 : 0) + (skins ? 1 : 0) + (weights ? 1 : 0);
     const auto         &ps = state.particles;
     const std::size_t   n  = ps.n_owned();
     std::vector<double> out;
@@ -661,6 +629,9 @@ namespace fsi::sph
           out.insert(out.end(), {x_verlet[i].x, x_verlet[i].y});
         if (skins)
           out.push_back(verlet_skin_i[i]);
+        if (weights) // the bisection's weight P3: 1 + the Verlet candidates
+          out.push_back(candidates_valid ? 1. + double(candidates.end(i) - candidates.begin(i))
+                                         : 1.);
         out.push_back(double(owned_gid[i]));
       }
     const std::size_t                      width = m + 1;
@@ -681,6 +652,8 @@ namespace fsi::sph
       x_build->clear();
     if (skins)
       skins->clear();
+    if (weights)
+      weights->clear();
     for (const std::uint32_t k : by_gid)
       {
         const double *r = all.data() + k * width;
@@ -691,7 +664,9 @@ namespace fsi::sph
         if (x_build)
           x_build->emplace_back(r[11], r[12]);
         if (skins)
-          skins->push_back(r[m - 1]);
+          skins->push_back(r[11 + (x_build ? 2 : 0)]);
+        if (weights)
+          weights->push_back(r[m - 1]);
       }
     return every;
   }

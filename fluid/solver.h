@@ -509,22 +509,21 @@ namespace fsi::sph
     void
     distribute(const std::vector<Real> &weights);
 
-    /** Several ranks: each owned particle's weight for the bisection (1 +
-     * its Verlet candidates; 1 without a valid list), on every rank in gid
-     * order (doc/theory/parallel.md P3). A collective. */
-    std::vector<Real>
-    gathered_weights() const;
+
 
     /** Several ranks: every rank's particles on every rank, in gid order
-     * (for the replicated reorder). */
+     * (for the replicated reorder), and each one's bisection weight (1 +
+     * its Verlet candidates; 1 without a valid list: doc/theory/parallel.md
+     * P3) into @p weights. */
     void
-    gather_particles();
+    gather_particles(std::vector<Real> *weights);
 
     /** Several ranks: every rank's particles, and the positions and skins
      * of the last Verlet build (into @p x_build, @p skins if not null), in
      * gid order, on every rank: the particles of one rank. A collective. */
     ParticleSet
-    gathered_particles(std::vector<Vec2> *x_build, std::vector<Real> *skins) const;
+    gathered_particles(std::vector<Vec2> *x_build, std::vector<Real> *skins,
+                       std::vector<Real> *weights = nullptr) const;
 
     /** Several ranks: the halo's fields from their owners (M1), appended
      * to the stage arrays of the owned particles. */
