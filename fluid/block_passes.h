@@ -19,7 +19,11 @@ namespace fsi::sph
    * for every b in [0, @p n_second), on the OpenMP team (each block's work writes its own
    * entries only, so the results do not depend on the threads).
    *
-   * Without @p team_task: two worksharing loops with dynamic schedules. With
+   * Without @p team_task: two worksharing loops with static schedules, so
+   * that a thread takes the same contiguous blocks in both passes and in
+   * every other pass of the stage (their particles' fields and lists stay
+   * in its own cache; with dynamic schedules they were read from the other
+   * core's: doc/theory/sph.md, "Static schedules"). With
    * it: @p team_task is an OpenMP task and the blocks are tasks of the same
    * team (taskloop), so that one thread takes @p team_task while the others
    * take blocks, and it joins them when it is done. (A deferred task beside a
@@ -37,10 +41,10 @@ namespace fsi::sph
       {
 #pragma omp parallel
         {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
           for (std::size_t b = 0; b < n_first; ++b)
             first(b);
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
           for (std::size_t b = 0; b < n_second; ++b)
             second(b);
         }

@@ -237,7 +237,7 @@ namespace fsi::sph
     const std::uint32_t *gid      = layout.gid;
     SPH_ASSERT(n_fluid >= n_targets, "every target must be a fluid point");
     prepare(n_targets);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
         // Filled in a local vector and copied once: push_back on blocks[b]

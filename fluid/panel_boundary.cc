@@ -428,7 +428,7 @@ namespace fsi::sph
       for (std::size_t blk = 0; blk < n_blocks; ++blk)
         offset[blk + 1] = offset[blk] + block_ghosts[blk].size();
       ghosts.resize(offset[n_blocks]);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(static)
       for (std::size_t blk = 0; blk < n_blocks; ++blk)
         {
           const GhostSet   &gs = block_ghosts[blk];
@@ -472,7 +472,7 @@ namespace fsi::sph
     std::vector<ExactSum>      thread_psum(average ? n_threads * n_panels : 0);
     std::vector<std::uint32_t> thread_pcount(average ? n_threads * n_panels : 0, 0);
 
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(static)
     for (std::size_t blk = 0; blk < n_blocks; ++blk)
       {
         GhostSet                               &gs = block_ghosts[blk];
@@ -532,7 +532,7 @@ namespace fsi::sph
     const std::size_t  n_blocks = (n + particle_block_size - 1) / particle_block_size;
     const GhostOptions reach; // within R_i of a panel
     Real               dt = std::numeric_limits<Real>::infinity();
-#pragma omp parallel for schedule(dynamic, 1) reduction(min : dt)
+#pragma omp parallel for schedule(static) reduction(min : dt)
     for (std::size_t blk = 0; blk < n_blocks; ++blk)
       {
         thread_local std::vector<std::uint32_t> near;
@@ -585,7 +585,7 @@ namespace fsi::sph
 #pragma omp parallel reduction(|| : deeper)
     {
       std::vector<std::uint32_t> near;
-#pragma omp for schedule(dynamic, 1024)
+#pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
         {
           index.candidates(i, near);
@@ -644,7 +644,7 @@ namespace fsi::sph
 #pragma omp parallel reduction(min : bad)
     {
       std::vector<std::uint32_t> near;
-#pragma omp for schedule(dynamic, 1024)
+#pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
         {
           index.candidates(i, near);

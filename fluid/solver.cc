@@ -351,7 +351,7 @@ namespace fsi::sph
         Real d2 = valid ? 0. : std::numeric_limits<Real>::infinity();
         if (valid)
           {
-#pragma omp parallel for schedule(dynamic, 1024) reduction(max : d2)
+#pragma omp parallel for schedule(static) reduction(max : d2)
             for (std::size_t i = 0; i < n; ++i)
               d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
           }
@@ -365,7 +365,7 @@ namespace fsi::sph
     bool moved = !valid;
     if (valid)
       {
-#pragma omp parallel for schedule(dynamic, 1024) reduction(|| : moved)
+#pragma omp parallel for schedule(static) reduction(|| : moved)
         for (std::size_t i = 0; i < n; ++i)
           if (!(norm_square(all_x[i] - x_verlet[i]) < verlet_skin_i[i] * verlet_skin_i[i]))
             moved = true;
@@ -409,7 +409,7 @@ namespace fsi::sph
           verlet_skin_i[i] = restored_skins[i < n_owned ? owned_gid[i] : point_gid[i]];
         return;
       }
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = first; i < last; ++i)
       {
         const Real s     = std::min(all_R[i], std::max(0.5 * verlet_skin_ratio * all_R[i],
@@ -457,7 +457,7 @@ namespace fsi::sph
         return;
       }
     verlet_reach.resize(n);
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       verlet_reach[i] = all_R[i] + 2. * verlet_skin_i[i];
     naming_the_escapee(state.particles.id, all_x, n, [&]() {
@@ -476,7 +476,7 @@ namespace fsi::sph
     // (a ghost is never closer to a particle on the wet side than its mother).
     const std::size_t n = state.particles.n_owned();
     partner_radius.resize(n);
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         Real r = all_R[i];
@@ -524,7 +524,7 @@ namespace fsi::sph
     // candidates j > i (one rank: [b B, one past the largest), as before).
     mirror_lo.resize(n_held);
     mirror_end.resize(n_held);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(static)
     for (std::size_t h = 0; h < n_held; ++h)
       {
         std::size_t lo = n, hi = 0;
@@ -779,7 +779,7 @@ namespace fsi::sph
     const std::size_t     n = state.particles.n_owned();
     constexpr std::size_t m = 8;
     std::vector<double>   out(n * m), in;
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         double *o = out.data() + i * m;
@@ -816,10 +816,14 @@ namespace fsi::sph
 
 
 
-  // Every particle loop runs with dynamic chunks: a thread that the OS
-  // deschedules (another process on the machine) then delays only its chunk,
-  // not a whole static half of the loop. Each iteration writes only its own
-  // entries, so the schedule does not change any result.
+  // Every particle loop runs with a static schedule: the same thread takes
+  // the same contiguous particles (and blocks) in every pass of a stage, so
+  // the fields and lists one pass writes are in that thread's cache when the
+  // next reads them. With dynamic chunks (until 2026-12-18) a pass read half
+  // its data from the other core's cache: peer bench, two threads, 9.4e7 ->
+  // 1.25e8 pairs/s, also with a niced process on one core and with two runs
+  // side by side (doc/theory/sph.md, "Static schedules"). Each iteration
+  // writes only its own entries, so the schedule does not change any result.
 
 
 
@@ -894,7 +898,7 @@ namespace fsi::sph
     step_sums.merge(stage_sums, s == 1 || s == 2 ? 2 : 1);
     const Real        w = weight[s];
     const std::size_t n = state.particles.n_owned();
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         dx_acc[i] += w * vs[i];
@@ -961,7 +965,7 @@ namespace fsi::sph
     const std::size_t n = state.particles.n_owned();
     // Complete the step.
     const Real w6 = dt / 6.;
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         state.particles.position[i] = x0[i] + w6 * dx_acc[i];
@@ -981,7 +985,7 @@ namespace fsi::sph
     // of the step, summed exactly (each thread's sums, then merged).
     const std::size_t                    n = state.particles.n_owned();
     std::vector<std::array<ExactSum, 5>> sums(static_cast<std::size_t>(omp_get_max_threads()));
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         auto              &t = sums[static_cast<std::size_t>(omp_get_thread_num())];
@@ -1004,7 +1008,7 @@ namespace fsi::sph
     const auto       &p   = state.particles;
     const std::size_t n   = p.n_owned();
     std::size_t       bad = n;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(p.position[i].x + p.position[i].y + p.velocity[i].x + p.velocity[i].y +
                          p.density[i]))
@@ -1124,7 +1128,7 @@ namespace fsi::sph
     all_p.resize(n);
     all_omega.resize(n);
     all_R.resize(n);
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         all_x[i]     = xs[i];
@@ -1175,7 +1179,7 @@ namespace fsi::sph
     all_omega.insert(all_omega.end(), ghost.volume.begin(), ghost.volume.end());
     all_R.insert(all_R.end(), ghost.radius.begin(), ghost.radius.end());
     all_inv_R.resize(all_R.size());
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < all_R.size(); ++k)
       all_inv_R[k] = 1. / all_R[k];
   }
@@ -1276,7 +1280,7 @@ namespace fsi::sph
     // E_K_state, E_P_state, mass, momentum.
     std::vector<std::array<ExactSum, 5>> sums(static_cast<std::size_t>(omp_get_max_threads()));
     Real                                 vmax2 = 0., front = -std::numeric_limits<Real>::max();
-#pragma omp parallel for schedule(dynamic, 1024) reduction(max : vmax2, front)
+#pragma omp parallel for schedule(static) reduction(max : vmax2, front)
     for (std::size_t i = 0; i < n; ++i)
       {
         auto      &t  = sums[static_cast<std::size_t>(omp_get_thread_num())];

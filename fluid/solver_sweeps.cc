@@ -89,7 +89,7 @@ namespace fsi::sph
       }
     neighbors.prepare(nf);
 
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < n_blocks; ++b)
       {
         // The list is filled in a thread-local vector and copied into the
@@ -342,7 +342,7 @@ namespace fsi::sph
     // instead of mirrored: grad phi_G = M grad phi_i + (I - M) grad phi_hyd.
     const std::size_t n  = n_fluid; // ghosts follow the fluid points
     const std::size_t ng = all_x.size() - n;
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(static)
     for (std::size_t g = 0; g < ng; ++g)
       {
         const ParticleIndex i = ghost.mother[g];
