@@ -210,18 +210,25 @@ namespace fsi::sph
     for (int jy = std::max(cy - range, 0); jy <= std::min(cy + range, n_y - 1); ++jy)
       {
         // The cells of a row are contiguous in the sorted array.
-        const std::size_t row = static_cast<std::size_t>(jy) * n_x;
-        const std::size_t c0  = row + std::max(cx - range, 0);
-        const std::size_t c1  = row + std::min(cx + range, n_x - 1);
-        for (std::uint32_t k = cell_start[c0]; k < cell_start[c1 + 1]; ++k)
+        // Compacted without a branch (every index is written, the count
+        // advances if it is a candidate): about a third of the tested points
+        // are candidates, and the branch of a push_back mispredicted often.
+        const std::size_t   row = static_cast<std::size_t>(jy) * n_x;
+        const std::size_t   c0  = row + std::max(cx - range, 0);
+        const std::size_t   c1  = row + std::min(cx + range, n_x - 1);
+        const std::uint32_t k0 = cell_start[c0], k1 = cell_start[c1 + 1];
+        const std::size_t   m0 = out.size();
+        out.resize(m0 + (k1 - k0));
+        ParticleIndex *const to = out.data() + m0;
+        std::size_t          m  = 0;
+        for (std::uint32_t k = k0; k < k1; ++k)
           {
-            const ParticleIndex j = sorted[k];
-            if (j == i)
-              continue;
-            const Real Rij = 0.5 * (Ri + radii[j]) + skin;
-            if (norm_square(xi - points[j]) < Rij * Rij)
-              out.push_back(j);
+            const ParticleIndex j   = sorted[k];
+            const Real          Rij = 0.5 * (Ri + radii[j]) + skin;
+            to[m]                   = j;
+            m += (j != i && norm_square(xi - points[j]) < Rij * Rij) ? 1 : 0;
           }
+        out.resize(m0 + m);
       }
   }
 
