@@ -84,17 +84,15 @@ namespace fsi::sph
     /** The communicator of a solver that was given none (stateless). */
     SerialCommunicator one_rank;
 
-    /** Verlet skin of the fluid candidate list: a pair of slow particles is
-     * a candidate within R_ij (1 + verlet_skin_ratio); a larger skin means
-     * fewer rebuilds but more candidates to test at every stage ((1 +
-     * skin)^2 per neighbour). Only speed depends on it. */
+    /** Verlet skin of the fluid candidate list, in units of max_i R_i: a
+     * larger skin means fewer rebuilds but more candidates to test at every
+     * stage ((1 + skin)^2 per neighbour). Only speed depends on it. */
     constexpr Real verlet_skin_ratio = 0.15;
 
-    /** A particle's skin also covers the distance it travels in this many
-     * steps at its speed at the build (at most its radius), so the fast few
-     * (a 300 m/s jet moves 0.075 R per step at 1 mm; the main job's front
-     * 0.04 R) do not force a rebuild every step or two. Only speed depends
-     * on it. */
+    /** Mixed radii: a particle's skin also covers the distance it travels
+     * in this many steps at its speed at the build (at most its radius), so
+     * the fast few (a 300 m/s jet moves 0.075 R per step at 1 mm) do not
+     * force a rebuild every step or two. Only speed depends on it. */
     constexpr Real verlet_skin_steps = 8.;
   } // namespace
 
@@ -178,6 +176,7 @@ namespace fsi::sph
       comm->min(*std::min_element(state.particles.radius.begin(), state.particles.radius.end()));
     radius_max =
       comm->max(*std::max_element(state.particles.radius.begin(), state.particles.radius.end()));
+    verlet_skin   = verlet_skin_ratio * radius_max;
     state.time    = 0.;
     state.n_steps = 0;
     state.n_pairs = 0;
@@ -312,14 +311,18 @@ namespace fsi::sph
       {
         // The halo of this build (the cells of the candidate grid), then
         // its fields (M1); the candidates over owned + halo. The cells hold
-        // the largest candidate reach of any pair, the largest R_i + 2 s_i
-        // of any rank's particles.
-        const std::size_t n = state.particles.n_owned();
-        set_verlet_skins(0, n);
-        Real reach = 0.;
-        for (std::size_t i = 0; i < n; ++i)
-          reach = std::max(reach, all_R[i] + 2. * verlet_skin_i[i]);
-        reach = comm->max(reach);
+        // the largest candidate reach of any pair: R + skin for one radius,
+        // with zones the largest R_i + 2 s_i of any rank's particles.
+        const std::size_t n     = state.particles.n_owned();
+        Real              reach = radius_max + verlet_skin;
+        if (radius_min != radius_max)
+          {
+            set_verlet_skins(0, n);
+            reach = 0.;
+            for (std::size_t i = 0; i < n; ++i)
+              reach = std::max(reach, all_R[i] + 2. * verlet_skin_i[i]);
+            reach = comm->max(reach);
+          }
         halo.build(*comm, all_x, owned_gid, reach, 64 * n + 1000000);
         point_gid = owned_gid;
         point_gid.insert(point_gid.end(), halo.gids().begin(), halo.gids().end());
@@ -338,13 +341,28 @@ namespace fsi::sph
   bool
   Solver::candidates_hold() const
   {
-    // Exactness: particle i has its own skin s_i (verlet_skin_i, set at
-    // the build), a pair the sum of its two, so a pair with r_ij < R_ij now
-    // had r_ij < R_ij + s_i + s_j at the build while every particle has
-    // moved by less than its own skin. The vote is thread-count independent.
+    // Exactness: a pair with r_ij < R_ij now had r_ij < R_ij + 2 max_k |x_k -
+    // x_verlet_k| at the build, so the list holds every neighbour while
+    // 2 max |x - x_verlet| < skin. The max is thread-count independent.
     const std::size_t n     = state.particles.n_owned();
     const bool        valid = candidates_valid && x_verlet.size() == n;
-    bool              moved = !valid;
+    if (radius_min == radius_max)
+      {
+        Real d2 = valid ? 0. : std::numeric_limits<Real>::infinity();
+        if (valid)
+          {
+#pragma omp parallel for schedule(static) reduction(max : d2)
+            for (std::size_t i = 0; i < n; ++i)
+              d2 = std::max(d2, norm_square(all_x[i] - x_verlet[i]));
+          }
+        d2 = comm->max(d2);
+        return 4. * d2 < verlet_skin * verlet_skin;
+      }
+    // Mixed radii: particle i has its own skin s_i (verlet_skin_i, set at
+    // the build), a pair the sum of its two, so a pair with r_ij < R_ij now
+    // had r_ij < R_ij + s_i + s_j at the build while every particle has
+    // moved by less than its own skin.
+    bool moved = !valid;
     if (valid)
       {
 #pragma omp parallel for schedule(static) reduction(|| : moved)
@@ -361,14 +379,16 @@ namespace fsi::sph
   Solver::build_candidates()
   {
     const std::size_t n = state.particles.n_owned();
+    if (radius_min == radius_max)
+      {
+        build_candidates_with_skins();
+        return;
+      }
     // Cells of the finest radius; a particle visits only the cells that can
     // hold a candidate (its own radius and theirs): the fine particles do
     // not scan cells sized for the coarsest. Skins s_i = max(verlet_skin_ratio
     // R_i / 2, verlet_skin_steps dt |v_i|), at most R_i; the candidates are
     // the pairs with r_ij < (E_i + E_j) / 2 = R_ij + s_i + s_j, E_i = R_i + 2 s_i.
-    // Also with one radius (since 2026-12-18, issue 19: one skin of
-    // verlet_skin_ratio R for every particle rebuilt the main job's lists
-    // every 2.8 steps, its fastest particle deciding).
     // Several ranks: the halo's skins too, from their fields (M1), the
     // bits of their owners' (the owned ones were set for the halo's cells).
     set_verlet_skins(distributed ? n : 0, distributed ? n_fluid : n);
@@ -404,13 +424,20 @@ namespace fsi::sph
   Solver::build_candidates_with_skins()
   {
     const std::size_t n = state.particles.n_owned();
+    if (distributed && radius_min == radius_max)
+      {
+        // Owned and halo particles on the global grid, each cell in gid
+        // order, lower and upper by gid: the lists of one rank (section 2 of
+        // doc/theory/parallel.md). The halo's lists serve the held blocks.
+        cells.build_on(halo.grid(), all_x, n_fluid, 1, point_gid.data());
+        candidates.build(cells, all_x, all_R, n_fluid, verlet_skin, 0.,
+                         PointLayout{point_gid.data(), n_fluid});
+        return;
+      }
     if (distributed)
       {
-        // Owned and halo particles on graded cells of R_min on the grid one
-        // rank would lay over every rank's particles (the halo's box of this
-        // build), each cell in gid order, lower and upper by gid: the lists
-        // of one rank (section 2 of doc/theory/parallel.md). The halo's
-        // lists serve the held blocks.
+        // Zones: graded cells of R_min on the grid one rank would lay over
+        // every rank's particles (the halo's box of this build).
         verlet_reach.resize(n_fluid);
         for (std::size_t i = 0; i < n_fluid; ++i)
           verlet_reach[i] = all_R[i] + 2. * verlet_skin_i[i];
@@ -419,6 +446,14 @@ namespace fsi::sph
         cells.build_graded_on(grid, all_x, verlet_reach, n_fluid, point_gid.data());
         candidates.build(cells, all_x, verlet_reach, n_fluid, 0., 0.,
                          PointLayout{point_gid.data(), n_fluid});
+        return;
+      }
+    if (radius_min == radius_max)
+      {
+        naming_the_escapee(state.particles.id, all_x, n, [&]() {
+          cells.build(all_x, n, radius_max + verlet_skin, 64 * n + 1000000, 1);
+        });
+        candidates.build(cells, all_x, all_R, n, verlet_skin);
         return;
       }
     verlet_reach.resize(n);
@@ -1280,13 +1315,7 @@ namespace fsi::sph
   Solver::State
   Solver::save_state() const
   {
-    State saved = state;
-    if (!distributed && candidates_valid && x_verlet.size() == state.particles.n_owned())
-      {
-        saved.verlet_positions = x_verlet;
-        saved.verlet_skins     = verlet_skin_i;
-      }
-    return saved;
+    return state;
   }
 
 
@@ -1297,24 +1326,8 @@ namespace fsi::sph
     if (saved.loads.size() != state.loads.size() ||
         saved.panels.n_panels() != state.panels.n_panels())
       throw RuntimeError("restore_state: the state has other panel groups than the solver");
-    state = saved;
-    state.verlet_positions.clear();
-    state.verlet_skins.clear();
+    state            = saved;
     candidates_valid = false; // the particle order may differ
-    if (distributed || saved.verlet_positions.empty())
-      return;
-    // The list of the saved state, from its build's inputs (the candidates'
-    // order follows the cells of the build, so a list built from the
-    // current positions would change the sums' order).
-    all_x         = saved.verlet_positions;
-    all_R         = state.particles.radius;
-    n_fluid       = state.particles.n_owned();
-    verlet_skin_i = saved.verlet_skins;
-    build_candidates_with_skins();
-    set_partner_radius();
-    set_mirror_layout();
-    x_verlet         = saved.verlet_positions;
-    candidates_valid = true;
   }
 
 

@@ -280,21 +280,14 @@ namespace fsi::sph
       std::vector<std::vector<PanelLoad>> loads;               ///< per panel group, per panel
       unsigned long long                  n_wall_bounces = 0;  ///< see Diagnostics
       Real                                E_wall_bounces = 0.; ///< see Diagnostics [J/m]
-      /** Filled by save_state() on one rank while the Verlet list is
-       * valid: the positions and skins of its build, from which
-       * restore_state() builds the same list (empty otherwise). */
-      std::vector<Vec2> verlet_positions;
-      std::vector<Real> verlet_skins;
     };
 
-    /** A copy of the current state (and of the Verlet build's inputs). */
+    /** A copy of the current state. */
     State
     save_state() const;
 
     /** Return to a state saved by save_state() of this solver (same panel
-     * groups). On one rank the steps taken from it are those taken from the
-     * saved state the first time, bit for bit (the same Verlet list); on
-     * several ranks the list is built again, and they agree to round-off. */
+     * groups). */
     void
     restore_state(const State &state);
 
@@ -581,16 +574,17 @@ namespace fsi::sph
     CellList              cells;         ///< fluid particles, at the last candidate build
     CellList              ghost_cells;   ///< ghosts of the stage
     NeighborList          neighbors;     ///< exact neighbours of the stage
-    // Verlet candidates: fluid pairs with r_ij < R_ij + s_i + s_j at the
-    // positions x_verlet; exact while no particle has moved by its skin s_i.
+    // Verlet candidates: fluid pairs with r_ij < R_ij + verlet_skin at the
+    // positions x_verlet; exact while no particle has moved by skin/2.
     NeighborList      candidates;
     std::vector<Vec2> x_verlet;
     bool              candidates_valid = false;
     /** Several ranks: the boxes of the ranks, kept while the imbalance
      * (parallel.md P4) stays within Imbalance tolerance. */
     std::unique_ptr<Decomposition> boxes;
-    /** Each particle's skin s_i at the last build [m] and its reach
-     * R_i + 2 s_i. */
+    Real                           verlet_skin = 0.;
+    /** Mixed radii: each particle's skin at the last build [m] and its
+     * reach R_i + 2 s_i. */
     std::vector<Real> verlet_skin_i;
     std::vector<Real> verlet_reach;
     Real              step_dt           = 0.;    ///< the time step being taken [s]

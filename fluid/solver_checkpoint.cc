@@ -118,11 +118,12 @@ namespace fsi::sph
     // the lists are valid is the same on every rank (they are built together).
     const bool valid_here = candidates_valid && x_verlet.size() == state.particles.n_owned();
     const bool valid      = comm->size() == 1 ? valid_here : comm->max(valid_here ? 0. : 1.) == 0.;
+    const bool zones      = radius_min != radius_max;
     std::vector<Vec2> x_build;
     std::vector<Real> skins;
     ParticleSet       every;
     if (distributed)
-      every = gathered_particles(valid ? &x_build : nullptr, valid ? &skins : nullptr);
+      every = gathered_particles(valid ? &x_build : nullptr, valid && zones ? &skins : nullptr);
     const ParticleSet       &p       = distributed ? every : state.particles;
     const std::vector<Vec2> &x_lists = distributed ? x_build : x_verlet;
     Record                   r;
@@ -171,7 +172,8 @@ namespace fsi::sph
     if (valid)
       {
         r["verlet/positions"] = flatten(x_lists);
-        r["verlet/skins"]     = distributed ? skins : verlet_skin_i;
+        if (radius_min != radius_max)
+          r["verlet/skins"] = distributed ? skins : verlet_skin_i;
       }
     return r;
   }
@@ -205,16 +207,14 @@ namespace fsi::sph
 
     if (in.size("verlet/valid") != 1)
       throw RuntimeError("the fluid checkpoint's array 'verlet/valid' is not one value");
-    // A checkpoint of one radius written before 2026-12-18 holds no skins
-    // (one skin for every particle then): its lists are rebuilt at the
-    // first stage.
-    const bool valid = in.array("verlet/valid", 1)[0] != 0. && record.count("verlet/skins") > 0;
+    const bool        valid = in.array("verlet/valid", 1)[0] != 0.;
     std::vector<Vec2> x_build;
     std::vector<Real> skins;
     if (valid)
       {
         x_build = in.vectors("verlet/positions", n);
-        skins   = in.array("verlet/skins", n);
+        if (r_min != r_max)
+          skins = in.array("verlet/skins", n);
       }
 
     std::vector<std::vector<PanelKinematics>> kinematics(state.panels.n_groups());
@@ -293,7 +293,7 @@ namespace fsi::sph
         mine(q.volume, all_omega);
         mine(q.radius, all_R);
         const unsigned long long builds = times.neighbor_list_builds;
-        restored_skins                  = skins; // the build's skins, by gid
+        restored_skins                  = skins; // zones: the build's skins, by gid
         update_candidates();
         restored_skins.clear();
         times.neighbor_list_builds = builds;
@@ -301,7 +301,7 @@ namespace fsi::sph
       }
     if (valid)
       {
-        // The build's inputs: positions, radii and skins.
+        // The build's inputs: positions, radii and (mixed radii) skins.
         all_x         = x_build;
         all_R         = state.particles.radius;
         n_fluid       = state.particles.n_owned();
