@@ -509,8 +509,6 @@ namespace fsi::sph
     void
     distribute(const std::vector<Real> &weights);
 
-
-
     /** Several ranks: every rank's particles on every rank, in gid order
      * (for the replicated reorder), and each one's bisection weight (1 +
      * its Verlet candidates; 1 without a valid list: doc/theory/parallel.md
