@@ -6,6 +6,7 @@
 #ifndef FSI_FLUID_SOLVER_H
 #define FSI_FLUID_SOLVER_H
 
+#include "fluid/block_passes.h"
 #include "fluid/cell_list.h"
 #include "fluid/communicator.h"
 #include "fluid/decomposition.h"
@@ -628,6 +629,10 @@ namespace fsi::sph
     std::vector<std::size_t>   mirror_lo, mirror_end, mirror_offset, sum_begin;
     std::vector<std::uint32_t> sum_blocks;
     std::vector<PairSums>      mirror_sums, own_sums;
+    /** Each thread's blocks of the list and gradient sweep, of the pair
+     * pass (held blocks) and of the sum pass, by their times in the last
+     * stage (fluid/block_passes.h). */
+    BlockShares list_shares, pair_shares, sum_shares;
 
     // Sums over the particles, exact (fluid/stage_sums.h): each thread's,
     // the stage's (merged) and the step's (RK4-weighted over its stages);

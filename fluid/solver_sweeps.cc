@@ -89,41 +89,42 @@ namespace fsi::sph
       }
     neighbors.prepare(nf);
 
-#pragma omp parallel for schedule(static)
-    for (std::size_t b = 0; b < n_blocks; ++b)
-      {
-        // The list is filled in a thread-local vector and copied into the
-        // block once: push_back on neighbors.block(b) itself writes its
-        // vector header, which shares a cache line with the headers of the
-        // blocks the other threads fill (this false sharing made the sweep
-        // slower on two threads than on one).
-        thread_local std::vector<ParticleIndex> list;
-        list.clear();
-        const std::size_t i_end = std::min(nf, (b + 1) * particle_block_size);
-        for (std::size_t i = b * particle_block_size; i < i_end; ++i)
-          {
-            const std::size_t first   = list.size();
-            const std::size_t m_lower = fluid_neighbors<uniform>(i, list);
-            const std::size_t middle  = list.size();
-            if (i >= n)
-              {
-                neighbors.set_range(i, static_cast<std::uint32_t>(first),
-                                    static_cast<std::uint32_t>(first + m_lower),
-                                    static_cast<std::uint32_t>(middle),
-                                    static_cast<std::uint32_t>(middle));
-                continue;
-              }
-            ghost_neighbors(i, list);
-            neighbors.set_range(i, static_cast<std::uint32_t>(first),
-                                static_cast<std::uint32_t>(first + m_lower),
-                                static_cast<std::uint32_t>(middle),
-                                static_cast<std::uint32_t>(list.size()));
-            if constexpr (gradients)
-              renormalized_gradient<density_gradient, uniform>(i, list.data() + first,
-                                                               list.size() - first);
-          }
-        neighbors.block(b).assign(list.begin(), list.end());
-      }
+    // Each thread's blocks by their times in the last stage (BlockShares).
+    const auto block_lists = [&](const std::size_t b) {
+      // The list is filled in a thread-local vector and copied into the
+      // block once: push_back on neighbors.block(b) itself writes its
+      // vector header, which shares a cache line with the headers of the
+      // blocks the other threads fill (this false sharing made the sweep
+      // slower on two threads than on one).
+      thread_local std::vector<ParticleIndex> list;
+      list.clear();
+      const std::size_t i_end = std::min(nf, (b + 1) * particle_block_size);
+      for (std::size_t i = b * particle_block_size; i < i_end; ++i)
+        {
+          const std::size_t first   = list.size();
+          const std::size_t m_lower = fluid_neighbors<uniform>(i, list);
+          const std::size_t middle  = list.size();
+          if (i >= n)
+            {
+              neighbors.set_range(i, static_cast<std::uint32_t>(first),
+                                  static_cast<std::uint32_t>(first + m_lower),
+                                  static_cast<std::uint32_t>(middle),
+                                  static_cast<std::uint32_t>(middle));
+              continue;
+            }
+          ghost_neighbors(i, list);
+          neighbors.set_range(i, static_cast<std::uint32_t>(first),
+                              static_cast<std::uint32_t>(first + m_lower),
+                              static_cast<std::uint32_t>(middle),
+                              static_cast<std::uint32_t>(list.size()));
+          if constexpr (gradients)
+            renormalized_gradient<density_gradient, uniform>(i, list.data() + first,
+                                                             list.size() - first);
+        }
+      neighbors.block(b).assign(list.begin(), list.end());
+    };
+#pragma omp parallel
+    run_share(n_blocks, list_shares, block_lists);
     if constexpr (gradients)
       {
         if (distributed)
@@ -456,7 +457,8 @@ namespace fsi::sph
     // its pairs with the owned particles again, for their sums).
     const auto pass_pairs = [&](const std::size_t h) { pair_pass(pair, h); };
     const auto pass_sums  = [&](const std::size_t b) { sum_pass(b, first_stage); };
-    times.alongside += run_block_passes(n_held, pass_pairs, n_blocks, pass_sums, team_task);
+    times.alongside +=
+      run_block_passes(n_held, pass_pairs, n_blocks, pass_sums, team_task, pair_shares, sum_shares);
     reduce_stage_sums(first_stage);
   }
 

@@ -125,7 +125,8 @@ namespace fsi::structure
     data_out.build_patches(prm.fe_degree);
 
     DataOutBase::VtkFlags flags;
-    flags.time = current_time;
+    flags.time              = current_time;
+    flags.compression_level = DataOutBase::VtkFlags::best_speed; // see particle_output.cc
     data_out.set_flags(flags);
 
     char name[64];

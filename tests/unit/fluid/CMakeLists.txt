@@ -2,6 +2,7 @@
 # Unit tests of the SPH fluid: one executable that links only fsi_fluid and
 # GoogleTest (which also proves that the module stands on its own).
 add_executable(test_fluid
+  test_block_shares.cc
   test_cell_list.cc
   test_checkpoint.cc
   test_communicator.cc

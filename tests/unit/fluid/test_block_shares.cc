@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// BlockShares: each thread's contiguous share of the blocks, cut by the
+// blocks' measured times (fluid/block_passes.h).
+#include "fluid/block_passes.h"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cstddef>
+#include <vector>
+
+using fsi::sph::BlockShares;
+
+namespace
+{
+  /** The shares of @p s for @p n_threads as their first blocks, and the end. */
+  std::vector<std::size_t>
+  cuts(const BlockShares &s, const int n_threads)
+  {
+    std::vector<std::size_t> c;
+    for (int t = 0; t < n_threads; ++t)
+      c.push_back(s.begin(t));
+    c.push_back(s.end(n_threads - 1));
+    return c;
+  }
+} // namespace
+
+TEST(BlockShares, UnmeasuredBlocksAreSharedEqually)
+{
+  BlockShares s;
+  s.plan(8, 2);
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 4, 8}));
+  s.plan(9, 3); // a new count of blocks: equal again
+  EXPECT_EQ(cuts(s, 3), (std::vector<std::size_t>{0, 3, 6, 9}));
+}
+
+TEST(BlockShares, CutsAtEqualMeasuredTime)
+{
+  // Blocks 0-3 cost three times blocks 4-11: 20 time units, half is 10.
+  // The boundary before block 3 has 9 units before it, the one after 12:
+  // the nearer is 3.
+  BlockShares s;
+  s.plan(12, 2);
+  for (std::size_t b = 0; b < 12; ++b)
+    s.record(b, b < 4 ? 3. : 1.);
+  s.plan(12, 2);
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 3, 12}));
+  // The first run's times replaced the equal weights; later ones are
+  // smoothed (weight 0.2): one measurement of 21 for block 11 makes it
+  // 0.8 + 4.2 = 5 units, the total 24, and the cut 4 (12 units before
+  // it). Unsmoothed, it would have moved the cut to 11.
+  for (std::size_t b = 0; b < 12; ++b)
+    s.record(b, b < 4 ? 3. : (b == 11 ? 21. : 1.));
+  s.plan(12, 2);
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 4, 12}));
+}
+
+TEST(BlockShares, MoreThreadsThanBlocksLeavesSomeEmpty)
+{
+  BlockShares s;
+  s.plan(2, 4);
+  const std::vector<std::size_t> c = cuts(s, 4);
+  EXPECT_EQ(c.front(), 0u);
+  EXPECT_EQ(c.back(), 2u);
+  for (std::size_t t = 0; t + 1 < c.size(); ++t)
+    EXPECT_LE(c[t], c[t + 1]);
+  s.plan(0, 2);
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 0, 0}));
+}
+
+TEST(BlockShares, TheTeamRunsEveryBlockOnce)
+{
+  // run_share on the team: every block once, whatever the shares.
+  BlockShares      s;
+  std::vector<int> runs(37, 0);
+  for (int pass = 0; pass < 3; ++pass)
+    {
+#pragma omp parallel
+      fsi::sph::run_share(runs.size(), s, [&](const std::size_t b) {
+        // Uneven work, so that the shares move between passes.
+        volatile double x = 0.;
+        for (std::size_t k = 0; k < 2000 * (b % 5 + 1); ++k)
+          x = x + 1.;
+        ++runs[b];
+      });
+    }
+  for (const int r : runs)
+    EXPECT_EQ(r, 3);
+}
