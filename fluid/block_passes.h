@@ -20,12 +20,12 @@ namespace fsi::sph
   /**
    * Each thread's share of a loop over blocks: a contiguous range, cut so
    * that the shares take about the same time by the blocks' times measured
-   * in the earlier runs of the loop (smoothed). A static schedule gives each thread the same
-   * number of blocks, and the blocks do not cost the same: in the dam break
-   * through the gate, the lower half of the particles (cell order) holds
-   * the floor and its ghosts, and the thread that had it took 16 % longer in
-   * the list and gradient sweep and 19 % longer in the interactions than the
-   * other, which waited (doc/theory/sph.md, "Shares by measured time").
+   * in the earlier runs of the loop. A static schedule gives each thread
+   * the same number of blocks, and the blocks do not cost the same: in the
+   * dam break through the gate the lower half of the particles (cell order)
+   * holds the floor and its ghosts, and over the whole main job the thread
+   * that had it was busy 143 s in these loops against 95 s for the other,
+   * which waited (doc/theory/sph.md, "Shares by measured time").
    * The shares decide no sum's order: the results are the same bits for any
    * shares (each block's work writes its own entries only).
    *
@@ -87,14 +87,19 @@ namespace fsi::sph
     void
     record(const std::size_t b, const double s)
     {
-      seconds[b] = unmeasured ? s : (1. - smoothing) * seconds[b] + smoothing * s;
+      seconds[b] = unmeasured ? s : std::min(s, growth * seconds[b]);
     }
 
   private:
-    /** Weight of the last measurement in a block's time: one block's time
-     * varies from stage to stage by more than the threads' shares differ. */
-    static constexpr double  smoothing = 0.2;
-    std::vector<double>      seconds;           ///< per block, the smoothed measured time
+    /** A block's time follows a lower measurement at once and a higher one
+     * by at most this factor a run: a thread the VM or another process
+     * holds up measures its blocks too long, and taking that at face value
+     * would move blocks to the other thread in the next stages (the main
+     * job's heavy loops were 3.8 % above their mean busy time with the
+     * times smoothed 0.2 / 0.8, 2.8 % with this rule). A block whose cost
+     * truly doubles is followed within 15 runs (4 steps). */
+    static constexpr double  growth = 1.05;
+    std::vector<double>      seconds;           ///< per block, its time by the rule above
     bool                     unmeasured = true; ///< the times of this run replace the old
     std::vector<std::size_t> bounds;            ///< share t is [bounds[t], bounds[t + 1])
   };

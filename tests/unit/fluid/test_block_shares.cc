@@ -47,13 +47,23 @@ TEST(BlockShares, CutsAtEqualMeasuredTime)
   s.plan(12, 2);
   EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 3, 12}));
   // The first run's times replaced the equal weights; later ones are
-  // smoothed (weight 0.2): one measurement of 21 for block 11 makes it
-  // 0.8 + 4.2 = 5 units, the total 24, and the cut 4 (12 units before
-  // it). Unsmoothed, it would have moved the cut to 11.
+  // followed downwards at once and upwards by 5 % a run at most: blocks 0-3
+  // measured at 1 count 1, block 11 measured at 21 (a thread held up)
+  // counts 1.05. The cut is then where equal times put it, 6; taken at face
+  // value, the 21 would have moved it to 11.
   for (std::size_t b = 0; b < 12; ++b)
-    s.record(b, b < 4 ? 3. : (b == 11 ? 21. : 1.));
+    s.record(b, b == 11 ? 21. : 1.);
   s.plan(12, 2);
-  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 4, 12}));
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 6, 12}));
+  // A block whose cost stays high is followed: after 80 runs at 21 (1.05^80
+  // > 21), block 11 counts 21 and the cut is at 11 (11 units before it).
+  for (int run = 0; run < 80; ++run)
+    {
+      for (std::size_t b = 0; b < 12; ++b)
+        s.record(b, b == 11 ? 21. : 1.);
+      s.plan(12, 2);
+    }
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 11, 12}));
 }
 
 TEST(BlockShares, MoreThreadsThanBlocksLeavesSomeEmpty)
