@@ -630,8 +630,8 @@ namespace fsi::sph
     std::vector<std::uint32_t> sum_blocks;
     std::vector<PairSums>      mirror_sums, own_sums;
     /** Each thread's blocks of the list and gradient sweep, of the pair
-     * pass (held blocks) and of the sum pass, by their times in the last
-     * stage (fluid/block_passes.h). */
+     * pass (held blocks) and of the sum pass, by their times in the earlier
+     * stages (fluid/block_passes.h). */
     BlockShares list_shares, pair_shares, sum_shares;
 
     // Sums over the particles, exact (fluid/stage_sums.h): each thread's,

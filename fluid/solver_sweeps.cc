@@ -89,7 +89,7 @@ namespace fsi::sph
       }
     neighbors.prepare(nf);
 
-    // Each thread's blocks by their times in the last stage (BlockShares).
+    // Each thread's blocks by their times in the earlier stages (BlockShares).
     const auto block_lists = [&](const std::size_t b) {
       // The list is filled in a thread-local vector and copied into the
       // block once: push_back on neighbors.block(b) itself writes its
