@@ -66,6 +66,27 @@ TEST(BlockShares, CutsAtEqualMeasuredTime)
   EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 11, 12}));
 }
 
+TEST(BlockShares, CutsAtTheNearerBoundary)
+{
+  // Times 2, 2, 2, 1, 1: half the total is 4, reached exactly after block
+  // 1; the cut after it (4 before, 4 after) rather than before it (2, 6).
+  BlockShares s;
+  s.plan(5, 2);
+  for (std::size_t b = 0; b < 5; ++b)
+    s.record(b, b < 3 ? 2. : 1.);
+  s.plan(5, 2);
+  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 2, 5}));
+  // Times 1, 1, 5, 1: half is 4; the boundary before block 2 has 2 before
+  // it, the one after 7: the nearer is 2.
+  BlockShares u;
+  u.plan(4, 2);
+  const double t[4] = {1., 1., 5., 1.};
+  for (std::size_t b = 0; b < 4; ++b)
+    u.record(b, t[b]);
+  u.plan(4, 2);
+  EXPECT_EQ(cuts(u, 2), (std::vector<std::size_t>{0, 2, 4}));
+}
+
 TEST(BlockShares, MoreThreadsThanBlocksLeavesSomeEmpty)
 {
   BlockShares s;
