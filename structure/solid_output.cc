@@ -125,8 +125,10 @@ namespace fsi::structure
     data_out.build_patches(prm.fe_degree);
 
     DataOutBase::VtkFlags flags;
-    flags.time              = current_time;
-    flags.compression_level = DataOutBase::VtkFlags::best_speed; // see particle_output.cc
+    flags.time = current_time;
+    // zlib's fastest level: deal.II's default (the best) made these files
+    // 7 % smaller and the gate case's output about 5 times as slow.
+    flags.compression_level = DataOutBase::VtkFlags::best_speed;
     data_out.set_flags(flags);
 
     char name[64];

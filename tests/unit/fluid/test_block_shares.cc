@@ -24,6 +24,19 @@ namespace
     c.push_back(s.end(n_threads - 1));
     return c;
   }
+
+  /** Shares for two threads after one run of the loop with block b taking
+   * @p times[b] (the first run's times replace the equal weights). */
+  BlockShares
+  planned_after(const std::vector<double> &times)
+  {
+    BlockShares s;
+    s.plan(times.size(), 2);
+    for (std::size_t b = 0; b < times.size(); ++b)
+      s.record(b, times[b]);
+    s.plan(times.size(), 2);
+    return s;
+  }
 } // namespace
 
 TEST(BlockShares, UnmeasuredBlocksAreSharedEqually)
@@ -40,11 +53,7 @@ TEST(BlockShares, CutsAtEqualMeasuredTime)
   // Blocks 0-3 cost three times blocks 4-11: 20 time units, half is 10.
   // The boundary before block 3 has 9 units before it, the one after 12:
   // the nearer is 3.
-  BlockShares s;
-  s.plan(12, 2);
-  for (std::size_t b = 0; b < 12; ++b)
-    s.record(b, b < 4 ? 3. : 1.);
-  s.plan(12, 2);
+  BlockShares s = planned_after({3., 3., 3., 3., 1., 1., 1., 1., 1., 1., 1., 1.});
   EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 3, 12}));
   // The first run's times replaced the equal weights; later ones are
   // followed downwards at once and upwards by 5 % a run at most: blocks 0-3
@@ -70,21 +79,10 @@ TEST(BlockShares, CutsAtTheNearerBoundary)
 {
   // Times 2, 2, 2, 1, 1: half the total is 4, reached exactly after block
   // 1; the cut after it (4 before, 4 after) rather than before it (2, 6).
-  BlockShares s;
-  s.plan(5, 2);
-  for (std::size_t b = 0; b < 5; ++b)
-    s.record(b, b < 3 ? 2. : 1.);
-  s.plan(5, 2);
-  EXPECT_EQ(cuts(s, 2), (std::vector<std::size_t>{0, 2, 5}));
+  EXPECT_EQ(cuts(planned_after({2., 2., 2., 1., 1.}), 2), (std::vector<std::size_t>{0, 2, 5}));
   // Times 1, 1, 5, 1: half is 4; the boundary before block 2 has 2 before
   // it, the one after 7: the nearer is 2.
-  BlockShares u;
-  u.plan(4, 2);
-  const double t[4] = {1., 1., 5., 1.};
-  for (std::size_t b = 0; b < 4; ++b)
-    u.record(b, t[b]);
-  u.plan(4, 2);
-  EXPECT_EQ(cuts(u, 2), (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_EQ(cuts(planned_after({1., 1., 5., 1.}), 2), (std::vector<std::size_t>{0, 2, 4}));
 }
 
 TEST(BlockShares, MoreThreadsThanBlocksLeavesSomeEmpty)
