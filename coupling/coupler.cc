@@ -326,8 +326,20 @@ namespace fsi::coupling
                                     {"E_interface_over_E_TOT", "1",
                          d.E_TOT != 0. ? ie.E_interface / d.E_TOT : 0.},
                                     {"E_interface_over_E_V", "1", d.E_V != 0. ? ie.E_interface / d.E_V : 0.}};
+    c.push_back({"particles_inside_bodies", "1", double(particles_inside_bodies())});
     for (const auto &[name, p] : probe_values())
       c.push_back({name + "_p", "Pa", p});
     return c;
+  }
+
+
+
+  std::uint64_t
+  Coupler::particles_inside_bodies() const
+  {
+    std::vector<std::array<sph::Vec2, 2>> outline;
+    for (const auto &f : solid.outline())
+      outline.push_back({{sph::Vec2(f.x[0][0], f.x[0][1]), sph::Vec2(f.x[1][0], f.x[1][1])}});
+    return fluid.count_inside(outline);
   }
 } // namespace fsi::coupling

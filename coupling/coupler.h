@@ -97,12 +97,19 @@ namespace fsi::coupling
     /** The coupling's history columns for the fluid's diagnostics @p fluid_now
      * of the current time, (name, SI unit, value) together: E_fluid_body,
      * E_body_fluid_wet, E_interface, E_FS, dE_FS, E_outside, epsilon, Fx, Fy,
-     * Mz, E_interface_over_E_TOT, E_interface_over_E_V, then NAME_p per probe
+     * Mz, E_interface_over_E_TOT, E_interface_over_E_V,
+     * particles_inside_bodies, then NAME_p per probe
      * (the ledger of section 2.4: E_FS = E_TOT + E_S and
      * dE_FS = E_interface + E_outside - E_S_dissipated; doc/output.md, which
      * lists the units). */
     HistoryColumns
     history_columns(const sph::Diagnostics &fluid_now) const;
+
+    /** The number of fluid particles inside the solid's deformed outline
+     * (all its boundary faces, straight between their vertices): none, if
+     * the walls keep the water out of the body. Collective. */
+    std::uint64_t
+    particles_inside_bodies() const;
 
     /** The coupling's parameters. */
     const Parameters &

@@ -303,7 +303,9 @@ namespace fsi::sph
   {
     // In cell order: the ghosts of sorted[k0, k1) within R_ij. A single
     // mirror ghost only for a particle on its panel's side (and over its
-    // chain with open ends; corner ghosts: as they are). A particle up to
+    // chain with open ends; corner ghosts: as they are; the point image
+    // through a convex joint only for a particle in the joint's outside
+    // wedge, as its mother, so that those pairs too come in mirror pairs). A particle up to
     // half its kernel radius beyond a wall's line still sees that wall's
     // ghosts (they push it back: a particle a sliver beyond is put back at
     // the end of the step, one deeper has crossed the wall); one farther
@@ -320,9 +322,12 @@ namespace fsi::sph
           const std::uint32_t g   = ghost_cells.sorted[k];
           const auto          j   = static_cast<ParticleIndex>(n + g);
           const Real          Rij = 0.5 * (Ri + p.R[j]);
-          if (norm_square(xi - p.x[j]) < Rij * Rij &&
-              (ghost.panel_b[g] >= 0 ||
-               PanelBoundary::sees_ghost(geometry, ghost.panel_a[g], xi, behind * Ri, open_ends)))
+          if (!(norm_square(xi - p.x[j]) < Rij * Rij))
+            continue;
+          const std::int32_t pa = ghost.panel_a[g], pb = ghost.panel_b[g];
+          if (pb < 0 ? PanelBoundary::sees_ghost(geometry, pa, xi, behind * Ri, open_ends)
+                         : !PanelBoundary::is_point_image(geometry, pa, pb) ||
+                         PanelBoundary::in_joint_wedge(geometry, pa, pb, xi))
             list.push_back(j);
         }
     };

@@ -418,6 +418,38 @@ namespace fsi::sph
 
 
 
+    /** The point images of particle @p i through the convex joints of the
+     * panels @p near whose outside wedge it is in, within @p cutoff of the
+     * joint: x_G = 2 c - x_i, v_G = 2 V_c - v_i (M = -I, the double mirror
+     * image of a right-angled corner), P_G by eq. (16). */
+    void
+    push_point_images(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
+                      const std::size_t i, const Real cutoff,
+                      const std::vector<std::uint32_t> &near, const Vec2 &gravity,
+                      const TaitEquationOfState &eos, GhostSet &gs)
+    {
+      const Vec2 xi = particles.x[i];
+      for (const std::uint32_t k : near)
+        {
+          const auto pa = static_cast<std::int32_t>(k);
+          const auto pb = geometry[k].next;
+          if (!PanelBoundary::is_point_image(geometry, pa, pb))
+            continue;
+          const Vec2 c = geometry[k].b;
+          if (!(norm_square(xi - c) < cutoff * cutoff) ||
+              !PanelBoundary::in_joint_wedge(geometry, pa, pb, xi))
+            continue;
+          const Vec2 xg = 2. * c - xi;
+          const Vec2 wa = 2. * geometry[k].vb; // the wall part of v_G
+          const Vec2 vg = wa - particles.v[i];
+          const Real pg = particles.p[i] + particles.rho[i] * dot(gravity, xg - xi);
+          push_ghost(gs, xg, vg, pg, eos.density(pg), particles.omega[i], particles.R[i],
+                     static_cast<ParticleIndex>(i), pa, pb, Mat2{-1., 0., 0., -1.}, wa, Vec2());
+        }
+    }
+
+
+
     /** @p ghosts = the blocks' ghosts in block order (the same ghosts for
      * any number of threads), each block copied in parallel to its offset. */
     void
@@ -504,6 +536,8 @@ namespace fsi::sph
                           average ? thread_psum.data() + t * n_panels : nullptr,
                           average ? thread_pcount.data() + t * n_panels : nullptr, cand);
             push_ghosts_of(geometry, particles, i, cand, options.gravity, eos, gs);
+            if (options.point_images)
+              push_point_images(geometry, particles, i, cutoff, near, options.gravity, eos, gs);
           }
       }
 
@@ -578,7 +612,9 @@ namespace fsi::sph
     // One pass serves the crossing check too: deeper crossings are flagged.
     // Only the panels whose swept region a path meets can be crossed by it
     // (SweptPanelIndex), tested in ascending order as over all panels.
-    std::vector<std::int32_t> through(n, -1);
+    // At a convex corner a path can cross both faces in one step: the
+    // second panel it slipped through, put back across it as well.
+    std::vector<std::int32_t> through(n, -1), through_2(n, -1);
     bool                      deeper = false;
     SweptPanelIndex           index;
     index.build(before, after, x_before, x_after, n);
@@ -598,31 +634,40 @@ namespace fsi::sph
                 deeper = true;
               else if (through[i] < 0)
                 through[i] = static_cast<std::int32_t>(k);
+              else if (through_2[i] < 0)
+                through_2[i] = static_cast<std::int32_t>(k);
             }
         }
     }
     result.deeper_crossing = deeper;
     // Apply them; the energies are exact sums (the same in any order).
+    const auto bounce = [&](const std::size_t i, const std::int32_t k) {
+      const PanelGeometry &g  = after[k];
+      const Real           d1 = dot(x_after[i] - g.a, g.normal);
+      if (!(d1 < 0.))
+        return;
+      const Real s     = std::clamp(dot(x_after[i] - g.a, g.tangent) / g.length, Real(0), Real(1));
+      const Vec2 vw    = (1. - s) * g.va + s * g.vb;
+      const Vec2 x_new = x_after[i] - 2. * d1 * g.normal;
+      const Real vn    = std::min(Real(0), dot(v[i] - vw, g.normal));
+      const Vec2 v_new = v[i] - 2. * vn * g.normal;
+      const Real m     = mass[i];
+      const Real dK    = 0.5 * m * (dot(v_new, v_new) - dot(v[i], v[i]));
+      const Real dP    = -m * dot(gravity, x_new - x_after[i]);
+      result.dE_K.add(dK);
+      result.dE_P.add(dP);
+      result.panel_energy[k].add(dK);
+      result.panel_energy[k].add(dP);
+      x_after[i] = x_new;
+      v[i]       = v_new;
+    };
     for (std::size_t i = 0; i < n; ++i)
       {
         if (through[i] < 0)
           continue;
-        const PanelGeometry &g  = after[through[i]];
-        const Real           d1 = dot(x_after[i] - g.a, g.normal);
-        const Real s  = std::clamp(dot(x_after[i] - g.a, g.tangent) / g.length, Real(0), Real(1));
-        const Vec2 vw = (1. - s) * g.va + s * g.vb;
-        const Vec2 x_new = x_after[i] - 2. * d1 * g.normal;
-        const Real vn    = std::min(Real(0), dot(v[i] - vw, g.normal));
-        const Vec2 v_new = v[i] - 2. * vn * g.normal;
-        const Real m     = mass[i];
-        const Real dK    = 0.5 * m * (dot(v_new, v_new) - dot(v[i], v[i]));
-        const Real dP    = -m * dot(gravity, x_new - x_after[i]);
-        result.dE_K.add(dK);
-        result.dE_P.add(dP);
-        result.panel_energy[through[i]].add(dK);
-        result.panel_energy[through[i]].add(dP);
-        x_after[i] = x_new;
-        v[i]       = v_new;
+        bounce(i, through[i]);
+        if (through_2[i] >= 0)
+          bounce(i, through_2[i]);
         ++result.n_bounced;
       }
     return result;

@@ -56,10 +56,13 @@ namespace fsi::sph
     std::vector<Real>          radius;   ///< R of the mother [m]
     std::vector<ParticleIndex> mother;   ///< the mirrored fluid particle
     std::vector<std::int32_t>  panel_a;  ///< first mirror panel
-    std::vector<std::int32_t>  panel_b;  ///< second mirror panel or -1
-    std::vector<Mat2>          mirror;   ///< M with x_G - c = M (x_i - c)
-    std::vector<Vec2>          wall_a;   ///< wall part of v_G due to panel a
-    std::vector<Vec2>          wall_b;   ///< wall part of v_G due to panel b
+    /** Second mirror panel or -1. At a convex joint (panel_a's next,
+     * turning away from the fluid: is_point_image()), the ghost is the
+     * point image of its mother through the joint instead. */
+    std::vector<std::int32_t> panel_b;
+    std::vector<Mat2>         mirror; ///< M with x_G - c = M (x_i - c)
+    std::vector<Vec2>         wall_a; ///< wall part of v_G due to panel a
+    std::vector<Vec2>         wall_b; ///< wall part of v_G due to panel b
 
     /** Number of ghosts. */
     std::size_t
@@ -147,6 +150,12 @@ namespace fsi::sph
       const std::vector<Real> *partner_radius = nullptr;
       Real                     rho0           = 1000.; ///< rho_0 [kg/m^3] of eq. (8)
       Real                     c0             = 30.;   ///< C_0 [m/s] of eq. (8)
+      /** Point images at convex joints (`Free wall ends = open`): a particle
+       * in the wedge outside a convex joint c (beyond the end of one panel,
+       * before the start of the next) within the cutoff of c gets the ghost
+       * x_G = 2 c - x_i, v_G = 2 V_c - v_i, seen only by particles in the
+       * same wedge (doc/theory/sph.md section 4, "Convex joints"). */
+      bool point_images = false;
     };
 
     /**
@@ -194,6 +203,28 @@ namespace fsi::sph
     static bool
     sees_ghost(const std::vector<PanelGeometry> &geometry, std::int32_t p, const Vec2 &x,
                Real behind, bool open_ends);
+
+    /** Whether a ghost of panels (@p pa, @p pb) is the point image through
+     * the convex joint of pa and its next panel pb (not a double mirror image
+     * at a concave corner, which is never built at a convex joint). */
+    static bool
+    is_point_image(const std::vector<PanelGeometry> &geometry, const std::int32_t pa,
+                   const std::int32_t pb)
+    {
+      return pb >= 0 && geometry[pa].next == pb &&
+             cross(geometry[pa].tangent, geometry[pb].tangent) < 0.;
+    }
+
+    /** Whether @p x is in the wedge outside the joint of panel @p pa and its
+     * next panel @p pb: beyond the end of pa (w >= 1) and before the start of
+     * pb (w < 0), the ghosts' own convention for the end points. */
+    static bool
+    in_joint_wedge(const std::vector<PanelGeometry> &geometry, const std::int32_t pa,
+                   const std::int32_t pb, const Vec2 &x)
+    {
+      const PanelGeometry &a = geometry[pa], &b = geometry[pb];
+      return dot(x - a.a, a.tangent) >= a.length && dot(x - b.a, b.tangent) < 0.;
+    }
 
     /**
      * The longest step over which no particle that approaches a panel can

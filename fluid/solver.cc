@@ -170,6 +170,11 @@ namespace fsi::sph
   void
   Solver::set_panel_kinematics(const unsigned int group, const std::vector<PanelKinematics> &k)
   {
+    if (!panels_set && prm.wall_bounce_tolerance > 0.)
+      {
+        state.panels.geometry_at(0., panels_set_from);
+        panels_set = true;
+      }
     state.panels.set_kinematics(group, k);
   }
 
@@ -383,6 +388,14 @@ namespace fsi::sph
       throw RuntimeError("step: the time step must be positive and finite");
     if (step_open)
       throw RuntimeError("begin_step: the step begun before was not finished");
+    // Panels set since the last step (a coupled solid's positions at t^n,
+    // not quite the fluid's extrapolation of them) can have passed over a
+    // particle on the wall: put it back (doc/theory/sph.md, "Wall slivers").
+    if (panels_set)
+      {
+        panels_set = false;
+        bounce_from_set_panels();
+      }
     step_dt             = dt;
     step_wall_start     = omp_get_wtime();
     step_phases_start   = phase_seconds();
@@ -598,34 +611,62 @@ namespace fsi::sph
         auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position,
                                              state.particles.velocity, state.particles.mass,
                                              bounce_slack, prm.gravity, n);
-        // Over every rank's particles: a count, exact energies, a flag.
-        comm->sum(&b.n_bounced, 1);
-        if (b.n_bounced > 0)
-          {
-            comm->sum(&b.dE_K, 1);
-            comm->sum(&b.dE_P, 1);
-            comm->sum(b.panel_energy.data(), b.panel_energy.size());
-            const Real dE_K = b.dE_K.value(), dE_P = b.dE_P.value();
-            state.n_wall_bounces += b.n_bounced;
-            state.ledger.E_K += dE_K;
-            state.ledger.E_P += dE_P;
-            state.ledger.E_bf += dE_K + dE_P;
-            state.E_wall_bounces += dE_K + dE_P;
-            for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
-              for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
-                {
-                  const Real e = b.panel_energy[state.panels.first_panel(g) + k].value();
-                  state.loads[g][k].work += e;
-                  state.loads[g][k].bounce_work += e;
-                }
-          }
-        check = comm->max(b.deeper_crossing ? 1. : 0.) > 0.;
+        check  = book_bounces(b);
       }
     if (check)
       on_every_rank([&]() {
         state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id,
                                     n, state.time);
       });
+  }
+
+
+
+  bool
+  Solver::book_bounces(PanelBoundary::BounceResult &b)
+  {
+    // Over every rank's particles: a count, exact energies, a flag.
+    comm->sum(&b.n_bounced, 1);
+    if (b.n_bounced > 0)
+      {
+        comm->sum(&b.dE_K, 1);
+        comm->sum(&b.dE_P, 1);
+        comm->sum(b.panel_energy.data(), b.panel_energy.size());
+        const Real dE_K = b.dE_K.value(), dE_P = b.dE_P.value();
+        state.n_wall_bounces += b.n_bounced;
+        state.ledger.E_K += dE_K;
+        state.ledger.E_P += dE_P;
+        state.ledger.E_bf += dE_K + dE_P;
+        state.E_wall_bounces += dE_K + dE_P;
+        for (unsigned int g = 0; g < state.panels.n_groups(); ++g)
+          for (std::size_t k = 0; k < state.panels.n_panels(g); ++k)
+            {
+              const Real e = b.panel_energy[state.panels.first_panel(g) + k].value();
+              state.loads[g][k].work += e;
+              state.loads[g][k].bounce_work += e;
+            }
+      }
+    return comm->max(b.deeper_crossing ? 1. : 0.) > 0.;
+  }
+
+
+
+  bool
+  Solver::bounce_from_set_panels()
+  {
+    const std::size_t          n = state.particles.n_owned();
+    std::vector<PanelGeometry> now;
+    state.panels.geometry_at(0., now);
+    const std::vector<Vec2> x_now(state.particles.position.begin(),
+                                  state.particles.position.begin() + n);
+    bounce_slack.resize(n);
+    const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
+    for (std::size_t i = 0; i < n; ++i)
+      bounce_slack[i] = f * state.particles.radius[i];
+    auto b = state.panels.bounce_slivers(panels_set_from, now, x_now, state.particles.position,
+                                         state.particles.velocity, state.particles.mass,
+                                         bounce_slack, prm.gravity, n);
+    return book_bounces(b);
   }
 
 
@@ -684,8 +725,9 @@ namespace fsi::sph
     opt.cutoff_extra = radius_max;
     if (radius_min != radius_max)
       opt.partner_radius = &search.partner_radii();
-    opt.rho0 = prm.reference_density;
-    opt.c0   = prm.speed_of_sound;
+    opt.rho0         = prm.reference_density;
+    opt.c0           = prm.speed_of_sound;
+    opt.point_images = prm.open_wall_ends();
     const ParticleView fluid{
       all_x.data(), all_v.data(), all_rho.data(), all_p.data(), all_omega.data(), all_R.data(), n};
     state.panels.build_ghosts(geometry, fluid, opt, ghost, first_stage ? &pressure_sum : nullptr,
@@ -854,7 +896,8 @@ namespace fsi::sph
     if (saved.loads.size() != state.loads.size() ||
         saved.panels.n_panels() != state.panels.n_panels())
       throw RuntimeError("restore_state: the state has other panel groups than the solver");
-    state = saved;
+    state      = saved;
+    panels_set = false;
     search.invalidate(); // the particle order may differ
   }
 
@@ -879,6 +922,64 @@ namespace fsi::sph
     comm->sum(nd, 2);
     const Real d = den.value();
     return d > 0. ? num.value() / d : 0.;
+  }
+
+
+
+  std::uint64_t
+  Solver::count_inside(const std::vector<std::array<Vec2, 2>> &outline) const
+  {
+    std::uint64_t inside = 0;
+    if (!outline.empty())
+      {
+        Vec2 lo = outline[0][0], hi = outline[0][0];
+        for (const auto &s : outline)
+          for (const Vec2 &e : s)
+            {
+              lo = Vec2(std::min(lo.x, e.x), std::min(lo.y, e.y));
+              hi = Vec2(std::max(hi.x, e.x), std::max(hi.y, e.y));
+            }
+        const std::size_t n = state.particles.n_owned();
+#pragma omp parallel for schedule(static) reduction(+ : inside)
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const Vec2 x = state.particles.position[i];
+            if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y)
+              continue;
+            // Ray towards +x: count the segments it crosses (a segment's
+            // lower end point included, its upper one excluded, so that a
+            // vertex on the ray counts once).
+            bool odd = false;
+            for (const auto &s : outline)
+              {
+                const Vec2 &a = s[0], &b = s[1];
+                if ((a.y > x.y) == (b.y > x.y))
+                  continue;
+                const Real xc = a.x + (x.y - a.y) * (b.x - a.x) / (b.y - a.y);
+                if (xc > x.x)
+                  odd = !odd;
+              }
+            if (!odd)
+              continue;
+            // Deeper than the slack of the wall bounce: a particle on a wet
+            // face that a coupled solid's step left a sliver inside is put
+            // back when the panels are set at the next step.
+            const Real slack =
+              prm.wall_bounce_tolerance / prm.kernel_radius_ratio * state.particles.radius[i];
+            Real depth2 = std::numeric_limits<Real>::max();
+            for (const auto &s : outline)
+              {
+                const Vec2 ab = s[1] - s[0];
+                const Real t =
+                  std::clamp(dot(x - s[0], ab) / std::max(norm_square(ab), Real(1e-300)), Real(0),
+                             Real(1));
+                depth2 = std::min(depth2, norm_square(x - (s[0] + t * ab)));
+              }
+            inside += depth2 > slack * slack ? 1 : 0;
+          }
+      }
+    comm->sum(&inside, 1);
+    return inside;
   }
 
 

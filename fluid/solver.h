@@ -219,6 +219,20 @@ namespace fsi::sph
     Real
     probe_pressure(const Vec2 &point) const;
 
+    /**
+     * The number of fluid particles (of all ranks) inside a body whose
+     * outline is the closed loops of segments @p outline (any order, any
+     * orientation): a point is inside when a ray from it crosses the
+     * segments an odd number of times, and it is counted when it lies
+     * deeper than the slack of the wall bounce (`Wall bounce tolerance` x
+     * its spacing): a particle on a wet face that a coupled solid's step
+     * leaves a sliver inside is put back when the panels are set at the
+     * start of the next step (bounce_from_set_panels()). Collective over the
+     * ranks.
+     */
+    std::uint64_t
+    count_inside(const std::vector<std::array<Vec2, 2>> &outline) const;
+
     /** (name, pressure) of the probes of the parameters. */
     std::vector<std::pair<std::string, Real>>
     probe_values() const;
@@ -428,6 +442,17 @@ namespace fsi::sph
     void
     move_panels(Real dt);
 
+    /** Puts back (bounce_slivers()) the particles that the panels set
+     * between two steps (set_panel_kinematics()) passed over, from
+     * panels_set_from to their positions now; books the energy as
+     * boundary work. Returns whether one was passed by more than its slack. */
+    bool
+    bounce_from_set_panels();
+
+    /** Books a bounce_slivers() result of this rank's particles (collective). */
+    bool
+    book_bounces(PanelBoundary::BounceResult &b);
+
     /** Rebuild the Verlet candidates of the fluid particles (and on
      * several ranks the halo) if they are invalid or no longer hold
      * (NeighborSearch::holds(), a collective); several ranks: the halo's
@@ -512,8 +537,12 @@ namespace fsi::sph
     State state;
 
     std::vector<Real> bounce_slack;
-    Real              radius_min = 0.;
-    Real              radius_max = 0.;
+    /** The panels before the first set_panel_kinematics() since the last
+     * step (the fluid's own extrapolation of them); panels_set: there was one. */
+    std::vector<PanelGeometry> panels_set_from;
+    bool                       panels_set = false;
+    Real                       radius_min = 0.;
+    Real                       radius_max = 0.;
 
     // Runge-Kutta state: start of step, accumulated slopes, stage state.
     std::vector<Vec2> x0, v0, dx_acc, dv_acc;

@@ -517,6 +517,20 @@ namespace fsi::sph
             run_power += part_i.omega * pair_power;
             continue;
           }
+        if (PanelBoundary::is_point_image(geometry, pa, pb))
+          {
+            // Point image through the joint the two panels share: half of
+            // the force and of the power on each.
+            const Vec2 half_f = 0.5 * f_on_body;
+            const Real half_p = 0.5 * part_i.omega * pair_power;
+            panel_sums.force_x[pa].add(half_f.x);
+            panel_sums.force_y[pa].add(half_f.y);
+            panel_sums.force_x[pb].add(half_f.x);
+            panel_sums.force_y[pb].add(half_f.y);
+            panel_sums.power[pa].add(half_p);
+            panel_sums.power[pb].add(half_p);
+            continue;
+          }
         // Corner ghost: the force split along the two normals, the power
         // along the wall parts of v_G (doc/theory/sph.md, "Panel loads").
         const Vec2 na = geometry[pa].normal, nb = geometry[pb].normal;

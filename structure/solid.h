@@ -225,6 +225,12 @@ namespace fsi::structure
     std::vector<InterfaceFace>
     interface_faces(const std::string &name) const;
 
+    /** Every boundary face of the mesh (named or not), current geometry,
+     * each ordered with the body on its left: the deformed body's outline
+     * (closed loops), e.g. to tell whether a point lies inside the body. */
+    std::vector<InterfaceFace>
+    outline() const;
+
     /**
      * Loads on the faces of part @p name, as equivalent end-point forces
      * (f_begin, f_end) per face [N per unit depth] of a linear traction; a
@@ -425,6 +431,9 @@ namespace fsi::structure
 
     void
     make_mesh();
+    /** The faces @p faces in the current geometry (on every rank). */
+    std::vector<InterfaceFace>
+    current_faces(const std::vector<FaceRef> &faces) const;
     InterfaceFace
     make_interface_face(const unsigned int cell_index, const unsigned int face_no,
                         bool &swapped) const;
@@ -550,6 +559,7 @@ namespace fsi::structure
     std::unique_ptr<dealii::FunctionParser<2>> pressure_function;
 
     std::map<std::string, std::vector<FaceRef>> faces_of; ///< boundary name -> faces
+    std::vector<FaceRef> all_boundary_faces;              ///< every boundary face, cell order
 
     /** A quadrature point of a loaded face with its consistent nodal weights. */
     struct LoadPoint

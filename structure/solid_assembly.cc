@@ -463,25 +463,40 @@ namespace fsi::structure
   {
     const auto it = faces_of.find(name);
     AssertThrow(it != faces_of.end(), ExcMessage("unknown boundary name '" + name + "'"));
+    return current_faces(it->second);
+  }
+
+
+
+  std::vector<InterfaceFace>
+  Solid::outline() const
+  {
+    return current_faces(all_boundary_faces);
+  }
+
+
+
+  std::vector<InterfaceFace>
+  Solid::current_faces(const std::vector<FaceRef> &faces) const
+  {
     std::vector<InterfaceFace> out;
-    out.reserve(it->second.size());
+    out.reserve(faces.size());
     bool swapped;
     if (!is_distributed())
       {
-        for (const auto &fr : it->second)
+        for (const auto &fr : faces)
           out.push_back(make_interface_face(fr.cell, fr.face, swapped));
         return out;
       }
     // Each face from the rank that owns its cell, summed over the ranks
     // (one writer per entry: the same bits as on one rank).
     constexpr unsigned int per_face = 11;
-    Vector<double>         packed(per_face * it->second.size());
-    for (unsigned int k = 0; k < it->second.size(); ++k)
-      if (cell_is_owned[it->second[k].cell])
+    Vector<double>         packed(per_face * faces.size());
+    for (unsigned int k = 0; k < faces.size(); ++k)
+      if (cell_is_owned[faces[k].cell])
         {
-          const InterfaceFace f =
-            make_interface_face(it->second[k].cell, it->second[k].face, swapped);
-          double *const p = &packed[per_face * k];
+          const InterfaceFace f = make_interface_face(faces[k].cell, faces[k].face, swapped);
+          double *const       p = &packed[per_face * k];
           for (unsigned int e = 0; e < 2; ++e)
             for (unsigned int d = 0; d < 2; ++d)
               {
@@ -493,7 +508,7 @@ namespace fsi::structure
           p[10] = f.length;
         }
     sum_over_ranks(packed);
-    for (unsigned int k = 0; k < it->second.size(); ++k)
+    for (unsigned int k = 0; k < faces.size(); ++k)
       {
         const double *const p = &packed[per_face * k];
         InterfaceFace       f;

@@ -385,6 +385,11 @@ namespace fsi::structure
   Solid::collect_boundary_faces()
   {
     faces_of.clear();
+    all_boundary_faces.clear();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          all_boundary_faces.push_back({cell->active_cell_index(), f});
     for (const auto &[name, id] : names)
       {
         auto &list = faces_of[name];

@@ -18,6 +18,24 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
+def inside_check(history):
+    """No fluid particle inside a body in any row (coupled runs: the column
+    particles_inside_bodies, issue 35). True if the column is absent."""
+    with open(history) as f:
+        header = f.readline().strip().split(",")
+        if "particles_inside_bodies" not in header:
+            return True
+        k = header.index("particles_inside_bodies")
+        rows = [line.split(",") for line in f if line.strip()]
+    bad = [(float(r[0]), float(r[k])) for r in rows if float(r[k]) > 0.]
+    if not bad:
+        print("check: particles_inside_bodies is 0 in every row")
+        return True
+    print(f"check FAILED: particles inside a body in {len(bad)} of {len(rows)} rows "
+          f"(first at t = {bad[0][0]:g} s, at most {max(n for _, n in bad):g})")
+    return False
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--fsi", required=True)
@@ -37,7 +55,7 @@ def main():
         print(f"fsi exited with status {r.returncode}")
         sys.exit(1)
     history = os.path.join(a.out, "history.csv")
-    ok = True
+    ok = inside_check(history)
     for c in a.check:
         args = shlex.split(c)
         cmd = ["/usr/bin/python3", os.path.join(HERE, "check_history.py"), args[0], history] + args[1:]

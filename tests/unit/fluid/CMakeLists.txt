@@ -6,6 +6,7 @@ add_executable(test_fluid
   test_cell_list.cc
   test_checkpoint.cc
   test_communicator.cc
+  test_count_inside.cc
   test_decomposition.cc
   test_determinism.cc
   test_distributed.cc

@@ -169,6 +169,56 @@ TEST(PanelBoundary, BesideOneFaceOfABodyTheGhostsOfTheNextFaceAreNotSeen)
     EXPECT_TRUE(PanelBoundary::sees_ghost(flat_geo, 1, Vec2(0.3, -0.01), behind, open));
 }
 
+TEST(PanelBoundary, InTheWedgeOfAConvexJointAParticleGetsItsPointImage)
+{
+  // The body of the test above, its top moving at V: a particle in the
+  // wedge outside the corner (0, 1) gets, with point images (`Free wall
+  // ends = open`), the ghost x_G = 2 c - x_i, v_G = 2 V - v_i, P_G by
+  // eq. (16); without them, none (the open ends of the old rule left the
+  // corner without any wall: a particle walked into the body there).
+  const Vec2    V(0.2, -0.1);
+  PanelBoundary body;
+  body.add_group(
+    {{{0., 0.}, {0., 1.}, V, V}, {{0., 1.}, {1., 1.}, V, V}, {{1., 1.}, {1., 0.}, V, V}});
+  std::vector<PanelGeometry> geo;
+  body.geometry_at(0., geo);
+  const OneParticle           q({-0.03, 1.04}, {0.5, -0.5}, 0.3);
+  PanelBoundary::GhostOptions opt;
+  opt.gravity      = {0., -9.81};
+  opt.cutoff_extra = q.R[0];
+  const ParticleView one{q.x.data(), q.v.data(), q.rho.data(), q.p.data(), q.omega.data(),
+                         q.R.data(), 1};
+  GhostSet           gs;
+  body.build_ghosts(geo, one, opt, gs, nullptr, nullptr);
+  EXPECT_EQ(gs.size(), 0u);
+  opt.point_images = true;
+  body.build_ghosts(geo, one, opt, gs, nullptr, nullptr);
+  ASSERT_EQ(gs.size(), 1u);
+  EXPECT_NEAR(gs.position[0].x, 0.03, 1e-15);
+  EXPECT_NEAR(gs.position[0].y, 0.96, 1e-15);
+  EXPECT_NEAR(gs.velocity[0].x, 2. * V.x - 0.5, 1e-15);
+  EXPECT_NEAR(gs.velocity[0].y, 2. * V.y + 0.5, 1e-15);
+  EXPECT_NEAR(gs.pressure[0], 500. + 1000. * 9.81 * 0.08, 1e-9);
+  EXPECT_EQ(gs.panel_a[0], 0);
+  EXPECT_EQ(gs.panel_b[0], 1);
+  EXPECT_TRUE(PanelBoundary::is_point_image(geo, 0, 1));
+  // Seen only from the same wedge: not from beside either face.
+  EXPECT_TRUE(PanelBoundary::in_joint_wedge(geo, 0, 1, Vec2(-0.05, 1.01)));
+  EXPECT_FALSE(PanelBoundary::in_joint_wedge(geo, 0, 1, Vec2(-0.05, 0.99)));
+  EXPECT_FALSE(PanelBoundary::in_joint_wedge(geo, 0, 1, Vec2(0.01, 1.05)));
+  // A concave corner (the tank's) has no point image: its double mirror.
+  const PanelBoundary        tank = corner_walls();
+  std::vector<PanelGeometry> tank_geo;
+  tank.geometry_at(0., tank_geo);
+  EXPECT_FALSE(PanelBoundary::is_point_image(tank_geo, 0, 1));
+  // Out of reach of the joint (|x - c| >= the cutoff): none.
+  const OneParticle  far({-0.25, 1.25}, {}, 0.3);
+  const ParticleView far_view{
+    far.x.data(), far.v.data(), far.rho.data(), far.p.data(), far.omega.data(), far.R.data(), 1};
+  body.build_ghosts(geo, far_view, opt, gs, nullptr, nullptr);
+  EXPECT_EQ(gs.size(), 0u);
+}
+
 TEST(PanelBoundary, GhostVelocityIsMirroredAboutTheWallVelocity)
 {
   // A vertical piston at x = 0 moving with +1 m/s (fluid at x > 0), eq. (17):

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 using namespace fsi::sph;
@@ -225,4 +227,69 @@ TEST(WallEnergy, ACurvedFixedWallExchangesEnergyThatFallsWithTheSpacing)
     }
   EXPECT_GT(share[0], 1e-3);
   EXPECT_GT(share[0], 1.5 * share[1]);
+}
+
+
+
+TEST(WallEnergy, WaterThrownAtTheCornerOfABodyStaysOutAndGainsNothing)
+{
+  // A fixed square body [-0.1, 0] x [0.05, 0.2] (its outline clockwise:
+  // fluid on the left of every panel, four convex corners), a block of
+  // water thrown at its corner (0, 0.2) at 1 m/s along the diagonal, no
+  // gravity, open ends. The water in the wedge outside the corner meets its
+  // point images (PanelBoundary::GhostOptions::point_images), seen from the
+  // wedge only: the pairs come in mirror pairs and the fixed body gives the
+  // fluid no energy (round-off), and no particle enters it. Without the
+  // point images (the open ends before them) the corner was no wall at all:
+  // the particles aimed at it ran into the body behind the faces' lines,
+  // 21 (Riemann) and 16 (delta-SPH) times put back by the wall bounce, and
+  // in the stages they spent there the body gave the fluid 8.7e-3 and
+  // 3.9e-3 of E_K(0) (closed ends: 1.0e-1 and 1.5e-2). Measured with them:
+  // Riemann 8e-19 and no bounce; delta-SPH 8.4e-5, its two bounces (a
+  // particle a sliver beyond a face sees the others' ghosts during the
+  // stages without a ghost of its own, as in the test above).
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      Parameters p;
+      p.scheme              = scheme;
+      p.free_wall_ends      = "open";
+      p.gravity             = {0., 0.};
+      p.speed_of_sound      = 20.;
+      p.particle_spacing    = 0.01;
+      p.kernel_radius_ratio = 3.;
+      p.fluid_blocks        = {{{{0., 0.2}, {0.06, 0.26}}, {-1., -1.}}};
+      Solver s(p);
+      s.initialize();
+      const std::vector<Vec2>          corners = {{-0.1, 0.2}, {0., 0.2}, {0., 0.05}, {-0.1, 0.05}};
+      std::vector<PanelKinematics>     body;
+      std::vector<std::array<Vec2, 2>> outline;
+      for (std::size_t k = 0; k < corners.size(); ++k)
+        {
+          body.push_back({corners[k], corners[(k + 1) % 4], Vec2(), Vec2()});
+          outline.push_back({{corners[k], corners[(k + 1) % 4]}});
+        }
+      s.add_panel_group(body);
+      const Real    ek0     = s.diagnostics().E_K;
+      Real          max_ebf = 0.;
+      std::uint64_t inside  = 0;
+      while (s.time() < 0.06 - 1e-12)
+        {
+          s.step(s.stable_time_step());
+          max_ebf = std::max(max_ebf, std::abs(s.diagnostics().E_body_fluid));
+          inside  = std::max(inside, s.count_inside(outline));
+        }
+      std::printf("[ %s ] max |E_bf| = %.3e of E_K(0), at most %llu particles inside, closure "
+                  "%.2e J/m, %llu wall bounces %.3e J/m\n",
+                  scheme.c_str(), max_ebf / ek0, static_cast<unsigned long long>(inside),
+                  s.diagnostics().closure, s.diagnostics().n_wall_bounces,
+                  s.diagnostics().E_wall_bounces);
+      EXPECT_EQ(inside, 0u);
+      if (scheme == "Riemann")
+        {
+          EXPECT_EQ(s.diagnostics().n_wall_bounces, 0u);
+          EXPECT_LE(max_ebf, 1e-12 * ek0);
+        }
+      else
+        EXPECT_LE(max_ebf, 1e-3 * ek0);
+    }
 }
