@@ -174,9 +174,10 @@ namespace fsi::app
                         "Who sees the ghosts near the free end of a wall (an end that no "
                         "other panel continues): closed: every particle in range, also beyond "
                         "the end (a kernel-wide wall around it; those pairs exchange energy no "
-                        "wall load carries); open: only the particles over the wall (every "
-                        "pair has its mirror pair; the fluid beyond the end feels nothing of "
-                        "the wall).");
+                        "wall load carries); open: only the particles over the wall, and in "
+                        "the wedge outside a body's corner the point images through the "
+                        "corner (every pair has its mirror pair; the fluid beyond the end "
+                        "feels nothing of the wall; doc/theory/sph.md section 4).");
     }
 
     /** The particles' order and distribution, the walls, the fluid, the

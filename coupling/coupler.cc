@@ -223,18 +223,27 @@ namespace fsi::coupling
         // eq. (48) with E_body/fluid over all the fluid's boundaries (eq. (4)
         // balances the whole fluid against the solid), its first-stage rate,
         // and E_fluid/body as the solid received it so far.
-        double E_bf = 0., P_bf = 0.;
-        for (unsigned int g = 0; g < fluid.n_panel_groups(); ++g)
+        // (`Energy balance = wet panels`: the wet panels' share only.) With
+        // `Energy correction steps` N, 1/N of the gap per step.
+        double     E_bf = 0., P_bf = 0.;
+        const auto add = [&](const unsigned int g) {
           for (const auto &l : fluid.panel_loads(g))
             {
               E_bf += l.work;
               P_bf += l.power_first_stage;
             }
+        };
+        if (prm.balance_wet_panels)
+          for (const auto &p : part)
+            add(p.group);
+        else
+          for (unsigned int g = 0; g < fluid.n_panel_groups(); ++g)
+            add(g);
         const double E_fb = -solid.interface_work();
         const double den  = P_fb * dt;
         if (den != 0.)
           {
-            const double e = (E_bf - E_fb + (P_bf - P_fb) * dt) / den;
+            const double e = ((E_bf - E_fb) / prm.correction_steps + (P_bf - P_fb) * dt) / den;
             if (std::isfinite(e))
               epsilon = std::clamp(e, -prm.epsilon_limit, prm.epsilon_limit); // eq. (49)
           }

@@ -125,6 +125,13 @@ namespace fsi::coupling
       return static_cast<unsigned int>(part.size());
     }
 
+    /** The fluid's panel group of wet part @p p. */
+    unsigned int
+    part_group(const unsigned int p) const
+    {
+      return part[p].group;
+    }
+
     /** The name of wet part @p p. */
     const std::string &
     part_name(const unsigned int p) const

@@ -38,6 +38,16 @@ namespace fsi::coupling
                       "'energy conservative' (eqs. 45-49).");
     prm.declare_entry("Epsilon limit", "0.15", Patterns::Double(0., 1.),
                       "Bound on |epsilon| of the energy-conservative loads (eq. 49).");
+    prm.declare_entry("Energy balance", "all boundaries",
+                      Patterns::Selection("all boundaries|wet panels"),
+                      "What the energy-conservative loads balance E_fluid/body against (eq. 48): "
+                      "E_body/fluid of 'all boundaries' of the fluid (the paper's eq. 4) or of "
+                      "the 'wet panels' only (the rigid walls' share is no work of the solid's "
+                      "loads; doc/theory/coupling.md section 3).");
+    prm.declare_entry("Energy correction steps", "1", Patterns::Integer(1),
+                      "The energy-conservative loads close 1/N of the accumulated gap "
+                      "E_body/fluid - E_fluid/body at each step (eq. 48 with the gap divided by "
+                      "N; the gap then decays as (1 - 1/N)^n). 1 = the paper's eq. 48.");
     prm.declare_entry("Concurrent solid", "true", Patterns::Bool(),
                       "Advance the solid while the fluid does RK stages 2-4 (the parallel CPS "
                       "procedure of section 2.3): on a core of its own if the fluid's threads "
@@ -87,6 +97,8 @@ namespace fsi::coupling
                             : load_method_name == "force conservative" ? LoadMethod::force_conservative
                                                                        : LoadMethod::energy_conservative;
     epsilon_limit         = prm.get_double("Epsilon limit");
+    balance_wet_panels    = prm.get("Energy balance") == "wet panels";
+    correction_steps      = static_cast<unsigned int>(prm.get_integer("Energy correction steps"));
     concurrent_solid      = prm.get_bool("Concurrent solid");
     instability.threshold = prm.get_double("Instability threshold");
     instability.growth    = prm.get_double("Instability growth");

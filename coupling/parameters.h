@@ -48,6 +48,13 @@ namespace fsi::coupling
     std::string  load_method_name = "force conservative";
     /** |epsilon| bound of eq. (49). */
     double epsilon_limit = 0.15;
+    /** `Energy balance`: eq. (48) balances E_fluid/body against E_body/fluid
+     * of all the fluid's boundaries (false, the paper's eq. (4)) or of the
+     * wet panels only (true; doc/theory/coupling.md section 3). */
+    bool balance_wet_panels = false;
+    /** `Energy correction steps` N: eq. (48) closes the accumulated gap in
+     * one step (N = 1, the paper) or a 1/N part of it at each step. */
+    unsigned int correction_steps = 1;
     /** Advance the solid while the fluid does RK stages 2-4 (CpsScheme::advance). */
     bool concurrent_solid = true;
     /** `Probes`: pressure probes on the wet faces, moving with them. */

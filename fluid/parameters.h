@@ -137,7 +137,8 @@ namespace fsi::sph
      * in range, also beyond the free end of its chain of panels, where it
      * acts as a kernel-wide wall around the end; those pairs have no mirror
      * pair and exchange with the fluid energy that no wall load carries) or
-     * "open" (only by the particles whose projection falls on the chain:
+     * "open" (only by the particles whose projection falls on the chain,
+     * and in the wedge outside a convex joint the point images through it:
      * every pair of a straight wall has its mirror pair, the fluid beyond a
      * free end feels nothing of the wall). doc/theory/sph.md section 4. */
     std::string free_wall_ends = "closed";

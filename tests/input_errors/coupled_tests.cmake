@@ -11,3 +11,5 @@ fsi_add_input_error_test(NAME input_error.coupled.probe_off_face PRM input_error
   REGEX "coupled_probe_off_face\\.prm:35: Coupling/Probes: probe 'q' at \\(0\\.09, 0\\.05\\) is not on a wet face: the nearest, face 2 of 'bottom', is 0\\.01 m away")
 fsi_add_input_error_test(NAME input_error.coupled.clamped_and_wet PRM input_errors/coupled_clamped_and_wet.prm
   REGEX "coupled_clamped_and_wet\\.prm:33: Coupling/Wet boundaries: 'left' is clamped")
+fsi_add_input_error_test(NAME input_error.coupled.correction_steps_zero PRM input_errors/coupled_correction_steps_zero.prm
+  REGEX "coupled_correction_steps_zero\\.prm:35: entry 'Energy correction steps': the value '0' does not match")

@@ -210,6 +210,16 @@ def cmd_bound(a):
     return ok
 
 
+def cmd_fraction(a):
+    """The share of the rows (t >= --after) in which |column| < --limit."""
+    h = read_history(a.history)
+    col = np.abs(h[a.column][h["time"] >= a.after])
+    share = float(np.mean(col < a.limit))
+    print(f"|{a.column}| < {a.limit:g} in {100 * share:.1f} % of {len(col)} rows "
+          f"(required >= {100 * a.at_least:.1f} %) -> {'ok' if share >= a.at_least else 'FAILED'}")
+    return share >= a.at_least
+
+
 def cmd_ratio(a):
     """max |num| / max |den| over the run."""
     h = read_history(a.history)
@@ -630,6 +640,12 @@ def main():
     b.add_argument("--after", type=float, default=-1e300)
     b.add_argument("--below", type=float)
     b.add_argument("--above", type=float)
+    fn = sub.add_parser("fraction")
+    fn.add_argument("history")
+    fn.add_argument("--column", required=True)
+    fn.add_argument("--limit", type=float, required=True)
+    fn.add_argument("--at-least", type=float, required=True)
+    fn.add_argument("--after", type=float, default=-1e300)
     r = sub.add_parser("ratio")
     r.add_argument("history")
     r.add_argument("--numerator", required=True)
@@ -774,6 +790,7 @@ def main():
         p.error("roughness needs --below, or --against (with --factor to assert)")
     try:
         ok = {"frequency": cmd_frequency, "constant": cmd_constant, "bound": cmd_bound,
+              "fraction": cmd_fraction,
               "ratio": cmd_ratio, "value": cmd_value,
               "elastica": cmd_elastica, "front": cmd_front,
               "front-convergence": cmd_front_convergence, "experiment": cmd_experiment,

@@ -16,6 +16,9 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace fsi;
 
@@ -54,26 +57,26 @@ namespace
     coupling::Coupler                 &coupler;
 
     CoupledCase(const coupling::LoadMethod method, const double epsilon_limit = 0.15)
+      : CoupledCase(make_parameters(method, epsilon_limit))
+    {
+    }
+    explicit CoupledCase(const coupling::Parameters &prm)
       : solid(structure::Parameters::from_string(structure::testing::gate_with_linear_velocity),
               log)
       , fluid(water_against_gate())
-      , coupler_ptr(make_coupler(solid, fluid, method, epsilon_limit))
+      , coupler_ptr(make_coupler(solid, fluid, prm))
       , coupler(*coupler_ptr)
     {
       fluid.initialize();
       coupler.initialize();
     }
-
     /** The coupler (after the solid's setup, which it needs). */
     static std::unique_ptr<coupling::Coupler>
-    make_coupler(structure::Solid &solid, sph::Solver &fluid, const coupling::LoadMethod method,
-                 const double epsilon_limit)
+    make_coupler(structure::Solid &solid, sph::Solver &fluid, const coupling::Parameters &prm)
     {
       solid.setup();
-      return std::make_unique<coupling::Coupler>(make_parameters(method, epsilon_limit), solid,
-                                                 fluid);
+      return std::make_unique<coupling::Coupler>(prm, solid, fluid);
     }
-
     static coupling::Parameters
     make_parameters(const coupling::LoadMethod method, const double epsilon_limit)
     {
@@ -84,6 +87,8 @@ namespace
       return c;
     }
 
+    /** The time step of the last step of run(). */
+    double last_dt = 0.;
     /** Steps of the CPS order (solid after the fluid); the last stops after
      * send_loads(). */
     void
@@ -92,6 +97,7 @@ namespace
       for (unsigned int k = 0; k < steps; ++k)
         {
           const double dt = fluid.stable_time_step();
+          last_dt         = dt;
           coupler.send_panels();
           fluid.begin_step(dt);
           coupler.send_loads(dt);
@@ -190,6 +196,55 @@ TEST(Coupler, EnergyConservativeLoadsScaleTheForcesByOnePlusAClampedEpsilon)
         {
           EXPECT_EQ(std::abs(epsilon), limit) << "the tiny limit clamps";
         }
+    }
+}
+
+TEST(Coupler, EnergyConservativeEpsilonIsEq48WithTheChosenBalanceAndWindow)
+{
+  // Unclamped (limit 1e9): epsilon = [(E_bf - E_fb) / N + (P_bf - P_fb) dt]
+  // / (P_fb dt), eq. (48) with the gap divided by `Energy correction steps`
+  // N, E_bf and P_bf over all the fluid's boundaries or (`Energy balance =
+  // wet panels`) over the wet panels only. After 3 steps of water against
+  // the gate, computed here from the ledger's parts at the 4th (unclamped, the loads
+  // soon drive the gate wild).
+  for (const auto &[N, wet] : {std::pair{1u, false}, std::pair{7u, true}, std::pair{3u, false}})
+    {
+      auto prm = CoupledCase::make_parameters(coupling::LoadMethod::energy_conservative, 1e9);
+      prm.correction_steps   = N;
+      prm.balance_wet_panels = wet;
+      CoupledCase c(prm);
+      c.run(4);
+      const auto  &coupler = c.coupler;
+      const double dt      = c.last_dt;
+      double       P_fb = 0., E_bf = 0., P_bf = 0., P_walls = 0.;
+      for (unsigned int p = 0; p < coupler.n_parts(); ++p)
+        {
+          std::vector<sph::Vec2> F;
+          for (const auto &l : c.fluid.panel_loads(coupler.part_group(p)))
+            F.push_back(l.force);
+          P_fb -= coupling::PanelMap::power(coupler.panels(p), F);
+        }
+      for (unsigned int g = 0; g < c.fluid.n_panel_groups(); ++g)
+        {
+          bool is_wet = false;
+          for (unsigned int p = 0; p < coupler.n_parts(); ++p)
+            is_wet = is_wet || coupler.part_group(p) == g;
+          for (const auto &l : c.fluid.panel_loads(g))
+            {
+              P_walls += is_wet ? 0. : std::abs(l.power_first_stage);
+              if (wet && !is_wet)
+                continue;
+              E_bf += l.work;
+              P_bf += l.power_first_stage;
+            }
+        }
+      const double E_fb     = -c.solid.interface_work();
+      const double expected = ((E_bf - E_fb) / N + (P_bf - P_fb) * dt) / (P_fb * dt);
+      const double epsilon  = coupler.energies(c.fluid.diagnostics()).epsilon;
+      SCOPED_TRACE("N = " + std::to_string(N) + (wet ? ", wet panels" : ", all boundaries"));
+      EXPECT_NE(epsilon, 0.);
+      EXPECT_GT(P_walls, 1e-6 * std::abs(P_bf)); // the tank's walls count in one balance only
+      EXPECT_NEAR(epsilon, expected, 1e-9 * std::abs(expected));
     }
 }
 

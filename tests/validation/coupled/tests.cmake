@@ -32,7 +32,12 @@ fsi_add_case_test(NAME validation.coupled.antoci_dx2mm
          "experiment --column tip_uy --reference ${antoci_exp_y} --no-worse-than ${antoci_yang_y}"
          "${antoci_envelope_x}"
          "${antoci_envelope_y}"
-         "ratio --numerator closure --denominator E_M --below 1e-6")
+         "ratio --numerator closure --denominator E_M --below 1e-6"
+         "bound --column E_interface_over_E_TOT --stat maxabs --below 0.035")
+# (issue 35: the free end wet and open wall ends with point images at the
+# body's corners. max |E_interface / E_TOT| to 0.4 s measured 3.06 %; before,
+# with the dry free end and closed ends, 6.96 %. Every case test also fails
+# if a particle is inside the solid in any row: tests/tools/run_case.py.)
 
 # interface_loads.csv (Output/Interface loads): at every history row the panel
 # loads add up to the history's Fx, Fy and their moments to Mz (the CI case's
@@ -117,6 +122,24 @@ foreach(level "1mm;0.001" "05mm;0.0005")
       FIXTURES_REQUIRED antoci_dx${tag}_output)
   endforeach()
 endforeach()
+
+# Issue 35's targets at 1 mm (Newmark -0.3, to 0.4 s): force-conservative
+# |E_interface / E_TOT| <= 1 % (the paper's value at 0.25 mm), on the output
+# of long.coupled.antoci_dx1mm (measured 2.65 %: fails today, see
+# doc/validation/antoci.md, "The free end wet"), and energy-conservative
+# <= 0.1 % with epsilon inside its clamp in >= 90 % of the rows.
+fsi_add_test(NAME long.coupled.antoci_dx1mm_interface_energy_target
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py bound
+          ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_dx1mm/history.csv
+          --column E_interface_over_E_TOT --stat last --below 0.01)
+set_tests_properties(long.coupled.antoci_dx1mm_interface_energy_target PROPERTIES
+  FIXTURES_REQUIRED antoci_dx1mm_output)
+fsi_add_case_test(NAME long.coupled.antoci_dx1mm_energy_conservative
+  PRM prm/coupled/antoci_dam_break.prm
+  SET "Fluid/Particle spacing=0.001" "Output/Write fields=false"
+      "Coupling/Load method=energy conservative"
+  CHECKS "bound --column E_interface_over_E_TOT --stat last --below 0.001"
+         "fraction --column epsilon --limit 0.15 --at-least 0.9")
 
 # The paper's claim (section 4.2, Fig. 24): the interface energy vanishes
 # under refinement. |E_interface / E_TOT| at t = 0.4 s (force-conservative
