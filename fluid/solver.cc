@@ -604,20 +604,30 @@ namespace fsi::sph
       {
         // Particles a sliver beyond a wall bounce back (doc/theory/sph.md,
         // "Wall slivers"); the energy this takes is boundary work.
-        bounce_slack.resize(n);
-        const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
-        for (std::size_t i = 0; i < n; ++i)
-          bounce_slack[i] = f * state.particles.radius[i];
-        auto b = state.panels.bounce_slivers(before, after, x0, state.particles.position,
-                                             state.particles.velocity, state.particles.mass,
-                                             bounce_slack, prm.gravity, n);
-        check  = book_bounces(b);
+        check = bounce_back(before, after, x0);
       }
     if (check)
       on_every_rank([&]() {
         state.panels.check_crossing(before, after, x0, state.particles.position, state.particles.id,
                                     n, state.time);
       });
+  }
+
+
+
+  bool
+  Solver::bounce_back(const std::vector<PanelGeometry> &before,
+                      const std::vector<PanelGeometry> &after, const std::vector<Vec2> &x_before)
+  {
+    const std::size_t n = state.particles.n_owned();
+    bounce_slack.resize(n);
+    const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
+    for (std::size_t i = 0; i < n; ++i)
+      bounce_slack[i] = f * state.particles.radius[i];
+    auto b = state.panels.bounce_slivers(before, after, x_before, state.particles.position,
+                                         state.particles.velocity, state.particles.mass,
+                                         bounce_slack, prm.gravity, n);
+    return book_bounces(b);
   }
 
 
@@ -654,19 +664,11 @@ namespace fsi::sph
   bool
   Solver::bounce_from_set_panels()
   {
-    const std::size_t          n = state.particles.n_owned();
     std::vector<PanelGeometry> now;
     state.panels.geometry_at(0., now);
     const std::vector<Vec2> x_now(state.particles.position.begin(),
-                                  state.particles.position.begin() + n);
-    bounce_slack.resize(n);
-    const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
-    for (std::size_t i = 0; i < n; ++i)
-      bounce_slack[i] = f * state.particles.radius[i];
-    auto b = state.panels.bounce_slivers(panels_set_from, now, x_now, state.particles.position,
-                                         state.particles.velocity, state.particles.mass,
-                                         bounce_slack, prm.gravity, n);
-    return book_bounces(b);
+                                  state.particles.position.begin() + state.particles.n_owned());
+    return bounce_back(panels_set_from, now, x_now);
   }
 
 

@@ -449,6 +449,14 @@ namespace fsi::sph
     bool
     bounce_from_set_panels();
 
+    /** Puts back the particles that went from the wet side of a panel at
+     * @p before (from @p x_before) to less than their slack beyond it at
+     * @p after (their positions now), books the energy; true if one went
+     * deeper (collective). */
+    bool
+    bounce_back(const std::vector<PanelGeometry> &before, const std::vector<PanelGeometry> &after,
+                const std::vector<Vec2> &x_before);
+
     /** Books a bounce_slivers() result of this rank's particles (collective). */
     bool
     book_bounces(PanelBoundary::BounceResult &b);

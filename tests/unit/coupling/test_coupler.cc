@@ -273,7 +273,9 @@ TEST(InstabilityMonitor, ReportsFastGrowthOnceAndNotSlowGrowth)
       EXPECT_EQ(slow.update(t, 1e-2 * std::pow(1.3, (t - 0.01) / 2e-3), E_TOT), "") << t;
       // Fast, but only below the floor.
       if (t < 0.01)
-        EXPECT_EQ(early.update(t, 1e-6 * std::exp2(t / 1e-3), E_TOT), "") << t;
+        {
+          EXPECT_EQ(early.update(t, 1e-6 * std::exp2(t / 1e-3), E_TOT), "") << t;
+        }
     }
   EXPECT_EQ(reports, 1);
   EXPECT_TRUE(fast.crossed());
