@@ -621,9 +621,8 @@ namespace fsi::sph
   {
     const std::size_t n = state.particles.n_owned();
     bounce_slack.resize(n);
-    const Real f = prm.wall_bounce_tolerance / prm.kernel_radius_ratio;
     for (std::size_t i = 0; i < n; ++i)
-      bounce_slack[i] = f * state.particles.radius[i];
+      bounce_slack[i] = bounce_slack_of(i);
     auto b = state.panels.bounce_slivers(before, after, x_before, state.particles.position,
                                          state.particles.velocity, state.particles.mass,
                                          bounce_slack, prm.gravity, n);
@@ -966,9 +965,8 @@ namespace fsi::sph
             // Deeper than the slack of the wall bounce: a particle on a wet
             // face that a coupled solid's step left a sliver inside is put
             // back when the panels are set at the next step.
-            const Real slack =
-              prm.wall_bounce_tolerance / prm.kernel_radius_ratio * state.particles.radius[i];
-            Real depth2 = std::numeric_limits<Real>::max();
+            const Real slack  = bounce_slack_of(i);
+            Real       depth2 = std::numeric_limits<Real>::max();
             for (const auto &s : outline)
               {
                 const Vec2 ab = s[1] - s[0];

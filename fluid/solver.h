@@ -457,6 +457,14 @@ namespace fsi::sph
     bounce_back(const std::vector<PanelGeometry> &before, const std::vector<PanelGeometry> &after,
                 const std::vector<Vec2> &x_before);
 
+    /** The wall-bounce slack of particle @p i: `Wall bounce tolerance` x
+     * its spacing R_i / (R/dx) [m]. */
+    Real
+    bounce_slack_of(const std::size_t i) const
+    {
+      return prm.wall_bounce_tolerance / prm.kernel_radius_ratio * state.particles.radius[i];
+    }
+
     /** Books a bounce_slivers() result of this rank's particles (collective). */
     bool
     book_bounces(PanelBoundary::BounceResult &b);
