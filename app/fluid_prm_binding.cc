@@ -178,6 +178,14 @@ namespace fsi::app
                         "the wedge outside a body's corner the point images through the "
                         "corner (every pair has its mirror pair; the fluid beyond the end "
                         "feels nothing of the wall; doc/theory/sph.md section 4).");
+      prm.declare_entry("Ghost mirror", d.ghost_mirror, Patterns::Selection("own panel|pair plane"),
+                        "own panel: a particle's ghost is its mirror image across its closest "
+                        "panel (eqs. (16)-(17)); pair plane: a pair of a particle and the ghost "
+                        "of a neighbour mirrored across another panel of the same smooth chain "
+                        "(or across a panel whose velocity varies) is mirrored across a plane "
+                        "and wall velocity it shares with its mirror pair, its load half on "
+                        "each panel: the joints of a curved or bending wall then exchange no "
+                        "energy that no wall load carries (doc/theory/sph.md section 4).");
     }
 
     /** The particles' order and distribution, the walls, the fluid, the
@@ -254,6 +262,7 @@ namespace fsi::app
     p.wall_bounce_tolerance      = prm.get_double("Wall bounce tolerance");
     p.wall_approach_factor       = prm.get_double("Wall approach factor");
     p.free_wall_ends             = prm.get("Free wall ends");
+    p.ghost_mirror               = prm.get("Ghost mirror");
     const long reorder           = prm.get_integer("Reorder interval");
     p.imbalance_tolerance        = prm.get_double("Imbalance tolerance");
     p.moving_wall_panel_length   = prm.get_double("Moving wall panel length");

@@ -196,8 +196,11 @@ namespace fsi::coupling
   void
   Coupler::send_loads(const double dt)
   {
-    // The fluid's loads at t^n (first RK stage of this step).
-    double P_fb = 0.; // d E_fluid/body / dt of the eq. (44) forces and the t^n velocities
+    // The fluid's loads at t^n (first RK stage of this step), or with
+    // `Load time level = step mean` (called after the fluid's step) its
+    // eq. (44) forces averaged over the step.
+    const bool mean = prm.step_mean_loads;
+    double     P_fb = 0.; // d E_fluid/body / dt of the eq. (44) forces and the t^n velocities
     for (auto &p : part)
       {
         const auto &loads = fluid.panel_loads(p.group);
@@ -212,7 +215,7 @@ namespace fsi::coupling
                 p.forces[j]       = loads[j].averaged_pressure * sph::Vec2(t.y, -t.x);
               }
             else
-              p.forces[j] = loads[j].force; // eq. (44)
+              p.forces[j] = mean ? loads[j].force_rk_mean : loads[j].force; // eq. (44)
           }
         P_fb -= PanelMap::power(p.panels, p.forces);
       }
@@ -229,8 +232,10 @@ namespace fsi::coupling
         const auto add = [&](const unsigned int g) {
           for (const auto &l : fluid.panel_loads(g))
             {
-              E_bf += l.work;
-              P_bf += l.power_first_stage;
+              // Step mean: the step's mean power, and E_body/fluid at t^n
+              // (work is already at t^{n+1}).
+              E_bf += mean ? l.work - dt * l.power : l.work;
+              P_bf += mean ? l.power : l.power_first_stage;
             }
         };
         if (prm.balance_wet_panels)

@@ -46,7 +46,8 @@ namespace fsi::coupling
     // A distributed solid's collectives would run beside the fluid's on the
     // same ranks, from another thread: MPI is initialized for one thread at
     // a time (MPI_THREAD_SERIALIZED), and the two would not match.
-    if (!coupler.parameters().concurrent_solid || solid.is_distributed())
+    if (!coupler.parameters().concurrent_solid || coupler.parameters().step_mean_loads ||
+        solid.is_distributed())
       return Placement::after_fluid;
     if (cores > fluid_threads)
       return Placement::own_thread;
@@ -66,7 +67,9 @@ namespace fsi::coupling
           return "solid step concurrent (on a fluid thread)";
         case Placement::after_fluid:
         default:
-          return "solid step after the fluid's";
+          return coupler.parameters().step_mean_loads
+                   ? "solid step after the fluid's, with its step-mean loads"
+                   : "solid step after the fluid's";
       }
   }
 
@@ -81,14 +84,31 @@ namespace fsi::coupling
       coupler.send_panels();
     }
     fluid.begin_step(dt);
-    {
-      Scope section(timer, "coupling: panels and loads");
-      coupler.send_loads(dt);
-    }
     const auto solid_step = [this, dt]() {
       Scope section(timer, "solid step");
       solid.advance(dt);
     };
+    if (coupler.parameters().step_mean_loads)
+      {
+        // Sequential: the fluid's whole step, then the solid's with the
+        // fluid's forces averaged over it.
+        fluid.finish_step();
+        {
+          Scope section(timer, "coupling: panels and loads");
+          coupler.send_loads(dt);
+        }
+        {
+          Stopwatch stopwatch{solid_time};
+          solid_step();
+        }
+        Scope section(timer, "coupling: panels and loads");
+        coupler.book_step(dt);
+        return;
+      }
+    {
+      Scope section(timer, "coupling: panels and loads");
+      coupler.send_loads(dt);
+    }
 
     switch (placement())
       {

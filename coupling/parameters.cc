@@ -48,6 +48,14 @@ namespace fsi::coupling
                       "The energy-conservative loads close 1/N of the accumulated gap "
                       "E_body/fluid - E_fluid/body at each step (eq. 48 with the gap divided by "
                       "N; the gap then decays as (1 - 1/N)^n). 1 = the paper's eq. 48.");
+    prm.declare_entry("Load time level", "first stage",
+                      Patterns::Selection("first stage|step mean"),
+                      "Which fluid forces the solid's step takes (force and energy conservative "
+                      "loads): 'first stage', those of the fluid's first RK stage, at the start "
+                      "of the step (the paper's parallel CPS procedure), or 'step mean', those "
+                      "averaged with the RK4 weights over the fluid's step, whose work the fluid "
+                      "did (a sequential procedure: the solid steps after the fluid; half a step "
+                      "less lag; doc/theory/coupling.md section 2).");
     prm.declare_entry("Concurrent solid", "true", Patterns::Bool(),
                       "Advance the solid while the fluid does RK stages 2-4 (the parallel CPS "
                       "procedure of section 2.3): on a core of its own if the fluid's threads "
@@ -91,14 +99,20 @@ namespace fsi::coupling
       for (std::size_t j = 0; j < i; ++j)
         if (wet_boundaries[i] == wet_boundaries[j])
           throw InputError("Wet boundaries", "'" + wet_boundaries[i] + "' is listed twice");
-    panels_per_face       = prm.get_integer("Panels per face");
-    load_method_name      = prm.get("Load method");
-    load_method           = load_method_name == "averaged pressure" ? LoadMethod::averaged_pressure
-                            : load_method_name == "force conservative" ? LoadMethod::force_conservative
-                                                                       : LoadMethod::energy_conservative;
-    epsilon_limit         = prm.get_double("Epsilon limit");
-    balance_wet_panels    = prm.get("Energy balance") == "wet panels";
-    correction_steps      = static_cast<unsigned int>(prm.get_integer("Energy correction steps"));
+    panels_per_face    = prm.get_integer("Panels per face");
+    load_method_name   = prm.get("Load method");
+    load_method        = load_method_name == "averaged pressure"    ? LoadMethod::averaged_pressure
+                         : load_method_name == "force conservative" ? LoadMethod::force_conservative
+                                                                    : LoadMethod::energy_conservative;
+    epsilon_limit      = prm.get_double("Epsilon limit");
+    balance_wet_panels = prm.get("Energy balance") == "wet panels";
+    correction_steps   = static_cast<unsigned int>(prm.get_integer("Energy correction steps"));
+    step_mean_loads    = prm.get("Load time level") == "step mean";
+    if (step_mean_loads && load_method == LoadMethod::averaged_pressure)
+      throw InputError("Load time level",
+                       "'step mean' takes the eq. (44) forces over the fluid's step; the "
+                       "averaged pressure of eq. (1) is that of the first RK stage (use 'first "
+                       "stage' or Load method = force/energy conservative)");
     concurrent_solid      = prm.get_bool("Concurrent solid");
     instability.threshold = prm.get_double("Instability threshold");
     instability.growth    = prm.get_double("Instability growth");

@@ -55,6 +55,13 @@ namespace fsi::coupling
     /** `Energy correction steps` N: eq. (48) closes the accumulated gap in
      * one step (N = 1, the paper) or a 1/N part of it at each step. */
     unsigned int correction_steps = 1;
+    /** `Load time level = step mean`: the solid's step takes the fluid's
+     * eq. (44) forces averaged with the RK4 weights over the fluid's step
+     * (the forces whose work the fluid did), so it steps after the fluid;
+     * false (`first stage`, the paper's CPS): the forces of the first RK
+     * stage, at t^n, and the solid may step while the fluid does stages
+     * 2-4. doc/theory/coupling.md section 2. */
+    bool step_mean_loads = false;
     /** Advance the solid while the fluid does RK stages 2-4 (CpsScheme::advance). */
     bool concurrent_solid = true;
     /** `Probes`: pressure probes on the wet faces, moving with them. */

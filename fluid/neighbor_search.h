@@ -313,7 +313,7 @@ namespace fsi::sph
     const std::size_t n = p.n_fluid; // ghosts follow the fluid points
     if (p.x.size() == n)
       return;
-    constexpr Real behind      = 0.5;
+    constexpr Real behind      = PanelBoundary::behind_ghost_depth;
     const Vec2     xi          = p.x[i];
     const Real     Ri          = p.R[i];
     const auto     take_ghosts = [&](const std::uint32_t k0, const std::uint32_t k1) {
@@ -325,6 +325,11 @@ namespace fsi::sph
           if (!(norm_square(xi - p.x[j]) < Rij * Rij))
             continue;
           const std::int32_t pa = ghost.panel_a[g], pb = ghost.panel_b[g];
+          // The ghost of a particle behind the line, on the wet side: for
+          // its neighbours, not for itself.
+          if (ghost.mother[g] == i && pb < 0 &&
+              dot(p.x[j] - geometry[pa].a, geometry[pa].normal) > 0.)
+            continue;
           if (pb < 0 ? PanelBoundary::sees_ghost(geometry, pa, xi, behind * Ri, open_ends)
                          : !PanelBoundary::is_point_image(geometry, pa, pb) ||
                          PanelBoundary::in_joint_wedge(geometry, pa, pb, xi))

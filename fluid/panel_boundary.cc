@@ -328,7 +328,8 @@ namespace fsi::sph
     void
     mirror_panels(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
                   const std::size_t i, const Real cutoff, const std::vector<std::uint32_t> &near,
-                  ExactSum *const psum, std::uint32_t *const pcount, std::vector<Candidate> &cand)
+                  ExactSum *const psum, std::uint32_t *const pcount, const Real behind,
+                  std::vector<Candidate> &cand)
     {
       const Vec2 xi = particles.x[i];
       const Real Ri = particles.R[i];
@@ -338,12 +339,15 @@ namespace fsi::sph
           const PanelGeometry &pg  = geometry[k];
           const Vec2           rel = xi - pg.a;
           const Real           d   = dot(rel, pg.normal);
-          if (d < 0. || d >= std::max(cutoff, Ri))
+          // A particle a sliver behind the line (d >= -behind R_i) is a
+          // candidate too (`GhostOptions::behind_ghosts`), losing to any on
+          // the wet side below.
+          if (d < -behind * Ri || d >= std::max(cutoff, Ri))
             continue;
           const Real s = dot(rel, pg.tangent);
           if (s < 0. || s > pg.length)
             continue;
-          if (psum && d < Ri) // eq. (1): within R on the wet side
+          if (psum && d >= 0. && d < Ri) // eq. (1): within R on the wet side
             {
               psum[k].add(particles.p[i]);
               ++pcount[k];
@@ -358,7 +362,11 @@ namespace fsi::sph
           if (cand[a].panel >= 0 && cand[b].panel >= 0 &&
               dot(geometry[cand[a].panel].normal, geometry[cand[b].panel].normal) > cos_45)
             {
-              if (cand[b].d < cand[a].d)
+              // The closer one on the wet side; one behind only if neither is
+              // on the wet side, then the less deep.
+              const Real da = cand[a].d < 0. ? 1e300 - cand[a].d : cand[a].d;
+              const Real db = cand[b].d < 0. ? 1e300 - cand[b].d : cand[b].d;
+              if (db < da || (db == da && cand[b].d > cand[a].d))
                 cand[a].panel = -1;
               else
                 cand[b].panel = -1;
@@ -376,7 +384,7 @@ namespace fsi::sph
     void
     push_ghosts_of(const std::vector<PanelGeometry> &geometry, const ParticleView &particles,
                    const std::size_t i, const std::vector<Candidate> &cand, const Vec2 &gravity,
-                   const TaitEquationOfState &eos, GhostSet &gs)
+                   const TaitEquationOfState &eos, const bool joined_corners_only, GhostSet &gs)
     {
       const Vec2          xi     = particles.x[i];
       const Vec2          vi     = particles.v[i];
@@ -401,7 +409,12 @@ namespace fsi::sph
             const Vec2 na = geometry[cand[a].panel].normal;
             const Vec2 nb = geometry[cand[b].panel].normal;
             const Real c  = dot(na, nb);
-            if (c <= cos_120 || c > cos_45)
+            if (c <= cos_120 || c > cos_45 || cand[a].d < 0. || cand[b].d < 0.)
+              continue;
+            // Two panels that do not meet (a gap between two bodies) make
+            // no corner: with joined_corners_only, no double image.
+            const PanelGeometry &ga = geometry[cand[a].panel];
+            if (joined_corners_only && ga.next != cand[b].panel && ga.prev != cand[b].panel)
               continue;
             const Vec2 x1 = xi - 2. * cand[a].d * na;
             const Real db = dot(x1 - geometry[cand[b].panel].a, nb);
@@ -534,8 +547,10 @@ namespace fsi::sph
             const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
             mirror_panels(geometry, particles, i, cutoff, near,
                           average ? thread_psum.data() + t * n_panels : nullptr,
-                          average ? thread_pcount.data() + t * n_panels : nullptr, cand);
-            push_ghosts_of(geometry, particles, i, cand, options.gravity, eos, gs);
+                          average ? thread_pcount.data() + t * n_panels : nullptr,
+                          options.behind_ghosts ? behind_ghost_depth : 0., cand);
+            push_ghosts_of(geometry, particles, i, cand, options.gravity, eos,
+                           options.joined_corners_only, gs);
             if (options.point_images)
               push_point_images(geometry, particles, i, cutoff, near, options.gravity, eos, gs);
           }

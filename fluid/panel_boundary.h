@@ -156,7 +156,21 @@ namespace fsi::sph
        * x_G = 2 c - x_i, v_G = 2 V_c - v_i, seen only by particles in the
        * same wedge (doc/theory/sph.md section 4, "Convex joints"). */
       bool point_images = false;
+      /** A particle a sliver behind a panel's line (up to behind_ghost_depth
+       * R_i, as far as it still sees the panel's ghosts) gets its mirror
+       * ghost too, which its neighbours see and it does not
+       * (`Ghost mirror = pair plane`): the ghost pairs of a particle that
+       * spends an RK stage behind the wall then have their mirror pairs. */
+      bool behind_ghosts = false;
+      /** Double mirror images only at a corner of a chain (two panels that
+       * meet, prev / next), not between two walls that do not (the floor
+       * and the lip of a gate above it): their pairs have no mirror pairs. */
+      bool joined_corners_only = false;
     };
+
+    /** How far behind a wall's line (in R_i) a particle still sees its
+     * ghosts, and with GhostOptions::behind_ghosts has one. */
+    static constexpr Real behind_ghost_depth = 0.5;
 
     /**
      * Mirror the fluid particles [0, particles.n) across the panels

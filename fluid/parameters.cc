@@ -213,6 +213,9 @@ namespace fsi::sph
       if (prm.free_wall_ends != "closed" && prm.free_wall_ends != "open")
         throw InputError("Free wall ends",
                          "unknown choice '" + prm.free_wall_ends + "' (closed or open)");
+      if (prm.ghost_mirror != "own panel" && prm.ghost_mirror != "pair plane")
+        throw InputError("Ghost mirror",
+                         "unknown choice '" + prm.ghost_mirror + "' (own panel or pair plane)");
       if (!(prm.wall_bounce_tolerance >= 0. && prm.wall_bounce_tolerance <= 0.5))
         throw InputError("Wall bounce tolerance",
                          "must be in [0, 0.5] (a fraction of the particle spacing)");

@@ -143,6 +143,23 @@ namespace fsi::sph
      * free end feels nothing of the wall). doc/theory/sph.md section 4. */
     std::string free_wall_ends = "closed";
 
+    /** `Ghost mirror`: "own panel" (each particle's ghost is its mirror
+     * image across its own closest panel, eqs. (16)-(17): the paper's) or
+     * "pair plane" (where a particle sees the ghost of a neighbour mirrored
+     * across another panel of the same smooth chain, or across a panel
+     * whose velocity varies along it, the pair is mirrored across a plane
+     * and with a wall velocity that the mirror pair shares: through the mid
+     * point of the two projections, normal to the mean of the two normals,
+     * the mean of the two panels' mean velocities; its load goes half to
+     * each panel). With it every such pair has its exact mirror pair and
+     * their power on the fluid is the work of the panel loads: the joints
+     * of a curved or bending wall exchange no energy that no load carries.
+     * With it, point images through convex joints take that mean velocity
+     * too, and a particle a sliver behind a wall's line has a ghost that its
+     * neighbours see (GhostOptions::behind_ghosts).
+     * doc/theory/sph.md section 4, "Pair planes". */
+    std::string ghost_mirror = "own panel";
+
     /** `Reorder interval`: the particles are cell-sorted every this many
      * steps (>= 1). */
     unsigned int reorder_interval = 10;
@@ -186,6 +203,13 @@ namespace fsi::sph
     open_wall_ends() const
     {
       return free_wall_ends == "open";
+    }
+
+    /** `Ghost mirror` = pair plane (after validate()). */
+    bool
+    pair_plane_ghosts() const
+    {
+      return ghost_mirror == "pair plane";
     }
 
     /** The limiter as an enum (after validate()). */

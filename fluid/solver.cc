@@ -726,9 +726,11 @@ namespace fsi::sph
     opt.cutoff_extra = radius_max;
     if (radius_min != radius_max)
       opt.partner_radius = &search.partner_radii();
-    opt.rho0         = prm.reference_density;
-    opt.c0           = prm.speed_of_sound;
-    opt.point_images = prm.open_wall_ends();
+    opt.rho0                = prm.reference_density;
+    opt.c0                  = prm.speed_of_sound;
+    opt.point_images        = prm.open_wall_ends();
+    opt.behind_ghosts       = prm.pair_plane_ghosts();
+    opt.joined_corners_only = prm.pair_plane_ghosts();
     const ParticleView fluid{
       all_x.data(), all_v.data(), all_rho.data(), all_p.data(), all_omega.data(), all_R.data(), n};
     state.panels.build_ghosts(geometry, fluid, opt, ghost, first_stage ? &pressure_sum : nullptr,
@@ -744,6 +746,19 @@ namespace fsi::sph
         // owner only).
         comm->sum(pressure_sum.data(), pressure_sum.size());
         comm->sum(pressure_count.data(), pressure_count.size());
+      }
+    if (prm.pair_plane_ghosts())
+      {
+        // Each owned particle's own single mirror panels (its ghosts, before
+        // the other ranks' are appended), in ghost order.
+        own_panel_a.assign(n, -1);
+        own_panel_b.assign(n, -1);
+        for (std::size_t g = 0; g < ghost.size(); ++g)
+          if (ghost.panel_b[g] < 0)
+            {
+              const ParticleIndex m                                  = ghost.mother[g];
+              (own_panel_a[m] < 0 ? own_panel_a[m] : own_panel_b[m]) = ghost.panel_a[g];
+            }
       }
     if (distribution.is_active())
       distribution.exchange_ghosts(ghost, radius_min == radius_max ? radius_max : radius_min,

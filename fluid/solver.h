@@ -391,6 +391,22 @@ namespace fsi::sph
     ghost_pairs(const Pair &pair, const ParticleI &part_i, std::size_t i, StageSums &panel_sums,
                 Real alpha_w, PairSums &sums) const;
 
+    /** `Ghost mirror = pair plane`: the panel of particle @p i's own single
+     * mirror ghost that pairs with a ghost across panel @p b (b itself, or
+     * one less than 45 degrees from it), or -1. */
+    std::int32_t
+    pair_panel(std::size_t i, std::int32_t b) const;
+
+    /** `Ghost mirror = pair plane`: the pair of particle @p i and ghost
+     * @p j (a single mirror ghost) mirrored across the plane it shares with
+     * its mirror pair, i's own panel being @p a; its sums added to @p sums,
+     * its force and power to @p panel_sums. Returns its dE_body/fluid/dt /
+     * omega_i. */
+    template <class Pair>
+    Real
+    plane_ghost_pair(const Pair &pair, const ParticleI &part_i, ParticleIndex j, std::int32_t a,
+                     Real alpha_w, StageSums &panel_sums, PairSums &sums) const;
+
     /** Pass 2 over block @p b of the owned particles: each particle's sums,
      * its derivatives and energy rates. */
     void
@@ -578,6 +594,9 @@ namespace fsi::sph
     std::vector<Real>     drho;
     GhostSet              ghost;
     std::vector<GhostSet> ghost_scratch; ///< per-block ghost buffers, reused
+    /** `Ghost mirror = pair plane`: per owned particle, the panels of its
+     * (at most two) single mirror ghosts of the stage, or -1. */
+    std::vector<std::int32_t> own_panel_a, own_panel_b;
     /** The Verlet candidates, the ghosts' cells and the exact neighbours
      * of the stage. */
     NeighborSearch             search;

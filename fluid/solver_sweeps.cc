@@ -487,25 +487,41 @@ namespace fsi::sph
       run_force = Vec2();
       run_power = 0.;
     };
+    const bool pair_planes = prm.pair_plane_ghosts();
     for (const ParticleIndex *jp = search.neighbors().split(i); jp != search.neighbors().end(i);
          ++jp)
       {
         const ParticleIndex j  = *jp;
-        const PairTerms     t  = pair(part_i, j, alpha_w, std::false_type());
-        const Real          wj = t.omega;
+        const std::size_t   gi = j - n;
+        const int           pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
+        if (pair_planes && pb < 0)
+          if (const std::int32_t own = pair_panel(i, pa);
+              own >= 0 && (own != pa || !(geometry[pa].va == geometry[pa].vb)))
+            {
+              boundary_power += plane_ghost_pair(pair, part_i, j, own, alpha_w, panel_sums, sums);
+              continue;
+            }
+        if (pair_planes && pb >= 0 && PanelBoundary::is_point_image(geometry, pa, pb))
+          {
+            // A point image through a joint: the wall velocity of its pair
+            // the mean of the two panels' mean velocities (not the joint's),
+            // as the half and half load does work at.
+            boundary_power += plane_ghost_pair(pair, part_i, j, pb, alpha_w, panel_sums, sums);
+            continue;
+          }
+        const PairTerms t  = pair(part_i, j, alpha_w, std::false_type());
+        const Real      wj = t.omega;
         sums.fx += t.force_factor * wj * t.G.x;
         sums.fy += t.force_factor * wj * t.G.y;
         sums.drho += t.drho;
         sums.dissipation += t.dissipation;
-        const Vec2        vj         = all_v[j];
-        const Real        pj         = all_p[j];
-        const std::size_t gi         = j - n;
-        const Real        pair_power = (-(part_i.p * dot(vj, t.G) + pj * dot(part_i.v, t.G)) +
+        const Vec2 vj         = all_v[j];
+        const Real pj         = all_p[j];
+        const Real pair_power = (-(part_i.p * dot(vj, t.G) + pj * dot(part_i.v, t.G)) +
                                  0.5 * t.visc * dot(vj + part_i.v, t.G)) *
                                 wj;
         boundary_power += pair_power;
         const Vec2 f_on_body = (-t.force_factor * part_i.omega * wj) * t.G;
-        const int  pa = ghost.panel_a[gi], pb = ghost.panel_b[gi];
         if (pb < 0)
           {
             if (pa != run_panel)
@@ -551,6 +567,155 @@ namespace fsi::sph
       }
     flush();
     return boundary_power;
+  }
+
+
+
+  std::int32_t
+  Solver::pair_panel(const std::size_t i, const std::int32_t b) const
+  {
+    constexpr Real     cos_45 = 0.70710678118654752;
+    const Vec2         nb     = geometry[b].normal;
+    std::int32_t       found  = -1;
+    const std::int32_t own[2] = {own_panel_a[i], own_panel_b[i]};
+    for (const std::int32_t a : own)
+      {
+        if (a == b)
+          return b;
+        if (a >= 0 && found < 0 && dot(geometry[a].normal, nb) > cos_45)
+          found = a;
+      }
+    return found;
+  }
+
+
+
+  template <class Pair>
+  Real
+  Solver::plane_ghost_pair(const Pair &pair, const ParticleI &part_i, const ParticleIndex j,
+                           const std::int32_t a, const Real alpha_w, StageSums &panel_sums,
+                           PairSums &sums) const
+  {
+    // `Ghost mirror = pair plane` (doc/theory/sph.md section 4, "Pair
+    // planes"): the ghost j of mother k across panel b, seen by i whose own
+    // panel is a, mirrored instead across the plane through the mid point
+    // of the two projections, normal to the mean of the two normals, with
+    // the mean of the two panels' mean velocities. The mirror pair (k, the
+    // ghost of i) gets the same plane and velocity, so the two are mirror
+    // images. Everything is derived from the ghost's own data (the mother
+    // may be another rank's): x_k, v_k and the gradients by undoing b's
+    // reflection. A point image through the joint of panels b and a keeps
+    // its place and takes the same mean wall velocity.
+    const std::size_t    gi = j - n_fluid;
+    const std::int32_t   b  = ghost.panel_a[gi];
+    const PanelGeometry &ga = geometry[a], &gb = geometry[b];
+    const Vec2           Va = 0.5 * (ga.va + ga.vb), Vb = 0.5 * (gb.va + gb.vb);
+    const Vec2           V  = 0.5 * (Va + Vb);
+    const Vec2           xG = all_x[j], vG = all_v[j];
+    const Real           pG = all_p[j], rhoG = all_rho[j];
+    const Vec2           hyd_p = rhoG * prm.gravity; // grad P of hydrostatics
+    Vec2                 x_g   = xG, v_g, grad_rho_g, grad_p_g;
+    Mat2                 grad_v_g;
+    Real                 p_g = pG, rho_g = rhoG;
+    // The ghost's mirror, as build_ghosts() made it (GhostSet::mirror is
+    // not sent with another rank's ghosts).
+    const Mat2 Mb = ghost.panel_b[gi] >= 0 ? Mat2{-1., 0., 0., -1.} : reflection(gb.normal);
+    const Vec2 vk = Mb * (vG - ghost.wall_a[gi]);
+    Vec2       np = gb.normal;
+    if (ghost.panel_b[gi] >= 0)
+      {
+        // Point image (x_G = 2 c - x_k): only its wall velocity changes.
+        v_g = vG - ghost.wall_a[gi] + 2. * V;
+        if (grad_rho.size() > j)
+          grad_rho_g = grad_rho[j];
+        if (grad_p.size() > j && grad_v.size() > j)
+          {
+            grad_p_g = grad_p[j];
+            grad_v_g = grad_v[j];
+          }
+      }
+    else if (a == b)
+      {
+        // One panel whose velocity varies along it: its mean velocity.
+        v_g = vG - ghost.wall_a[gi] + 2. * dot(V, np) * np;
+        if (grad_rho.size() > j)
+          grad_rho_g = grad_rho[j];
+        if (grad_p.size() > j && grad_v.size() > j)
+          {
+            grad_p_g = grad_p[j];
+            grad_v_g = grad_v[j];
+          }
+      }
+    else
+      {
+        const Real dG = dot(xG - gb.a, gb.normal); // <= 0
+        const Vec2 xk = xG - 2. * dG * gb.normal;
+        const Vec2 pk = xG - dG * gb.normal;
+        const Vec2 pi = part_i.x - dot(part_i.x - ga.a, ga.normal) * ga.normal;
+        const Vec2 c  = 0.5 * (pi + pk);
+        np            = ga.normal + gb.normal;
+        np            = (1. / norm(np)) * np;
+        const Mat2 Mp = reflection(np);
+        const Mat2 T  = Mp * Mb; // the ghost's data to the plane's
+        const Mat2 IT = {1. - T.xx, -T.xy, -T.yx, 1. - T.yy};
+        x_g           = xk - 2. * dot(xk - c, np) * np;
+        v_g           = Mp * vk + 2. * dot(V, np) * np;
+        p_g           = pG + rhoG * dot(prm.gravity, x_g - xG);
+        rho_g         = eos.density(p_g);
+        if (grad_rho.size() > j)
+          {
+            const Real cs = eos.sound_speed(rhoG);
+            grad_rho_g    = T * grad_rho[j] + IT * (hyd_p / (cs * cs));
+          }
+        if (grad_p.size() > j && grad_v.size() > j)
+          {
+            grad_p_g = T * grad_p[j] + IT * hyd_p;
+            grad_v_g = T * grad_v[j] * transpose(T);
+          }
+      }
+    // The pair through the scheme's own functor, reading the one ghost.
+    const Real omega_g = all_omega[j], R_g = all_R[j], inv_R_g = all_inv_R[j];
+    Pair       local   = pair;
+    local.f.x          = &x_g;
+    local.f.v          = &v_g;
+    local.f.p          = &p_g;
+    local.f.rho        = &rho_g;
+    local.f.omega      = &omega_g;
+    local.f.R          = &R_g;
+    local.f.inv_R      = &inv_R_g;
+    local.f.grad_rho   = &grad_rho_g;
+    local.f.grad_p     = &grad_p_g;
+    local.f.grad_v     = &grad_v_g;
+    const PairTerms t  = local(part_i, 0, alpha_w, std::false_type());
+    const Real      wj = t.omega;
+    sums.fx += t.force_factor * wj * t.G.x;
+    sums.fy += t.force_factor * wj * t.G.y;
+    sums.drho += t.drho;
+    sums.dissipation += t.dissipation;
+    const Real pair_power = (-(part_i.p * dot(v_g, t.G) + p_g * dot(part_i.v, t.G)) +
+                             0.5 * t.visc * dot(v_g + part_i.v, t.G)) *
+                            wj;
+    const Vec2 f_on_body = (-t.force_factor * part_i.omega * wj) * t.G;
+    const Real power     = part_i.omega * pair_power;
+    if (a == b)
+      {
+        panel_sums.force_x[b].add(f_on_body.x);
+        panel_sums.force_y[b].add(f_on_body.y);
+        panel_sums.power[b].add(power);
+        return pair_power;
+      }
+    // Half of the load on each panel. With its mirror pair, the power is
+    // -f . V exactly; each panel's share is then -(f/2) . (its mean
+    // velocity), and what a pair has beyond that, half on each.
+    const Vec2 half_f = 0.5 * f_on_body;
+    const Real rest   = 0.5 * (power + dot(f_on_body, V));
+    panel_sums.force_x[a].add(half_f.x);
+    panel_sums.force_y[a].add(half_f.y);
+    panel_sums.force_x[b].add(half_f.x);
+    panel_sums.force_y[b].add(half_f.y);
+    panel_sums.power[a].add(rest - dot(half_f, Va));
+    panel_sums.power[b].add(rest - dot(half_f, Vb));
+    return pair_power;
   }
 
 

@@ -13,3 +13,5 @@ fsi_add_input_error_test(NAME input_error.coupled.clamped_and_wet PRM input_erro
   REGEX "coupled_clamped_and_wet\\.prm:33: Coupling/Wet boundaries: 'left' is clamped")
 fsi_add_input_error_test(NAME input_error.coupled.correction_steps_zero PRM input_errors/coupled_correction_steps_zero.prm
   REGEX "coupled_correction_steps_zero\\.prm:35: entry 'Energy correction steps': the value '0' does not match")
+fsi_add_input_error_test(NAME input_error.coupled.step_mean_averaged_pressure PRM input_errors/coupled_step_mean_averaged_pressure.prm
+  REGEX "coupled_step_mean_averaged_pressure\\.prm:35: Coupling/Load time level: 'step mean' takes the eq\\. \\(44\\) forces")

@@ -33,7 +33,7 @@ fsi_add_regression_test(NAME regression.coupled.antoci_2mm_energy_conservative_h
 fsi_add_regression_test(NAME regression.coupled.antoci_2mm_averaged_pressure_0p02s
   PRM prm/coupled/antoci_dam_break.prm
   SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.02" "${every_step}"
-      "Coupling/Load method=averaged pressure")
+      "Coupling/Load method=averaged pressure" "Coupling/Load time level=first stage")
 fsi_add_regression_test(NAME regression.coupled.antoci_2mm_delta_sph_0p02s
   PRM prm/coupled/antoci_dam_break.prm
   SET "Fluid/Particle spacing=0.002" "Simulation/End time=0.02" "${every_step}"

@@ -47,11 +47,13 @@ namespace
    * along the wall @p w for 0.05 s. */
   WallRun
   run_along(const std::string &scheme, const std::vector<PanelKinematics> &w, const Vec2 &u,
-            const std::string &free_wall_ends = "open")
+            const std::string &free_wall_ends = "open",
+            const std::string &ghost_mirror   = "own panel")
   {
     Parameters p;
     p.scheme              = scheme;
     p.free_wall_ends      = free_wall_ends;
+    p.ghost_mirror        = ghost_mirror;
     p.gravity             = {0., 0.};
     p.speed_of_sound      = 20.;
     p.particle_spacing    = 0.01;
@@ -231,6 +233,131 @@ TEST(WallEnergy, ACurvedFixedWallExchangesEnergyThatFallsWithTheSpacing)
 
 
 
+TEST(WallEnergy, WithPairPlanesACurvedFixedWallExchangesNoEnergy)
+{
+  // The curved wall of the test above (rho = 10 R, 40 panels) with `Ghost
+  // mirror = pair plane`: a particle and the ghost of a neighbour mirrored
+  // across another panel are mirrored across the plane they share with
+  // their mirror pair, so the pairs cancel and the fixed wall gives the
+  // fluid nothing (own panels: 5.9e-3 of E_K(0)).
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      const WallRun r = run_along(scheme, wall(-0.001, 0.35, -0.05, 40, Vec2(), -1. / (2. * 0.3)),
+                                  Vec2(0., -1.), "open", "pair plane");
+      std::printf("[ %s ] max |E_bf| = %.3e of E_K(0) (%llu wall bounces, %.3e J/m), closure "
+                  "%.2e J/m\n",
+                  scheme.c_str(), r.max_E_bf / r.E_K0, r.n_bounces, r.E_bounces, r.closure);
+      // What the wall bounces exchange is theirs (booked, no force).
+      EXPECT_LE(std::abs(r.E_bf - r.E_bounces), 1e-12 * r.E_K0);
+      if (r.n_bounces == 0)
+        {
+          EXPECT_LE(r.max_E_bf, 1e-12 * r.E_K0);
+        }
+      EXPECT_LE(std::abs(r.closure), 1e-12 * r.E_K0);
+    }
+}
+
+
+
+TEST(WallEnergy, WithPairPlanesATurningBentWallGivesTheFluidTheWorkOfItsLoads)
+{
+  // A bent wall (rho = 10 R, 20 panels) turning about its lower end at
+  // 2 rad/s into the water, which streams along it: the wall velocity
+  // varies along each panel and the panels meet at angles. With own panels
+  // the two pairs of a mirror pair see different wall velocities, and with
+  // Riemann-SPH's impedance rho_0 C_0 that costs much: E_bf misses the work
+  // of the eq. (44) loads by 23 % (2.809 against 2.274 J/m). With pair
+  // planes it is that work at the panels' mean velocities, to 2e-9 of it
+  // (Riemann, no bounce) and 2e-8 (delta-SPH, 6 wall bounces of 0.07 J/m
+  // each: the bounced particles spend stages a sliver behind the wall, where
+  // their own ghost, seen by the others, keeps the pairs in mirror pairs;
+  // without it 6e-3, 6 % of the bounces' energy).
+  const Real                   omega = 2.;
+  std::vector<PanelKinematics> w     = wall(-0.001, 0.35, -0.05, 20, Vec2(), -1. / (2. * 0.3));
+  const Vec2                   pivot = w.back().x_end;
+  for (PanelKinematics &k : w)
+    {
+      const auto v = [&](const Vec2 &x) { return omega * Vec2(x.y - pivot.y, -(x.x - pivot.x)); };
+      k.v_begin    = v(k.x_begin);
+      k.v_end      = v(k.x_end);
+    }
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      const WallRun pp       = run_along(scheme, w, Vec2(0., -1.), "open", "pair plane");
+      const WallRun own      = run_along(scheme, w, Vec2(0., -1.), "open", "own panel");
+      const Real    pp_miss  = pp.E_bf - pp.E_bounces - pp.work;
+      const Real    own_miss = own.E_bf - own.E_bounces - own.work;
+      std::printf("[ %s ] work of the loads %.6e J/m; E_bf - bounces misses it by %.3e (pair "
+                  "planes, %llu bounces of %.3e J/m) and by %.3e (own panels, %llu bounces)\n",
+                  scheme.c_str(), pp.work, pp_miss / pp.work, pp.n_bounces, pp.E_bounces,
+                  own_miss / own.work, own.n_bounces);
+      EXPECT_GT(pp.work, 0.); // the wall pushed the water
+      EXPECT_LE(std::abs(pp_miss), 1e-7 * pp.work);
+      if (scheme == "Riemann")
+        {
+          EXPECT_GT(std::abs(own_miss), 1e-2 * own.work);
+        }
+      EXPECT_LE(std::abs(pp.closure), 1e-10 * pp.max_E_bf);
+    }
+}
+
+
+
+TEST(WallEnergy, WaterBetweenAFloorAndAWallAboveItGainsNothingWithPairPlanes)
+{
+  // A fixed floor and, above it, the lower end of a fixed wall leaning 10
+  // degrees downstream (its face towards the water, its end 25 mm above the
+  // floor, R = 30 mm):
+  // the water streams at 1 m/s against the wall and out under it, no
+  // gravity. A particle near both the floor and the wall's face has ghosts
+  // across both and, with own panels, their double mirror image, which the
+  // particles near it see whether or not they have one of their own; and
+  // a rotation by other than 180 degrees (the floor and a wall that does
+  // not meet it need not be at 90 degrees) makes no mirror pairs anyway.
+  // With pair planes two panels that do not meet make no corner: the fixed
+  // walls give the fluid nothing (the Antoci gate's lip over the floor:
+  // 0.05 J/m of its E_interface at 1 mm each on the lip and the floor).
+  // With own panels: 3.8e-7 of E_K(0) (Riemann) and 3.2e-4 (delta-SPH).
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    {
+      Real               share[2];
+      unsigned long long bounces[2];
+      for (int k = 0; k < 2; ++k)
+        {
+          Parameters p;
+          p.scheme              = scheme;
+          p.free_wall_ends      = "open";
+          p.ghost_mirror        = k == 0 ? "pair plane" : "own panel";
+          p.gravity             = {0., 0.};
+          p.speed_of_sound      = 20.;
+          p.particle_spacing    = 0.01;
+          p.kernel_radius_ratio = 3.;
+          p.fluid_blocks        = {{{{0., 0.}, {0.19, 0.1}}, {1., 0.}}};
+          Solver s(p);
+          s.initialize();
+          s.add_panel_group({{Vec2(-0.1, 0.), Vec2(0.6, 0.), Vec2(), Vec2()}});
+          s.add_panel_group({{Vec2(0.2, 0.025), Vec2(0.25, 0.3), Vec2(), Vec2()}});
+          const Real ek0     = s.diagnostics().E_K;
+          Real       max_ebf = 0.;
+          while (s.time() < 0.05 - 1e-12)
+            {
+              s.step(s.stable_time_step());
+              max_ebf = std::max(max_ebf, std::abs(s.diagnostics().E_body_fluid -
+                                                   s.diagnostics().E_wall_bounces));
+            }
+          share[k]   = max_ebf / ek0;
+          bounces[k] = s.diagnostics().n_wall_bounces;
+        }
+      std::printf("[ %s ] max |E_bf - bounces| = %.3e of E_K(0) with pair planes (%llu "
+                  "bounces), %.3e with own panels (%llu)\n",
+                  scheme.c_str(), share[0], bounces[0], share[1], bounces[1]);
+      EXPECT_LE(share[0], 1e-12);
+      EXPECT_GT(share[1], 1e-7);
+    }
+}
+
+
+
 TEST(WallEnergy, WaterThrownAtTheCornerOfABodyStaysOutAndGainsNothing)
 {
   // A fixed square body [-0.1, 0] x [0.05, 0.2] (its outline clockwise:
@@ -292,4 +419,91 @@ TEST(WallEnergy, WaterThrownAtTheCornerOfABodyStaysOutAndGainsNothing)
       else
         EXPECT_LE(max_ebf, 1e-3 * ek0);
     }
+}
+
+
+
+namespace
+{
+  /** Water at rest over a floor whose panels carry a standing wave of
+   * normal velocity A sin(2 pi x / lambda) sin(omega t) (no gravity):
+   * E_body/fluid and the work of the eq. (44) loads over @p t_end. */
+  WallRun
+  run_over_wave(const std::string &scheme, const std::string &ghost_mirror, const Real lambda,
+                const Real omega, const Real t_end)
+  {
+    Parameters p;
+    p.scheme              = scheme;
+    p.free_wall_ends      = "open";
+    p.ghost_mirror        = ghost_mirror;
+    p.gravity             = {0., 0.};
+    p.speed_of_sound      = 20.;
+    p.particle_spacing    = 0.005;
+    p.kernel_radius_ratio = 3.;
+    p.fluid_blocks        = {{{{0., 0.}, {0.3, 0.1}}, {0., 0.}}};
+    Solver s(p);
+    s.initialize();
+    const Real                   A = 0.05, len = 0.00375; // R / 4, as the gate's panels
+    std::vector<PanelKinematics> floor;
+    for (Real x = -0.05; x < 0.35 - 1e-9; x += len)
+      floor.push_back({Vec2(x, 0.), Vec2(x + len, 0.), Vec2(), Vec2()});
+    const unsigned int g = s.add_panel_group(floor);
+    WallRun            r{0., 0., 0., 0., 0., 0., 0};
+    const auto         V = [&](const Vec2 &x, const Real t) {
+      return Vec2(0., A * std::sin(2. * M_PI * x.x / lambda) * std::sin(omega * t));
+    };
+    while (s.time() < t_end - 1e-12)
+      {
+        auto kin = s.panel_kinematics(g);
+        for (auto &k : kin)
+          {
+            k.v_begin = V(k.x_begin, s.time());
+            k.v_end   = V(k.x_end, s.time());
+          }
+        s.set_panel_kinematics(g, kin);
+        const Real dt = s.stable_time_step();
+        s.step(dt);
+        for (std::size_t k = 0; k < kin.size(); ++k)
+          r.work -=
+            dt * dot(s.panel_loads(g)[k].force_rk_mean, 0.5 * (kin[k].v_begin + kin[k].v_end));
+        r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
+      }
+    r.E_bf      = s.diagnostics().E_body_fluid;
+    r.closure   = s.diagnostics().closure;
+    r.E_bounces = s.diagnostics().E_wall_bounces;
+    r.n_bounces = s.diagnostics().n_wall_bounces;
+    return r;
+  }
+} // namespace
+
+
+
+TEST(WallEnergy, AShortWaveOfTheWallGivesTheFluidTheWorkOfItsLoadsWithPairPlanes)
+{
+  // A floor in panels of R/4 (as the Antoci gate's) carrying a standing
+  // wave of normal velocity, 0.05 m/s at 200 Hz, of wavelength 2.5 R, 5 R
+  // and 10 R, under water at rest (no gravity), for 0.05 s. The panels
+  // turn and their velocity varies along each: with own panels the mirror
+  // pairs do not cancel and E_bf misses the work of the eq. (44) loads by
+  // 0.4 to 15 % (measured, both schemes); with pair planes (and the point
+  // images at the joints that the wave makes convex taking the same wall
+  // velocity) by round-off. The fluid takes more work from the shortest
+  // wave with pair planes (Riemann 4.48e-2 against 4.43e-2 J/m, 24 % more
+  // with delta-SPH): its load follows the wall more closely
+  // (doc/theory/coupling.md section 2).
+  for (const std::string scheme : {"Riemann", "delta-SPH"})
+    for (const Real lambda : {0.0375, 0.075, 0.15})
+      {
+        const WallRun pp  = run_over_wave(scheme, "pair plane", lambda, 2. * M_PI * 200., 0.05);
+        const WallRun own = run_over_wave(scheme, "own panel", lambda, 2. * M_PI * 200., 0.05);
+        std::printf("[ %s, lambda %.4f ] work of the loads %.6e J/m (own panels %.6e): E_bf "
+                    "misses it by %.3e of it with pair planes, by %.3e with own panels (%llu, "
+                    "%llu bounces)\n",
+                    scheme.c_str(), lambda, pp.work, own.work, (pp.E_bf - pp.work) / pp.work,
+                    (own.E_bf - own.work) / own.work, pp.n_bounces, own.n_bounces);
+        EXPECT_GT(pp.work, 0.);
+        EXPECT_LE(std::abs(pp.E_bf - pp.work), 1e-12 * pp.work);
+        EXPECT_GT(std::abs(own.E_bf - own.work), 1e-3 * own.work);
+        EXPECT_LE(std::abs(pp.closure), 1e-12 * pp.work);
+      }
 }

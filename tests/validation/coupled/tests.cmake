@@ -33,11 +33,13 @@ fsi_add_case_test(NAME validation.coupled.antoci_dx2mm
          "${antoci_envelope_x}"
          "${antoci_envelope_y}"
          "ratio --numerator closure --denominator E_M --below 1e-6"
-         "bound --column E_interface_over_E_TOT --stat maxabs --below 0.035")
-# (issue 35: the free end wet and open wall ends with point images at the
-# body's corners. max |E_interface / E_TOT| to 0.4 s measured 3.06 %; before,
-# with the dry free end and closed ends, 6.96 %. Every case test also fails
-# if a particle is inside the solid in any row: tests/tools/run_case.py.)
+         "bound --column E_interface_over_E_TOT --stat maxabs --below 0.01")
+# (issue 35: max |E_interface / E_TOT| to 0.4 s measured 0.36 % with
+# pair-plane ghosts and step-mean loads; 3.06 % with own panels and
+# first-stage loads (the paper's scheme), the free end wet and open wall
+# ends; before, with the dry free end and closed ends, 6.96 %. Every case
+# test also fails if a particle is inside the solid in any row:
+# tests/tools/run_case.py.)
 
 # interface_loads.csv (Output/Interface loads): at every history row the panel
 # loads add up to the history's Fx, Fy and their moments to Mz (the CI case's
@@ -124,21 +126,22 @@ foreach(level "1mm;0.001" "05mm;0.0005")
 endforeach()
 
 # Issue 35's targets at 1 mm (Newmark -0.3, to 0.4 s): force-conservative
-# |E_interface / E_TOT| <= 1 % (the paper's value at 0.25 mm), on the output
-# of long.coupled.antoci_dx1mm (measured 2.65 %: fails today, see
-# doc/validation/antoci.md, "The free end wet"), and energy-conservative
-# <= 0.1 % with epsilon inside its clamp in >= 90 % of the rows.
+# |E_interface / E_TOT| <= 1 % (the paper's value at 0.25 mm) in every row,
+# on the output of long.coupled.antoci_dx1mm (measured 0.036 % with pair
+# planes and step-mean loads; 2.65 % with the paper's scheme, see
+# doc/validation/antoci.md), and energy-conservative <= 0.1 % with epsilon
+# inside its clamp in >= 90 % of the rows.
 fsi_add_test(NAME long.coupled.antoci_dx1mm_interface_energy_target
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py bound
           ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_dx1mm/history.csv
-          --column E_interface_over_E_TOT --stat last --below 0.01)
+          --column E_interface_over_E_TOT --stat maxabs --below 0.01)
 set_tests_properties(long.coupled.antoci_dx1mm_interface_energy_target PROPERTIES
   FIXTURES_REQUIRED antoci_dx1mm_output)
 fsi_add_case_test(NAME long.coupled.antoci_dx1mm_energy_conservative
   PRM prm/coupled/antoci_dam_break.prm
   SET "Fluid/Particle spacing=0.001" "Output/Write fields=false"
       "Coupling/Load method=energy conservative"
-  CHECKS "bound --column E_interface_over_E_TOT --stat last --below 0.001"
+  CHECKS "bound --column E_interface_over_E_TOT --stat maxabs --below 0.001"
          "fraction --column epsilon --limit 0.15 --at-least 0.9")
 
 # The paper's claim (section 4.2, Fig. 24): the interface energy vanishes
@@ -154,21 +157,49 @@ fsi_add_test(NAME long.coupled.antoci_interface_energy_falls
 set_tests_properties(long.coupled.antoci_interface_energy_falls PROPERTIES
   FIXTURES_REQUIRED "antoci_output;antoci_dx1mm_output;antoci_dx05mm_output")
 
-# The paper's stability finding (Figs. 25-26 vs 36). HHT alpha_s = -0.1:
+# The paper's stability finding (Figs. 25-26 vs 36), with the paper's scheme
+# (own-panel ghosts, first-stage loads). HHT alpha_s = -0.1:
 # with averaged-pressure loads (A) E_interface grows until the gate fails
 # (measured: 6.7 % of E_TOT, against 0.019 % for B at that time, and a
 # Newton failure at t = 0.0161 s; 10.4 % and 0.017 s with full Newton); with
-# force-conservative loads (B) it stays bounded (8.0 %) to t = 0.4 s.
+# force-conservative loads (B) it stays bounded (8.0 %; with the wet free
+# end, 3.9 %) to t = 0.4 s.
 # tests/tools/compare_interface.py requires A to stop or to reach twice B's
 # max |E_interface / E_TOT|, and B to run to the end. dx = 2 mm.
+set(antoci_paper_scheme --set "Fluid/Ghost mirror=own panel"
+    --set "Coupling/Load time level=first stage")
 fsi_add_test(NAME validation.coupled.antoci_hht_stability
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/compare_interface.py
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_stability
           --set "Fluid/Particle spacing=0.002" --set "Structure/Time integration/Scheme=HHT"
-          --set "Structure/Time integration/Alpha s=-0.1"
+          --set "Structure/Time integration/Alpha s=-0.1" ${antoci_paper_scheme}
           --a-set "Coupling/Load method=averaged pressure"
           --b-set "Coupling/Load method=force conservative")
+
+# The shipped scheme (issue 35: pair-plane ghosts, step-mean loads) with
+# HHT alpha_s = -0.1, force-conservative loads, 2 mm. With first-stage loads
+# (A) the pair planes' exact exchange lets the CPS lag pump a short flexural
+# wave of the gate: Newton fails at t = 0.1026 s (E_interface / E_TOT 35 %);
+# with step-mean loads (B) the run reaches 0.4 s with max |E_interface /
+# E_TOT| 0.37 % (own panels, first stage: 3.9 %). A must stop (or reach
+# twice B's max), B must finish; B's bound is checked by the next test.
+fsi_add_test(NAME validation.coupled.antoci_hht_step_mean
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/compare_interface.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_step_mean
+          --set "Fluid/Particle spacing=0.002" --set "Structure/Time integration/Scheme=HHT"
+          --set "Structure/Time integration/Alpha s=-0.1"
+          --a-set "Coupling/Load time level=first stage" --a-set "Simulation/End time=0.15"
+          --b-set "Coupling/Load time level=step mean")
+set_tests_properties(validation.coupled.antoci_hht_step_mean PROPERTIES
+  FIXTURES_SETUP antoci_hht_step_mean_output)
+fsi_add_test(NAME validation.coupled.antoci_hht_step_mean_bound
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_history.py bound
+          ${CMAKE_BINARY_DIR}/tests/output/validation.coupled.antoci_hht_step_mean/B/history.csv
+          --column E_interface_over_E_TOT --stat maxabs --below 0.01)
+set_tests_properties(validation.coupled.antoci_hht_step_mean_bound PROPERTIES
+  FIXTURES_REQUIRED antoci_hht_step_mean_output)
 set_tests_properties(validation.coupled.antoci_hht_stability PROPERTIES
   FIXTURES_SETUP antoci_hht_output)
 
@@ -179,7 +210,7 @@ fsi_add_test(NAME long.coupled.antoci_averaged_pressure_refinement
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/compare_interface.py
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/long.coupled.antoci_averaged_pressure_refinement
-          --set "Coupling/Load method=averaged pressure"
+          --set "Coupling/Load method=averaged pressure" ${antoci_paper_scheme}
           --a-set "Fluid/Particle spacing=0.002" --b-set "Fluid/Particle spacing=0.001")
 
 # ParaView: the coupled run's particle and solid series are well-formed VTK
@@ -218,6 +249,7 @@ fsi_add_test(NAME app.coupled.failure_coupling_unstable
           --series solid.pvd --last-row at --
           --set "Fluid/Particle spacing=0.002" --set "Coupling/Load method=averaged pressure"
           --set "Structure/Time integration/Scheme=HHT" --set "Structure/Time integration/Alpha s=-0.1"
+          ${antoci_paper_scheme}
           --set "Coupling/Stop on instability=true" --set "Output/Progress interval=0")
 
 # A run that stops on a solver failure (the averaged-pressure HHT run above
@@ -248,7 +280,7 @@ fsi_add_test(NAME app.coupled.concurrent_solid_same_results
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/app.coupled.concurrent_solid_same_results
           --set "Fluid/Particle spacing=0.002" --set "Simulation/End time=0.02"
-          --set "Output/History interval=0")
+          --set "Coupling/Load time level=first stage" --set "Output/History interval=0")
 
 # The elastic wedge of Scolan (prm/coupled/scolan_wedge.prm, paper section
 # 4.1, Table 1; doc/validation/scolan.md). The case file runs dx = 1 mm at the
