@@ -46,11 +46,23 @@ fsi_add_test(NAME app.structure.failure_newton_not_converging
 # A failure in the very first coupled step (the gate 10^3 times too soft
 # inverts an element at once): no load was booked before it, and the state
 # before the step (t = 0) is still what is written, with the solver's reason.
+# With the paper's scheme (own-panel ghosts, first-stage loads: the solid
+# beside the fluid) it fails in step 1 (J = -0.010); with the case's pair
+# planes and step-mean loads (the solid after the fluid) the first step's
+# slightly different load leaves it one more step (J = -0.45 in step 2),
+# the same path out.
 fsi_add_test(NAME app.coupled.failure_at_first_step
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_failure.py
           --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
           --out ${CMAKE_BINARY_DIR}/tests/output/app.coupled.failure_at_first_step
           --regex "inverted element .* in cell [0-9]+" --series solid.pvd --last-row before --step 1 --
+          --set "Fluid/Particle spacing=0.004" --set "Structure/Material/Young's modulus=12e3"
+          --set "Fluid/Ghost mirror=own panel" --set "Coupling/Load time level=first stage")
+fsi_add_test(NAME app.coupled.failure_step_mean_loads
+  COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_failure.py
+          --fsi $<TARGET_FILE:fsi> --prm ${CMAKE_SOURCE_DIR}/prm/coupled/antoci_dam_break.prm
+          --out ${CMAKE_BINARY_DIR}/tests/output/app.coupled.failure_step_mean_loads
+          --regex "inverted element .* in cell [0-9]+" --series solid.pvd --last-row before --step 2 --
           --set "Fluid/Particle spacing=0.004" --set "Structure/Material/Young's modulus=12e3")
 fsi_add_test(NAME app.fluid.failure_particle_escapes
   COMMAND ${FSI_PYTHON} ${CMAKE_SOURCE_DIR}/tests/tools/check_failure.py

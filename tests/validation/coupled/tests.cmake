@@ -10,7 +10,7 @@ set(antoci_exp_y ${CMAKE_SOURCE_DIR}/tests/data/antoci2007/gate_tip_vertical_dis
 #    peak; the experiment: 46 mm at 0.16 s, back by 20 % at 0.36 s).
 #  - RMS / peak against the experiment no worse than that of the other SPH-FE
 #    coupling in tests/data/antoci2007 (Yang, Jones & McCue 2012: 27.4 % for ux,
-#    41.1 % for uy on the same measure). We measure 20.4 % and 32.6 %; the
+#    41.1 % for uy on the same measure). We measure 20.6 % and 32.8 %; the
 #    project's goal (5 % / 8 %) is asserted by the long tests below.
 #  - The fluid budget (eq. 28) closes to round-off inside the coupled run.
 set(antoci_yang_x ${CMAKE_SOURCE_DIR}/tests/data/antoci2007/gate_tip_horizontal_displacement_yang2012_sphfem.csv)
@@ -180,7 +180,7 @@ fsi_add_test(NAME validation.coupled.antoci_hht_stability
 # The shipped scheme (issue 35: pair-plane ghosts, step-mean loads) with
 # HHT alpha_s = -0.1, force-conservative loads, 2 mm. With first-stage loads
 # (A) the pair planes' exact exchange lets the CPS lag pump a short flexural
-# wave of the gate: Newton fails at t = 0.1026 s (E_interface / E_TOT 35 %);
+# wave of the gate: Newton fails at t = 0.086 s (0.1026 s with the joints rule alone, E_interface / E_TOT then 35 %);
 # with step-mean loads (B) the run reaches 0.4 s with max |E_interface /
 # E_TOT| 0.37 % (own panels, first stage: 3.9 %). A must stop (or reach
 # twice B's max), B must finish; B's bound is checked by the next test.
