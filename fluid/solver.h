@@ -402,6 +402,20 @@ namespace fsi::sph
      * its mirror pair, i's own panel being @p a; its sums added to @p sums,
      * its force and power to @p panel_sums. Returns its dE_body/fluid/dt /
      * omega_i. */
+    /** The state of a ghost rebuilt across a pair plane (plane_ghost()). */
+    struct PlaneGhost
+    {
+      Vec2 x, v, grad_rho, grad_p;
+      Mat2 grad_v;
+      Real p, rho;
+    };
+
+    /** Ghost @p j (single mirror or point image) for particle @p i of own
+     * panel @p a, across the plane it shares with its mirror pair, with the
+     * wall velocity @p V (doc/theory/sph.md section 4, "Pair planes"). */
+    PlaneGhost
+    plane_ghost(const ParticleI &part_i, ParticleIndex j, std::int32_t a, const Vec2 &V) const;
+
     template <class Pair>
     Real
     plane_ghost_pair(const Pair &pair, const ParticleI &part_i, ParticleIndex j, std::int32_t a,

@@ -590,62 +590,31 @@ namespace fsi::sph
 
 
 
-  template <class Pair>
-  Real
-  Solver::plane_ghost_pair(const Pair &pair, const ParticleI &part_i, const ParticleIndex j,
-                           const std::int32_t a, const Real alpha_w, StageSums &panel_sums,
-                           PairSums &sums) const
+  Solver::PlaneGhost
+  Solver::plane_ghost(const ParticleI &part_i, const ParticleIndex j, const std::int32_t a,
+                      const Vec2 &V) const
   {
-    // `Ghost mirror = pair plane` (doc/theory/sph.md section 4, "Pair
-    // planes"): the ghost j of mother k across panel b, seen by i whose own
-    // panel is a, mirrored instead across the plane through the mid point
-    // of the two projections, normal to the mean of the two normals, with
-    // the mean of the two panels' mean velocities. The mirror pair (k, the
-    // ghost of i) gets the same plane and velocity, so the two are mirror
-    // images. Everything is derived from the ghost's own data (the mother
-    // may be another rank's): x_k, v_k and the gradients by undoing b's
-    // reflection. A point image through the joint of panels b and a keeps
-    // its place and takes the same mean wall velocity.
+    // The ghost j of mother k across panel b, seen by i whose own panel is
+    // a, mirrored instead across the plane through the mid point of the two
+    // projections, normal to the mean of the two normals, with the wall
+    // velocity V. Everything is derived from the ghost's own data (the
+    // mother may be another rank's): x_k, v_k and the gradients by undoing
+    // b's reflection. A point image through the joint of b and a, or a
+    // ghost across a = b, keeps its place and takes V only.
     const std::size_t    gi = j - n_fluid;
-    const std::int32_t   b  = ghost.panel_a[gi];
-    const PanelGeometry &ga = geometry[a], &gb = geometry[b];
-    const Vec2           Va = 0.5 * (ga.va + ga.vb), Vb = 0.5 * (gb.va + gb.vb);
-    const Vec2           V  = 0.5 * (Va + Vb);
+    const PanelGeometry &ga = geometry[a], &gb = geometry[ghost.panel_a[gi]];
     const Vec2           xG = all_x[j], vG = all_v[j];
-    const Real           pG = all_p[j], rhoG = all_rho[j];
-    const Vec2           hyd_p = rhoG * prm.gravity; // grad P of hydrostatics
-    Vec2                 x_g   = xG, v_g, grad_rho_g, grad_p_g;
-    Mat2                 grad_v_g;
-    Real                 p_g = pG, rho_g = rhoG;
+    const Real           rhoG  = all_rho[j];
+    const bool           point = ghost.panel_b[gi] >= 0;
+    PlaneGhost           g{xG, vG, Vec2(), Vec2(), Mat2(), all_p[j], rhoG};
     // The ghost's mirror, as build_ghosts() made it (GhostSet::mirror is
     // not sent with another rank's ghosts).
-    const Mat2 Mb = ghost.panel_b[gi] >= 0 ? Mat2{-1., 0., 0., -1.} : reflection(gb.normal);
-    const Vec2 vk = Mb * (vG - ghost.wall_a[gi]);
-    Vec2       np = gb.normal;
-    if (ghost.panel_b[gi] >= 0)
-      {
-        // Point image (x_G = 2 c - x_k): only its wall velocity changes.
-        v_g = vG - ghost.wall_a[gi] + 2. * V;
-        if (grad_rho.size() > j)
-          grad_rho_g = grad_rho[j];
-        if (grad_p.size() > j && grad_v.size() > j)
-          {
-            grad_p_g = grad_p[j];
-            grad_v_g = grad_v[j];
-          }
-      }
-    else if (a == b)
-      {
-        // One panel whose velocity varies along it: its mean velocity.
-        v_g = vG - ghost.wall_a[gi] + 2. * dot(V, np) * np;
-        if (grad_rho.size() > j)
-          grad_rho_g = grad_rho[j];
-        if (grad_p.size() > j && grad_v.size() > j)
-          {
-            grad_p_g = grad_p[j];
-            grad_v_g = grad_v[j];
-          }
-      }
+    const Mat2 Mb = point ? Mat2{-1., 0., 0., -1.} : reflection(gb.normal);
+    Mat2       T  = {1., 0., 0., 1.}; // the ghost's data to the plane's
+    if (point)
+      g.v = vG - ghost.wall_a[gi] + 2. * V;
+    else if (&ga == &gb)
+      g.v = vG - ghost.wall_a[gi] + 2. * dot(V, gb.normal) * gb.normal;
     else
       {
         const Real dG = dot(xG - gb.a, gb.normal); // <= 0
@@ -653,47 +622,71 @@ namespace fsi::sph
         const Vec2 pk = xG - dG * gb.normal;
         const Vec2 pi = part_i.x - dot(part_i.x - ga.a, ga.normal) * ga.normal;
         const Vec2 c  = 0.5 * (pi + pk);
-        np            = ga.normal + gb.normal;
+        Vec2       np = ga.normal + gb.normal;
         np            = (1. / norm(np)) * np;
         const Mat2 Mp = reflection(np);
-        const Mat2 T  = Mp * Mb; // the ghost's data to the plane's
-        const Mat2 IT = {1. - T.xx, -T.xy, -T.yx, 1. - T.yy};
-        x_g           = xk - 2. * dot(xk - c, np) * np;
-        v_g           = Mp * vk + 2. * dot(V, np) * np;
-        p_g           = pG + rhoG * dot(prm.gravity, x_g - xG);
-        rho_g         = eos.density(p_g);
-        if (grad_rho.size() > j)
-          {
-            const Real cs = eos.sound_speed(rhoG);
-            grad_rho_g    = T * grad_rho[j] + IT * (hyd_p / (cs * cs));
-          }
-        if (grad_p.size() > j && grad_v.size() > j)
-          {
-            grad_p_g = T * grad_p[j] + IT * hyd_p;
-            grad_v_g = T * grad_v[j] * transpose(T);
-          }
+        T             = Mp * Mb;
+        g.x           = xk - 2. * dot(xk - c, np) * np;
+        g.v           = Mp * (Mb * (vG - ghost.wall_a[gi])) + 2. * dot(V, np) * np;
+        g.p           = all_p[j] + rhoG * dot(prm.gravity, g.x - xG);
+        g.rho         = eos.density(g.p);
       }
+    // grad phi = T grad phi_G + (I - T) grad phi_hyd (the identity for
+    // T = I: the ghost's own gradients).
+    const Mat2 IT    = {1. - T.xx, -T.xy, -T.yx, 1. - T.yy};
+    const Vec2 hyd_p = rhoG * prm.gravity; // grad P of hydrostatics
+    if (grad_rho.size() > j)
+      {
+        const Real cs = eos.sound_speed(rhoG);
+        g.grad_rho =
+          (&ga == &gb || point) ? grad_rho[j] : T * grad_rho[j] + IT * (hyd_p / (cs * cs));
+      }
+    if (grad_p.size() > j && grad_v.size() > j)
+      {
+        g.grad_p = (&ga == &gb || point) ? grad_p[j] : T * grad_p[j] + IT * hyd_p;
+        g.grad_v = (&ga == &gb || point) ? grad_v[j] : T * grad_v[j] * transpose(T);
+      }
+    return g;
+  }
+
+
+
+  template <class Pair>
+  Real
+  Solver::plane_ghost_pair(const Pair &pair, const ParticleI &part_i, const ParticleIndex j,
+                           const std::int32_t a, const Real alpha_w, StageSums &panel_sums,
+                           PairSums &sums) const
+  {
+    // `Ghost mirror = pair plane` (doc/theory/sph.md section 4, "Pair
+    // planes"): the pair across the plane it shares with its mirror pair
+    // (k, the ghost of i), with the mean of the two panels' mean velocities,
+    // so that the two are mirror images.
+    const std::int32_t   b  = ghost.panel_a[j - n_fluid];
+    const PanelGeometry &ga = geometry[a], &gb = geometry[b];
+    const Vec2           Va = 0.5 * (ga.va + ga.vb), Vb = 0.5 * (gb.va + gb.vb);
+    const Vec2           V = 0.5 * (Va + Vb);
+    PlaneGhost           g = plane_ghost(part_i, j, a, V);
     // The pair through the scheme's own functor, reading the one ghost.
     const Real omega_g = all_omega[j], R_g = all_R[j], inv_R_g = all_inv_R[j];
     Pair       local   = pair;
-    local.f.x          = &x_g;
-    local.f.v          = &v_g;
-    local.f.p          = &p_g;
-    local.f.rho        = &rho_g;
+    local.f.x          = &g.x;
+    local.f.v          = &g.v;
+    local.f.p          = &g.p;
+    local.f.rho        = &g.rho;
     local.f.omega      = &omega_g;
     local.f.R          = &R_g;
     local.f.inv_R      = &inv_R_g;
-    local.f.grad_rho   = &grad_rho_g;
-    local.f.grad_p     = &grad_p_g;
-    local.f.grad_v     = &grad_v_g;
+    local.f.grad_rho   = &g.grad_rho;
+    local.f.grad_p     = &g.grad_p;
+    local.f.grad_v     = &g.grad_v;
     const PairTerms t  = local(part_i, 0, alpha_w, std::false_type());
     const Real      wj = t.omega;
     sums.fx += t.force_factor * wj * t.G.x;
     sums.fy += t.force_factor * wj * t.G.y;
     sums.drho += t.drho;
     sums.dissipation += t.dissipation;
-    const Real pair_power = (-(part_i.p * dot(v_g, t.G) + p_g * dot(part_i.v, t.G)) +
-                             0.5 * t.visc * dot(v_g + part_i.v, t.G)) *
+    const Real pair_power = (-(part_i.p * dot(g.v, t.G) + g.p * dot(part_i.v, t.G)) +
+                             0.5 * t.visc * dot(g.v + part_i.v, t.G)) *
                             wj;
     const Vec2 f_on_body = (-t.force_factor * part_i.omega * wj) * t.G;
     const Real power     = part_i.omega * pair_power;
