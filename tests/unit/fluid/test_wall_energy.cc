@@ -43,6 +43,33 @@ namespace
     unsigned long long n_bounces; ///< their number
   };
 
+  /** Steps @p s to @p t_end; before each step @p set(kinematics, t) may
+   * change the group @p g's panels (returns true if it did). Books minus the
+   * work of the eq. (44) loads at the panels' mean velocities. */
+  template <class Set>
+  WallRun
+  run_until(Solver &s, const unsigned int g, const Real t_end, const Set &set)
+  {
+    WallRun r{0., 0., s.diagnostics().E_K, 0., 0., 0., 0};
+    while (s.time() < t_end - 1e-12)
+      {
+        auto kin = s.panel_kinematics(g);
+        if (set(kin, s.time()))
+          s.set_panel_kinematics(g, kin);
+        const Real dt = s.stable_time_step();
+        s.step(dt);
+        for (std::size_t k = 0; k < kin.size(); ++k)
+          r.work -=
+            dt * dot(s.panel_loads(g)[k].force_rk_mean, 0.5 * (kin[k].v_begin + kin[k].v_end));
+        r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
+      }
+    r.E_bf      = s.diagnostics().E_body_fluid;
+    r.closure   = s.diagnostics().closure;
+    r.E_bounces = s.diagnostics().E_wall_bounces;
+    r.n_bounces = s.diagnostics().n_wall_bounces;
+    return r;
+  }
+
   /** Water (a block [0, 0.2] x [0.1, 0.3] with velocity @p u, no gravity)
    * along the wall @p w for 0.05 s. */
   WallRun
@@ -62,22 +89,7 @@ namespace
     Solver s(p);
     s.initialize();
     const unsigned int g = s.add_panel_group(w);
-    WallRun            r{0., 0., s.diagnostics().E_K, 0., 0., 0., 0};
-    while (s.time() < 0.05 - 1e-12)
-      {
-        const auto kin = s.panel_kinematics(g);
-        const Real dt  = s.stable_time_step();
-        s.step(dt);
-        for (std::size_t k = 0; k < kin.size(); ++k)
-          r.work -=
-            dt * dot(s.panel_loads(g)[k].force_rk_mean, 0.5 * (kin[k].v_begin + kin[k].v_end));
-        r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
-      }
-    r.E_bf      = s.diagnostics().E_body_fluid;
-    r.closure   = s.diagnostics().closure;
-    r.E_bounces = s.diagnostics().E_wall_bounces;
-    r.n_bounces = s.diagnostics().n_wall_bounces;
-    return r;
+    return run_until(s, g, 0.05, [](std::vector<PanelKinematics> &, Real) { return false; });
   }
 } // namespace
 
@@ -448,31 +460,17 @@ namespace
     for (Real x = -0.05; x < 0.35 - 1e-9; x += len)
       floor.push_back({Vec2(x, 0.), Vec2(x + len, 0.), Vec2(), Vec2()});
     const unsigned int g = s.add_panel_group(floor);
-    WallRun            r{0., 0., 0., 0., 0., 0., 0};
     const auto         V = [&](const Vec2 &x, const Real t) {
       return Vec2(0., A * std::sin(2. * M_PI * x.x / lambda) * std::sin(omega * t));
     };
-    while (s.time() < t_end - 1e-12)
-      {
-        auto kin = s.panel_kinematics(g);
-        for (auto &k : kin)
-          {
-            k.v_begin = V(k.x_begin, s.time());
-            k.v_end   = V(k.x_end, s.time());
-          }
-        s.set_panel_kinematics(g, kin);
-        const Real dt = s.stable_time_step();
-        s.step(dt);
-        for (std::size_t k = 0; k < kin.size(); ++k)
-          r.work -=
-            dt * dot(s.panel_loads(g)[k].force_rk_mean, 0.5 * (kin[k].v_begin + kin[k].v_end));
-        r.max_E_bf = std::max(r.max_E_bf, std::abs(s.diagnostics().E_body_fluid));
-      }
-    r.E_bf      = s.diagnostics().E_body_fluid;
-    r.closure   = s.diagnostics().closure;
-    r.E_bounces = s.diagnostics().E_wall_bounces;
-    r.n_bounces = s.diagnostics().n_wall_bounces;
-    return r;
+    return run_until(s, g, t_end, [&](std::vector<PanelKinematics> &kin, const Real t) {
+      for (auto &k : kin)
+        {
+          k.v_begin = V(k.x_begin, t);
+          k.v_end   = V(k.x_end, t);
+        }
+      return true;
+    });
   }
 } // namespace
 
